@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(Fleet VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# floating point must not depend on the compiler's choice to fuse multiply-adds
+add_compile_options(-ffp-contract=off)
+
+option(FLEET_BUILD_TESTS "Build the unit tests" ON)
+option(FLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(FleetModule)
+
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+fleet_module(core
+  SOURCES src/core/diagnostic.cpp
+  DEPS)
+fleet_module(world
+  SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
+          src/world/yaml_reader.cpp
+  DEPS fleet::core)
+target_link_libraries(fleet_world PRIVATE yaml-cpp)
+fleet_module(planning
+  SOURCES src/planning/grid_graph.cpp src/planning/grid_planner.cpp
+  DEPS fleet::core fleet::world)
+
+add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
+                     src/app/validate_command.cpp)
+target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fleet PRIVATE fleet::planning fleet::world CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)
+fleet_warnings(fleet)
+
+if(FLEET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FLEET_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,25 @@
+# fleet_warnings(target): the project's warning set, applied per target.
+# GCC 12's -Wrestrict and -Wmaybe-uninitialized misfire inside libstdc++'s std::string at -O2
+# (GCC bugs 105329, 107138), so they are off for GCC 12 only.
+function(fleet_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(NOT target MATCHES "_test$")  # tests: no -Wconversion noise from <random> arithmetic
+    target_compile_options(${target} PRIVATE -Wconversion -Wno-sign-conversion)
+  endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-maybe-uninitialized)
+  endif()
+endfunction()
+
+# fleet_module(name SOURCES... DEPS...): one static library per module, include/ PUBLIC,
+# src/ PRIVATE.
+function(fleet_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(fleet_${name} STATIC ${ARG_SOURCES})
+  add_library(fleet::${name} ALIAS fleet_${name})
+  target_include_directories(fleet_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(fleet_${name} PUBLIC ${ARG_DEPS})
+  target_compile_features(fleet_${name} PUBLIC cxx_std_20)
+  fleet_warnings(fleet_${name})
+endfunction()

@@ -1,0 +1,298 @@
+#pragma once
+
+// Stentz's D* (focussed-less, original form): A. Stentz, "Optimal and Efficient Path Planning
+// for Partially-Known Environments", ICRA 1994, doi:10.1109/ROBOT.1994.351061.
+//
+// The engine is generic over a Graph, which must provide
+//   using State = <unsigned integer type>;                 // dense or sparse state id
+//   template <class F> void forEachSuccessor(State x, F&& f) const;   // f(y, cost of x -> y)
+//   template <class F> void forEachPredecessor(State x, F&& f) const; // f(y, cost of y -> x)
+// Costs are in the direction the robot moves; +infinity marks an arc that cannot be taken.
+// The set of arcs is fixed; only their costs change (then call modifyCost()).
+// and over a Store of per-state records (DenseStore: flat arrays; HashStore: lazily created).
+//
+// The search grows from the goal: h(X) is the cost from X to the goal, b(X) the next state on
+// the way there. In the paper's notation c(X, Y) is the cost of the arc from Y to X.
+
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+namespace fleet {
+
+/// D* state tags (the paper's t(X)).
+enum class DStarTag : std::uint8_t { New, Open, Closed };
+
+/// Outcome of a planning query.
+enum class PlanStatus : std::uint8_t {
+  Found,         ///< an optimal path exists and was read off the backpointers
+  NoPath,        ///< OPEN emptied (or only infinite keys left) before the start was reached
+  InvalidStart,  ///< the start is outside the graph or blocked
+  InvalidGoal,   ///< the goal is outside the graph or blocked
+  LimitReached,  ///< an expansion limit stopped the search first
+};
+
+/// Human-readable name of a status (`found`, `no_path`, ...).
+constexpr const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Found: return "found";
+    case PlanStatus::NoPath: return "no_path";
+    case PlanStatus::InvalidStart: return "invalid_start";
+    case PlanStatus::InvalidGoal: return "invalid_goal";
+    case PlanStatus::LimitReached: return "limit_reached";
+  }
+  return "unknown";
+}
+
+/// Per-state D* record: h (cost to goal), k (OPEN key), backpointer, tag.
+template <class State>
+struct DStarRecord {
+  double h = std::numeric_limits<double>::infinity();  ///< path cost estimate to the goal
+  double k = std::numeric_limits<double>::infinity();  ///< key while OPEN
+  State back = std::numeric_limits<State>::max();      ///< next state towards the goal
+  DStarTag tag = DStarTag::New;                        ///< NEW / OPEN / CLOSED
+};
+
+/// Per-state storage as one flat array indexed by state id (for graphs with dense ids).
+template <class State>
+class DenseStore {
+ public:
+  /// Room for states 0..count-1, all NEW.
+  explicit DenseStore(std::size_t count) : records_(count) {}
+  /// The record of x (created NEW on first use).
+  DStarRecord<State>& at(State x) { return records_[x]; }
+  /// The record of x, or nullptr if x was never touched (dense: never null).
+  const DStarRecord<State>* find(State x) const { return &records_[x]; }
+  /// Forgets every record (all NEW).
+  void clear() { std::fill(records_.begin(), records_.end(), DStarRecord<State>{}); }
+
+ private:
+  std::vector<DStarRecord<State>> records_;
+};
+
+/// Per-state storage created on demand (for huge implicit graphs such as a coordination
+/// diagram, whose full product space must never be allocated).
+template <class State>
+class HashStore {
+ public:
+  /// `count` is ignored; records are created when first touched.
+  explicit HashStore(std::size_t /*count*/ = 0) {}
+  /// The record of x (created NEW on first use).
+  DStarRecord<State>& at(State x) { return records_[x]; }
+  /// The record of x, or nullptr if never touched.
+  const DStarRecord<State>* find(State x) const {
+    const auto it = records_.find(x);
+    return it == records_.end() ? nullptr : &it->second;
+  }
+  /// Forgets every record.
+  void clear() { records_.clear(); }
+  /// Number of states touched so far.
+  std::size_t touched() const { return records_.size(); }
+
+ private:
+  std::unordered_map<State, DStarRecord<State>> records_;
+};
+
+/// Stentz's D* over `Graph`, with PROCESS-STATE and MODIFY-COST exactly as in the paper.
+template <class Graph, class Store = DenseStore<typename Graph::State>>
+class DStar {
+ public:
+  using State = typename Graph::State;
+  static_assert(std::is_unsigned_v<State>, "Graph::State must be an unsigned integer id");
+  /// Marks "no state" (the backpointer of a goal).
+  static constexpr State kNone = std::numeric_limits<State>::max();
+  /// +infinity, the cost of an impossible arc and the h of an unreachable state.
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  /// A planner over `graph` (which must outlive it); `stateCount` sizes a DenseStore.
+  DStar(const Graph& graph, std::size_t stateCount) : graph_(&graph), store_(stateCount) {}
+
+  /// Forgets everything and seeds OPEN with the goal states (h = 0).
+  template <class Range>
+  void reset(const Range& goals) {
+    store_.clear();
+    open_.clear();
+    expansions_ = 0;
+    for (State g : goals) insert(g, 0.0);
+  }
+
+  /// Processes states until k_min >= h(robot) or OPEN is empty (the paper's replanning
+  /// loop); at most `limit` expansions. Returns Found, NoPath or LimitReached.
+  PlanStatus computePath(State robot,
+                         std::uint64_t limit = std::numeric_limits<std::uint64_t>::max()) {
+    std::uint64_t budget = limit;
+    for (;;) {
+      const double kMin = minKey();
+      if (kMin < 0) break;  // OPEN is empty
+      if (kMin >= h(robot)) break;
+      if (budget-- == 0) return PlanStatus::LimitReached;
+      processState();
+    }
+    return h(robot) < kInfinity ? PlanStatus::Found : PlanStatus::NoPath;
+  }
+
+  /// MODIFY-COST for a state some of whose arc costs changed: re-opens it if CLOSED. Call it
+  /// for the head y of every arc x -> y whose cost changed (the state whose value flows on).
+  void modifyCost(State y) {
+    const auto& r = store_.at(y);
+    if (r.tag == DStarTag::Closed) insert(y, r.h);
+  }
+
+  /// PROCESS-STATE (Stentz 1994, figure "PROCESS-STATE"); returns k_min afterwards, -1 when
+  /// OPEN is empty.
+  double processState() {
+    const double kOld = minKey();
+    if (kOld < 0) return -1;
+    const State x = popMin();
+    ++expansions_;
+    double hx = store_.at(x).h;
+    // L4-L7: RAISE state: try to lower h(X) through neighbours already optimal
+    if (kOld < hx) {
+      graph_->forEachSuccessor(x, [&](State y, double cXY) {
+        const auto* ry = store_.find(y);
+        if (ry == nullptr || ry->tag == DStarTag::New) return;
+        if (ry->h <= kOld && hx > ry->h + cXY) {
+          auto& rx = store_.at(x);
+          rx.back = y;
+          rx.h = hx = ry->h + cXY;
+        }
+      });
+    }
+    if (kOld == hx) {
+      // L8-L13: LOWER state: propagate h(X) to the neighbours that lead into X
+      graph_->forEachPredecessor(x, [&](State y, double cYX) {
+        auto& ry = store_.at(y);
+        const double viaX = hx + cYX;
+        if (ry.tag == DStarTag::New || (ry.back == x && ry.h != viaX) ||
+            (ry.back != x && ry.h > viaX)) {
+          ry.back = x;
+          insert(y, viaX);
+        }
+      });
+    } else {
+      // L14-L23: RAISE state that could not be lowered: propagate the raise, or re-open
+      graph_->forEachPredecessor(x, [&](State y, double cYX) {
+        auto& ry = store_.at(y);
+        const double viaX = hx + cYX;
+        if (ry.tag == DStarTag::New || (ry.back == x && ry.h != viaX)) {
+          ry.back = x;
+          insert(y, viaX);
+        } else if (ry.back != x && ry.h > viaX) {
+          insert(x, hx);  // L20
+        }
+      });
+      graph_->forEachSuccessor(x, [&](State y, double cXY) {
+        const auto* ry = store_.find(y);
+        if (ry == nullptr || ry->tag != DStarTag::Closed) return;
+        // L22-L23 (the paper: b(Y) != X, h(X) > h(Y) + c(Y,X), t(Y) = CLOSED, h(Y) > k_old)
+        if (ry->back != x && hx > ry->h + cXY && ry->h > kOld) insert(y, ry->h);
+      });
+    }
+    return minKey();
+  }
+
+  /// h(x): cost from x to the goal (infinity if unknown or unreachable).
+  double h(State x) const {
+    const auto* r = store_.find(x);
+    return r == nullptr || r->tag == DStarTag::New ? kInfinity : r->h;
+  }
+  /// The tag of x.
+  DStarTag tag(State x) const {
+    const auto* r = store_.find(x);
+    return r == nullptr ? DStarTag::New : r->tag;
+  }
+  /// The backpointer of x (kNone for a goal or an untouched state).
+  State back(State x) const {
+    const auto* r = store_.find(x);
+    return r == nullptr ? kNone : r->back;
+  }
+
+  /// The states from `robot` to a goal along backpointers; empty if h(robot) is infinite or
+  /// the pointers do not lead to a goal within `maxSteps`.
+  std::vector<State> extractPath(State robot, std::size_t maxSteps) const {
+    std::vector<State> path;
+    if (!(h(robot) < kInfinity)) return path;
+    State x = robot;
+    path.push_back(x);
+    while (back(x) != kNone) {
+      if (path.size() > maxSteps) return {};
+      x = back(x);
+      path.push_back(x);
+    }
+    if (h(x) != 0.0) return {};
+    return path;
+  }
+
+  /// k_min: the smallest key on OPEN, or -1 when OPEN is empty (the paper's GET-KMIN).
+  double minKey() {
+    dropStale();
+    return open_.empty() ? -1.0 : open_.front().k;
+  }
+  /// PROCESS-STATE calls so far since reset().
+  std::uint64_t expansions() const { return expansions_; }
+  /// Entries currently in the OPEN heap (including superseded ones not yet dropped).
+  std::size_t openSize() const { return open_.size(); }
+  /// The per-state storage.
+  const Store& store() const { return store_; }
+
+ private:
+  struct Entry {
+    double k;
+    State x;
+  };
+  // min-heap on (k, state id): deterministic ties
+  static bool later(const Entry& a, const Entry& b) { return a.k > b.k || (a.k == b.k && a.x > b.x); }
+
+  // INSERT(X, h_new) from the paper
+  void insert(State x, double hNew) {
+    auto& r = store_.at(x);
+    double k;
+    switch (r.tag) {
+      case DStarTag::New: k = hNew; break;
+      case DStarTag::Open: k = std::min(r.k, hNew); break;
+      default: k = std::min(r.h, hNew); break;
+    }
+    r.h = hNew;
+    const bool wasOpenWithKey = r.tag == DStarTag::Open && r.k == k;
+    r.k = k;
+    r.tag = DStarTag::Open;
+    // a state whose key is infinite stays OPEN but out of the heap: it could only be taken
+    // after every finite key, when the stop condition already holds, and expanding it would
+    // change nothing (its h is infinite); once its key drops it is pushed
+    if (!wasOpenWithKey && k < kInfinity) {
+      open_.push_back({k, x});
+      std::push_heap(open_.begin(), open_.end(), later);
+    }
+  }
+
+  // pops heap entries that no longer describe an OPEN state with that key
+  void dropStale() {
+    while (!open_.empty()) {
+      const Entry& top = open_.front();
+      const auto* r = store_.find(top.x);
+      if (r->tag == DStarTag::Open && r->k == top.k) return;
+      std::pop_heap(open_.begin(), open_.end(), later);
+      open_.pop_back();
+    }
+  }
+
+  // MIN-STATE + DELETE: removes the state with the smallest key (call after minKey())
+  State popMin() {
+    const State x = open_.front().x;
+    std::pop_heap(open_.begin(), open_.end(), later);
+    open_.pop_back();
+    store_.at(x).tag = DStarTag::Closed;
+    return x;
+  }
+
+  const Graph* graph_;
+  Store store_;
+  std::vector<Entry> open_;
+  std::uint64_t expansions_ = 0;
+};
+
+}  // namespace fleet

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "fleet/core/cell.hpp"
+#include "fleet/planning/dstar.hpp"
+#include "fleet/planning/grid_graph.hpp"
+
+namespace fleet {
+
+/// The result of one planning call on the grid.
+struct GridPlan {
+  PlanStatus status = PlanStatus::NoPath;  ///< found / no_path / invalid_start / ...
+  double cost = std::numeric_limits<double>::infinity();  ///< sum of arc costs; inf if none
+  std::vector<Cell> path;        ///< start .. goal, empty unless Found
+  std::uint64_t expansions = 0;  ///< PROCESS-STATE calls made by this call
+};
+
+/// One robot's D* on a grid graph towards a fixed goal: plan, learn of changed cells, repair.
+class GridPlanner {
+ public:
+  /// A planner owning `graph`, searching from `goal` (nothing is expanded yet).
+  GridPlanner(GridGraph graph, Cell goal);
+  GridPlanner(const GridPlanner&) = delete;
+  GridPlanner& operator=(const GridPlanner&) = delete;
+
+  /// Plans (or repairs, after setBlocked) from `from`, entered with `heading` (kNoHeading when
+  /// unknown). Expands until D*'s stop condition holds or `limit` expansions were made.
+  GridPlan plan(Cell from, int heading = GridGraph::kNoHeading,
+                std::uint64_t limit = std::numeric_limits<std::uint64_t>::max());
+
+  /// Marks cells blocked or free in the graph and calls MODIFY-COST on every affected state;
+  /// the next plan() repairs the search instead of starting over.
+  void setBlocked(std::span<const Cell> cells, bool blocked);
+
+  /// The graph searched.
+  const GridGraph& graph() const { return graph_; }
+  /// The goal cell.
+  Cell goal() const { return goal_; }
+  /// The D* engine (for inspection in tests and tools).
+  const DStar<GridGraph>& engine() const { return dstar_; }
+
+ private:
+  GridGraph graph_;
+  Cell goal_;
+  DStar<GridGraph> dstar_;
+};
+
+/// Sum of arc costs along a cell path, entering the first cell with `heading`; infinity if a
+/// step is not a legal move in `graph`.
+double pathCost(const GridGraph& graph, std::span<const Cell> path,
+                int heading = GridGraph::kNoHeading);
+
+}  // namespace fleet

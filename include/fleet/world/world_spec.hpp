@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fleet/core/cell.hpp"
+#include "fleet/core/grid.hpp"
+#include "fleet/world/color.hpp"
+
+namespace fleet {
+
+/// Weights of the grid arc cost (DESIGN.md "Grid and cost function"); all non-negative.
+struct GridWeights {
+  double distance = 1.0;       ///< weight of the Euclidean step length (cells)
+  double slope = 0.0;          ///< weight of |delta elevation| / (step length * cell_size)
+  double obstacle = 0.0;       ///< weight of the clearance penalty of the cell entered
+  double obstacleRadius = 2.0; ///< cells from the nearest obstacle where the penalty reaches 0
+  double turn = 0.0;           ///< weight per 45 degrees of heading change
+};
+
+/// Weights of the coordination-diagram move cost (DESIGN.md "Coordination diagram").
+struct CoordinationSpec {
+  double obstacle = 0.0;      ///< penalty next to collision states
+  double distance = 1.0;      ///< weight of the N-dimensional step length
+  double idle = 1.0;          ///< weight of halted-robot time
+  double giveway = 0.0;       ///< weight of priority-weighted halted time
+  double safetyMargin = 0.1;  ///< cells added to each footprint in the collision check
+};
+
+/// Fixed-step simulation settings.
+struct SimSpec {
+  double dt = 1.0 / 60.0;  ///< seconds per physics step
+  double maxTime = 300.0;  ///< seconds of simulated time before status `timeout`
+};
+
+/// Frame output settings.
+struct RenderSpec {
+  int width = 800;                    ///< pixels
+  int height = 800;                   ///< pixels
+  double fps = 10.0;                  ///< frames per simulated second
+  std::string view = "perspective";   ///< `perspective` or `top`
+};
+
+/// A set of obstacle cells with a display colour.
+struct ObstacleSpec {
+  std::vector<Cell> cells;  ///< cells covered, in the order listed (rect: row-major)
+  Rgb color{128, 128, 128}; ///< display colour
+};
+
+/// An obstacle that appears (is dropped) at a simulated time.
+struct DropEvent {
+  double at = 0.0;        ///< seconds after the start
+  ObstacleSpec obstacle;  ///< what appears
+};
+
+/// One robot of the team.
+struct RobotSpec {
+  std::string name;          ///< unique name
+  Rgb color;                 ///< display colour
+  Cell start;                ///< start cell
+  Cell goal;                 ///< goal cell
+  double speed = 1.0;        ///< cells per second, > 0
+  double size = 0.8;         ///< side of the square footprint, cells, > 0
+  double priority = 1.0;     ///< importance; higher gives way less; >= 0
+  double sensorRange = 3.0;  ///< cells, >= 0
+};
+
+/// A validated world: immutable once loaded (DESIGN.md "World file").
+struct WorldSpec {
+  std::string name;            ///< world name (defaults to the file's stem)
+  std::string sourcePath;      ///< file it was loaded from
+  std::string mapPath;         ///< resolved MovingAI map path, empty if none
+  double cellSize = 1.0;       ///< metres per cell, > 0
+  Grid<std::uint8_t> blocked;  ///< prior map: 1 where the map or `obstacles` block a cell
+  std::vector<ObstacleSpec> obstacles;        ///< listed static obstacles (prior map)
+  std::vector<ObstacleSpec> hiddenObstacles;  ///< true world only, to be sensed
+  std::vector<DropEvent> events;              ///< obstacles dropped mid-run, sorted by time
+  Grid<double> elevation;      ///< metres per cell, same shape as `blocked`; zeros if none
+  std::vector<RobotSpec> robots;  ///< in file order; robot id = index
+  GridWeights weights;            ///< grid cost weights
+  CoordinationSpec coordination;  ///< coordination cost weights
+  SimSpec sim;                    ///< simulation settings
+  RenderSpec render;              ///< frame settings
+
+  /// Grid width in cells.
+  int width() const { return blocked.width(); }
+  /// Grid height in cells.
+  int height() const { return blocked.height(); }
+};
+
+}  // namespace fleet

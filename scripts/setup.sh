@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Shared set-up for run.sh and test.sh: install the Debian packages Fleet needs if any is
+# missing (one apt-get update, then one install), configure once, build incrementally.
+# Source it, then call fleet_setup. BUILD_DIR (default build) and BUILD_TYPE (default Release)
+# may be set in the environment.
+
+FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+                libbenchmark-dev)
+
+fleet_install_packages() {
+  local missing=()
+  local p
+  for p in "${FLEET_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "fleet: installing Debian packages: ${missing[*]}" >&2
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo="sudo"
+    else
+      echo "fleet: need root (or sudo) to install: ${missing[*]}" >&2
+      return 1
+    fi
+  fi
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+}
+
+fleet_setup() {
+  local root
+  root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  BUILD_DIR="${BUILD_DIR:-$root/build}"
+  fleet_install_packages
+  if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
+  fi
+  cmake --build "$BUILD_DIR" -j "$(nproc)" -- --no-print-directory
+}

@@ -1,0 +1,28 @@
+#pragma once
+
+// The `fleet` subcommands. Each registers its options on the CLI11 app and returns a callable
+// that runs it after parsing and returns the process exit status.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace fleet::app {
+
+/// Exit status of a run that succeeded.
+inline constexpr int kExitOk = 0;
+/// Exit status for bad input (a malformed file, a bad argument).
+inline constexpr int kExitBadInput = 2;
+
+/// A registered subcommand and the body to run when it was chosen.
+struct Command {
+  CLI::App* cli = nullptr;   ///< the CLI11 subcommand
+  std::function<int()> run;  ///< runs it after parsing; returns the exit status
+};
+
+/// Registers `fleet validate WORLD`.
+Command addValidateCommand(CLI::App& app);
+/// Registers `fleet plan` (MovingAI scenarios, single queries with repair, worlds).
+Command addPlanCommand(CLI::App& app);
+
+}  // namespace fleet::app

@@ -1,0 +1,170 @@
+#include "fleet/world/movingai.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "fleet/core/diagnostic.hpp"
+
+namespace fleet {
+namespace {
+
+constexpr int kMaxMapSide = 8192;
+
+[[noreturn]] void fail(const std::string& path, int line, int column, const std::string& field,
+                       const std::string& message) {
+  throw InputError(Diagnostic{{path, line, column}, field, message});
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, 0, 0, "", "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// splits text into lines, dropping a trailing '\r' from each
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    begin = end + 1;
+  }
+  return lines;
+}
+
+// parses "<key> <int>" header lines of a .map file
+int parseHeaderInt(const std::string& line, const std::string& key, const std::string& path,
+                   int lineNo) {
+  std::istringstream in(line);
+  std::string word;
+  in >> word;
+  if (word != key) fail(path, lineNo, 1, key, "expected `" + key + " N`, found `" + line + "`");
+  std::string number;
+  in >> number;
+  int value = 0;
+  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+  if (ec != std::errc{} || end != number.data() + number.size() || value <= 0 ||
+      value > kMaxMapSide)
+    fail(path, lineNo, static_cast<int>(key.size()) + 2, key,
+         "expected an integer in 1.." + std::to_string(kMaxMapSide) + ", found `" + number + "`");
+  return value;
+}
+
+template <class T>
+bool parseNumber(const std::string& s, T& out) {
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc{} && end == s.data() + s.size();
+}
+
+}  // namespace
+
+MovingAiMap parseMovingAiMap(const std::string& text, const std::string& path) {
+  const std::vector<std::string> lines = splitLines(text);
+  if (lines.empty() || lines[0].rfind("type", 0) != 0)
+    fail(path, 1, 1, "type", "expected `type octile` on the first line");
+  int height = 0;
+  int width = 0;
+  std::size_t row0 = 0;
+  // header: type, height, width (either order), then `map`
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const int lineNo = static_cast<int>(i) + 1;
+    const std::string& line = lines[i];
+    if (line.rfind("height", 0) == 0) {
+      height = parseHeaderInt(line, "height", path, lineNo);
+    } else if (line.rfind("width", 0) == 0) {
+      width = parseHeaderInt(line, "width", path, lineNo);
+    } else if (line == "map") {
+      row0 = i + 1;
+      break;
+    } else {
+      fail(path, lineNo, 1, "header", "expected `height N`, `width N` or `map`, found `" + line +
+                                          "`");
+    }
+  }
+  if (row0 == 0) fail(path, static_cast<int>(lines.size()), 1, "map", "missing `map` line");
+  if (height == 0) fail(path, static_cast<int>(row0), 1, "height", "missing `height N` line");
+  if (width == 0) fail(path, static_cast<int>(row0), 1, "width", "missing `width N` line");
+  if (lines.size() - row0 < static_cast<std::size_t>(height))
+    fail(path, static_cast<int>(lines.size()) + 1, 1, "map",
+         "expected " + std::to_string(height) + " rows, found " +
+             std::to_string(lines.size() - row0));
+
+  MovingAiMap map{path, Grid<std::uint8_t>(width, height, 0)};
+  for (int r = 0; r < height; ++r) {
+    const std::string& line = lines[row0 + r];
+    const int lineNo = static_cast<int>(row0) + r + 1;
+    if (static_cast<int>(line.size()) != width)
+      fail(path, lineNo, std::min(static_cast<int>(line.size()), width) + 1, "map",
+           "row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+               " characters, expected " + std::to_string(width));
+    for (int x = 0; x < width; ++x) {
+      const char c = line[x];
+      if (c < 0x20 || c > 0x7e)
+        fail(path, lineNo, x + 1, "map", "unexpected non-printable character in the map");
+      map.blocked.at(x, height - 1 - r) = (c == '.' || c == 'G') ? 0 : 1;
+    }
+  }
+  for (std::size_t i = row0 + height; i < lines.size(); ++i)
+    if (!lines[i].empty())
+      fail(path, static_cast<int>(i) + 1, 1, "map",
+           "unexpected text after the " + std::to_string(height) + " map rows");
+  return map;
+}
+
+MovingAiMap loadMovingAiMap(const std::string& path) { return parseMovingAiMap(readFile(path), path); }
+
+std::vector<MovingAiQuery> parseMovingAiScenarios(const std::string& text,
+                                                  const std::string& path) {
+  const std::vector<std::string> lines = splitLines(text);
+  if (lines.empty() || lines[0].rfind("version", 0) != 0)
+    fail(path, 1, 1, "version", "expected `version 1` on the first line");
+  std::vector<MovingAiQuery> queries;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const int lineNo = static_cast<int>(i) + 1;
+    if (lines[i].empty()) continue;
+    std::vector<std::string> fields;
+    std::vector<int> columns;
+    std::size_t begin = 0;
+    while (true) {
+      const std::size_t tab = lines[i].find('\t', begin);
+      fields.push_back(lines[i].substr(begin, tab == std::string::npos ? tab : tab - begin));
+      columns.push_back(static_cast<int>(begin) + 1);
+      if (tab == std::string::npos) break;
+      begin = tab + 1;
+    }
+    if (fields.size() != 9)
+      fail(path, lineNo, 1, "row",
+           "expected 9 tab-separated fields, found " + std::to_string(fields.size()));
+    static const char* kNames[9] = {"bucket", "map",    "width",  "height",        "start_x",
+                                    "start_y", "goal_x", "goal_y", "optimal_length"};
+    MovingAiQuery q;
+    q.map = fields[1];
+    int* ints[7] = {&q.bucket, nullptr, &q.mapWidth, &q.mapHeight, &q.startX, &q.startY, &q.goalX};
+    for (int f = 0; f < 8; ++f) {
+      if (f == 1) continue;
+      int* target = f == 7 ? &q.goalY : ints[f];
+      if (!parseNumber(fields[f], *target) || *target < 0)
+        fail(path, lineNo, columns[f], kNames[f],
+             "expected a non-negative integer, found `" + fields[f] + "`");
+    }
+    if (!parseNumber(fields[8], q.optimalLength) || !(q.optimalLength >= 0) ||
+        q.optimalLength > 1e12)
+      fail(path, lineNo, columns[8], kNames[8],
+           "expected a non-negative number, found `" + fields[8] + "`");
+    queries.push_back(q);
+  }
+  return queries;
+}
+
+std::vector<MovingAiQuery> loadMovingAiScenarios(const std::string& path) {
+  return parseMovingAiScenarios(readFile(path), path);
+}
+
+}  // namespace fleet

@@ -1,0 +1,411 @@
+#include "fleet/world/world_loader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "fleet/core/diagnostic.hpp"
+#include "fleet/world/movingai.hpp"
+#include "world/yaml_reader.hpp"
+
+namespace fleet {
+namespace {
+
+constexpr int kMaxGridSide = 8192;          // same limit as the MovingAI importer
+constexpr double kMaxWeight = 1e6;          // cost weights, priorities
+constexpr double kMaxSpeed = 1e6;           // cells per second
+constexpr double kMaxRobotSize = 100.0;     // cells
+constexpr double kMaxCellSize = 1000.0;     // metres
+constexpr double kMaxElevation = 1e5;       // metres, either sign
+constexpr double kMaxTime = 1e7;            // seconds of simulated time
+constexpr double kMaxDt = 10.0;             // seconds per step
+constexpr double kMaxSteps = 1e8;           // max_time / dt
+constexpr int kMaxImageSide = 16384;        // pixels
+constexpr double kMaxFps = 1000.0;          // frames per simulated second
+constexpr double kMaxSafetyMargin = 100.0;  // cells
+constexpr std::size_t kMaxNameLength = 64;
+
+const Rgb kHiddenColor = *parseColor("purple");
+const Rgb kObstacleColor = *parseColor("gray");
+
+std::string cellText(Cell c) {
+  std::string text = "(";
+  text += std::to_string(c.x);
+  text += ',';
+  text += std::to_string(c.y);
+  text += ')';
+  return text;
+}
+
+std::string gridText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height) + " grid";
+}
+
+// the grid the world's coordinates refer to, filled in before anything that names a cell
+struct Frame {
+  int width = 0;
+  int height = 0;
+
+  bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
+  void check(const FieldNode& at, Cell c, std::string_view what = "cell") const {
+    if (!contains(c))
+      at.fail(std::string(what) + " " + cellText(c) + " is outside the " + gridText(width, height));
+  }
+};
+
+// reads {rect: [x0, y0, x1, y1]} or {cells: [[x, y], ...]}, plus an optional colour
+ObstacleSpec readObstacle(const FieldNode& node, const Frame& frame, Rgb defaultColor) {
+  const MapReader m(node, {"rect", "cells", "color"});
+  const std::optional<FieldNode> rect = m.find("rect");
+  const std::optional<FieldNode> cells = m.find("cells");
+  if (rect && cells) cells->failAs(node.path(), "give either \"rect\" or \"cells\", not both");
+  if (!rect && !cells) node.fail("missing required key \"rect\" or \"cells\"");
+
+  ObstacleSpec obstacle;
+  obstacle.color = m.color("color", defaultColor);
+  if (rect) {
+    const std::vector<int> r =
+        rect->asIntegers({"x0", "y0", "x1", "y1"}, "a rect [x0, y0, x1, y1] of 4 integers");
+    const Cell lo{r[0], r[1]};
+    const Cell hi{r[2], r[3]};
+    frame.check(*rect, lo, "corner");
+    frame.check(*rect, hi, "corner");
+    if (lo.x > hi.x || lo.y > hi.y)
+      rect->fail(lo.x > hi.x ? "x0 = " + std::to_string(lo.x) +
+                                   " is greater than x1 = " + std::to_string(hi.x) +
+                                   "; a rect is [x0, y0, x1, y1] with x0 <= x1"
+                             : "y0 = " + std::to_string(lo.y) +
+                                   " is greater than y1 = " + std::to_string(hi.y) +
+                                   "; a rect is [x0, y0, x1, y1] with y0 <= y1");
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x) obstacle.cells.push_back({x, y});
+  } else {
+    const std::size_t n = cells->expectSequence("a list of cells [[x, y], ...]");
+    if (n == 0) cells->fail("expected at least one cell [x, y]");
+    for (std::size_t i = 0; i < n; ++i) {
+      const FieldNode item = cells->item(i);
+      const Cell c = item.asCell();
+      frame.check(item, c);
+      obstacle.cells.push_back(c);
+    }
+  }
+  return obstacle;
+}
+
+std::vector<ObstacleSpec> readObstacleList(const std::optional<FieldNode>& node, const Frame& frame,
+                                           Rgb defaultColor) {
+  std::vector<ObstacleSpec> out;
+  if (!node) return out;
+  const std::size_t n = node->expectSequence("a list of obstacles");
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(readObstacle(node->item(i), frame, defaultColor));
+  return out;
+}
+
+std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node, const Frame& frame) {
+  std::vector<DropEvent> events;
+  if (!node) return events;
+  const std::size_t n = node->expectSequence("a list of events");
+  for (std::size_t i = 0; i < n; ++i) {
+    const MapReader e(node->item(i), {"at", "drop"});
+    DropEvent event;
+    event.at = e.required("at").asNumber(NumberRange::nonNegative(kMaxTime));
+    event.obstacle = readObstacle(e.required("drop"), frame, kHiddenColor);
+    events.push_back(std::move(event));
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const DropEvent& a, const DropEvent& b) { return a.at < b.at; });
+  return events;
+}
+
+std::string resolveMapPath(const std::string& worldPath, const std::string& mapPath) {
+  std::filesystem::path p(mapPath);
+  if (p.is_relative()) p = std::filesystem::path(worldPath).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+// map: and grid: together fix the frame, the prior map's map cells and the cell size
+void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpec& spec) {
+  std::optional<MovingAiMap> map;
+  if (const std::optional<FieldNode> node = top.find("map")) {
+    const MapReader m(*node, {"movingai"});
+    const FieldNode file = m.required("movingai");
+    const std::string given = file.asString();
+    if (given.empty()) file.fail("expected the path of a MovingAI .map file, found \"\"");
+    spec.mapPath = resolveMapPath(worldPath, given);
+    std::error_code ec;
+    if (std::filesystem::is_directory(spec.mapPath, ec) || !std::ifstream(spec.mapPath))
+      file.fail("cannot open map file \"" + spec.mapPath + "\"");
+    map = loadMovingAiMap(spec.mapPath);
+  }
+
+  const std::optional<FieldNode> gridNode = top.find("grid");
+  if (!gridNode && !map)
+    top.self().fail("missing required key \"grid\" (give grid.width and grid.height, or a map)");
+  int width = map ? map->blocked.width() : 0;
+  int height = map ? map->blocked.height() : 0;
+  if (gridNode) {
+    const MapReader g(*gridNode, {"width", "height", "cell_size"});
+    spec.cellSize = g.number("cell_size", 1.0, NumberRange::positive(kMaxCellSize));
+    for (const auto& [key, side] : {std::pair<const char*, int*>{"width", &width},
+                                    std::pair<const char*, int*>{"height", &height}}) {
+      if (!map) {
+        *side = g.required(key).asInt(1, kMaxGridSide);
+      } else if (const std::optional<FieldNode> given = g.find(key)) {
+        const int value = given->asInt(1, kMaxGridSide);
+        if (value != *side)
+          given->fail(std::to_string(value) + " disagrees with the " + key + " " +
+                      std::to_string(*side) + " of the map \"" + spec.mapPath + "\"");
+      }
+    }
+  }
+  spec.blocked = map ? std::move(map->blocked) : Grid<std::uint8_t>(width, height, 0);
+  spec.elevation = Grid<double>(width, height, 0.0);
+}
+
+void readTerrain(const FieldNode& node, WorldSpec& spec) {
+  const MapReader t(node, {"elevation"});
+  const FieldNode e = t.required("elevation");
+  const std::size_t rows = e.expectSequence("a list of rows of elevations (y = 0 first)");
+  if (rows != static_cast<std::size_t>(spec.height()))
+    e.fail("has " + std::to_string(rows) + " rows, expected " + std::to_string(spec.height()) +
+           " (one per grid row, y = 0 first)");
+  for (int y = 0; y < spec.height(); ++y) {
+    const FieldNode row = e.item(static_cast<std::size_t>(y));
+    const std::size_t n = row.expectSequence("a row of elevations");
+    if (n != static_cast<std::size_t>(spec.width()))
+      row.fail("row has " + std::to_string(n) + " values, expected " +
+               std::to_string(spec.width()));
+    for (int x = 0; x < spec.width(); ++x)
+      spec.elevation.at(x, y) =
+          row.item(static_cast<std::size_t>(x)).asNumber({-kMaxElevation, kMaxElevation, false});
+  }
+}
+
+std::string readRobotName(const FieldNode& node) {
+  const std::string name = node.asString();
+  if (name.empty()) node.fail("must not be empty");
+  if (name.size() > kMaxNameLength)
+    node.fail("is longer than " + std::to_string(kMaxNameLength) + " characters");
+  for (char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      node.fail("must not contain control characters");
+  return name;
+}
+
+// locations of each robot's start and goal, kept for the cross-checks that need them
+struct RobotFields {
+  FieldNode start;
+  FieldNode goal;
+};
+
+std::vector<RobotFields> readRobots(const FieldNode& node, const Frame& frame, WorldSpec& spec) {
+  const std::size_t n = node.expectSequence("a list of robots");
+  if (n == 0) node.fail("expected at least one robot");
+  std::vector<RobotFields> fields;
+  for (std::size_t i = 0; i < n; ++i) {
+    const MapReader r(node.item(i), {"name", "color", "start", "goal", "speed", "size", "priority",
+                                     "sensor_range"});
+    RobotSpec robot;
+    const FieldNode nameNode = r.required("name");
+    robot.name = readRobotName(nameNode);
+    for (std::size_t j = 0; j < spec.robots.size(); ++j)
+      if (spec.robots[j].name == robot.name)
+        nameNode.fail("duplicate robot name \"" + robot.name + "\" (also robots[" +
+                      std::to_string(j) + "])");
+    robot.color = r.color("color", defaultRobotColor(i));
+    RobotFields f{r.required("start"), r.required("goal")};
+    robot.start = f.start.asCell();
+    frame.check(f.start, robot.start);
+    robot.goal = f.goal.asCell();
+    frame.check(f.goal, robot.goal);
+    robot.speed = r.number("speed", robot.speed, NumberRange::positive(kMaxSpeed));
+    robot.size = r.number("size", robot.size, NumberRange::positive(kMaxRobotSize));
+    robot.priority = r.number("priority", robot.priority, NumberRange::nonNegative(kMaxWeight));
+    robot.sensorRange =
+        r.number("sensor_range", robot.sensorRange, NumberRange::nonNegative(2.0 * kMaxGridSide));
+    spec.robots.push_back(std::move(robot));
+    fields.push_back(std::move(f));
+  }
+  return fields;
+}
+
+// the index of the first obstacle covering `c`, if any
+std::optional<std::size_t> obstacleAt(const std::vector<ObstacleSpec>& obstacles, Cell c) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (std::find(obstacles[i].cells.begin(), obstacles[i].cells.end(), c) !=
+        obstacles[i].cells.end())
+      return i;
+  return std::nullopt;
+}
+
+void checkPriorMap(const WorldSpec& spec, const FieldNode& at, Cell cell, const char* what) {
+  if (!spec.blocked[cell]) return;
+  const std::string prefix = std::string(what) + " cell " + cellText(cell);
+  if (const std::optional<std::size_t> k = obstacleAt(spec.obstacles, cell))
+    at.fail(prefix + " is inside obstacles[" + std::to_string(*k) + "]");
+  at.fail(prefix + " is blocked in the map \"" + spec.mapPath + "\"");
+}
+
+// a robot must not start or end inside the prior map, nor start inside a hidden obstacle;
+// a goal inside a hidden obstacle is allowed (the robot finds it unreachable on the way)
+void checkRobotCells(const WorldSpec& spec, const std::vector<RobotFields>& fields) {
+  Grid<std::uint8_t> hidden(spec.width(), spec.height(), 0);
+  for (const ObstacleSpec& o : spec.hiddenObstacles)
+    for (Cell c : o.cells) hidden[c] = 1;
+
+  std::map<Cell, std::size_t> starts;
+  std::map<Cell, std::size_t> goals;
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& robot = spec.robots[i];
+    checkPriorMap(spec, fields[i].start, robot.start, "start");
+    checkPriorMap(spec, fields[i].goal, robot.goal, "goal");
+    if (hidden[robot.start]) {
+      const std::size_t k = *obstacleAt(spec.hiddenObstacles, robot.start);
+      fields[i].start.fail("start cell " + cellText(robot.start) + " is inside hidden_obstacles[" +
+                           std::to_string(k) + "]; a robot cannot start inside an obstacle");
+    }
+    const auto [s, newStart] = starts.emplace(robot.start, i);
+    if (!newStart)
+      fields[i].start.fail("robots \"" + spec.robots[s->second].name + "\" and \"" + robot.name +
+                           "\" both start at " + cellText(robot.start));
+    const auto [g, newGoal] = goals.emplace(robot.goal, i);
+    if (!newGoal)
+      fields[i].goal.fail("robots \"" + spec.robots[g->second].name + "\" and \"" + robot.name +
+                          "\" share the goal " + cellText(robot.goal));
+  }
+}
+
+void readWeights(const FieldNode& node, GridWeights& w) {
+  const MapReader m(node, {"distance", "slope", "obstacle", "obstacle_radius", "turn"});
+  const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
+  w.distance = m.number("distance", w.distance, weight);
+  w.slope = m.number("slope", w.slope, weight);
+  w.obstacle = m.number("obstacle", w.obstacle, weight);
+  w.obstacleRadius =
+      m.number("obstacle_radius", w.obstacleRadius, NumberRange::nonNegative(kMaxGridSide));
+  w.turn = m.number("turn", w.turn, weight);
+}
+
+void readCoordination(const FieldNode& node, CoordinationSpec& c) {
+  const MapReader m(node, {"obstacle", "distance", "idle", "giveway", "safety_margin"});
+  const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
+  c.obstacle = m.number("obstacle", c.obstacle, weight);
+  c.distance = m.number("distance", c.distance, weight);
+  c.idle = m.number("idle", c.idle, weight);
+  c.giveway = m.number("giveway", c.giveway, weight);
+  c.safetyMargin =
+      m.number("safety_margin", c.safetyMargin, NumberRange::nonNegative(kMaxSafetyMargin));
+}
+
+void readSim(const FieldNode& node, SimSpec& sim) {
+  const MapReader m(node, {"dt", "max_time"});
+  sim.dt = m.number("dt", sim.dt, NumberRange::positive(kMaxDt));
+  sim.maxTime = m.number("max_time", sim.maxTime, NumberRange::positive(kMaxTime));
+  const FieldNode at = m.find("dt").value_or(node);
+  if (sim.dt > sim.maxTime)
+    at.failAs(childPath(node.path(), "dt"),
+              "must not exceed sim.max_time (" + formatNumber(sim.maxTime) + ")");
+  if (sim.maxTime / sim.dt > kMaxSteps)
+    at.failAs(childPath(node.path(), "dt"),
+              "sim.max_time / sim.dt is " + formatNumber(std::ceil(sim.maxTime / sim.dt)) +
+                  " steps, more than the limit of " + formatNumber(kMaxSteps));
+}
+
+void readRender(const FieldNode& node, RenderSpec& render) {
+  const MapReader m(node, {"width", "height", "fps", "view"});
+  render.width = m.integer("width", render.width, 1, kMaxImageSide);
+  render.height = m.integer("height", render.height, 1, kMaxImageSide);
+  render.fps = m.number("fps", render.fps, NumberRange::positive(kMaxFps));
+  if (const std::optional<FieldNode> view = m.find("view")) {
+    render.view = view->asString();
+    static constexpr std::string_view kViews[] = {"perspective", "top"};
+    if (std::find(std::begin(kViews), std::end(kViews), render.view) == std::end(kViews)) {
+      std::string message = "unknown view \"" + render.view + "\"";
+      if (const std::optional<std::string> near = nearestWord(render.view, kViews))
+        message += " (did you mean \"" + *near + "\"?)";
+      view->fail(message + "; expected \"perspective\" or \"top\"");
+    }
+  }
+}
+
+WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
+  const FieldNode top(root, path, "", root.Mark());
+  if (!root.IsMap())
+    top.fail("expected a map of world settings at the top level, found " + top.describe());
+  const MapReader m(top, {"name", "grid", "map", "obstacles", "hidden_obstacles", "events",
+                          "terrain", "robots", "weights", "coordination", "sim", "render"});
+  WorldSpec spec;
+  spec.sourcePath = path;
+  spec.name = std::filesystem::path(path).stem().string();
+  if (const std::optional<FieldNode> name = m.find("name")) {
+    spec.name = name->asString();
+    if (spec.name.empty()) name->fail("must not be empty");
+  }
+  readGridAndMap(m, path, spec);
+  const Frame frame{spec.width(), spec.height()};
+  if (const std::optional<FieldNode> terrain = m.find("terrain")) readTerrain(*terrain, spec);
+
+  spec.obstacles = readObstacleList(m.find("obstacles"), frame, kObstacleColor);
+  for (const ObstacleSpec& o : spec.obstacles)
+    for (Cell c : o.cells) spec.blocked[c] = 1;
+  spec.hiddenObstacles = readObstacleList(m.find("hidden_obstacles"), frame, kHiddenColor);
+  spec.events = readEvents(m.find("events"), frame);
+
+  const std::vector<RobotFields> robotFields = readRobots(m.required("robots"), frame, spec);
+  checkRobotCells(spec, robotFields);
+
+  if (const std::optional<FieldNode> n = m.find("weights")) readWeights(*n, spec.weights);
+  if (const std::optional<FieldNode> n = m.find("coordination"))
+    readCoordination(*n, spec.coordination);
+  if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
+  if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
+  return spec;
+}
+
+[[noreturn]] void failFile(const std::string& path, int line, int column,
+                           const std::string& message) {
+  throw InputError(Diagnostic{{path, line, column}, "", message});
+}
+
+[[noreturn]] void failYaml(const std::string& path, const YAML::Exception& e,
+                           const std::string& what) {
+  const bool hasMark = e.mark.line >= 0;
+  failFile(path, hasMark ? e.mark.line + 1 : 0, hasMark ? e.mark.column + 1 : 0, what + e.msg);
+}
+
+}  // namespace
+
+WorldSpec parseWorld(const std::string& yamlText, const std::string& path) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yamlText);
+  } catch (const YAML::ParserException& e) {
+    failYaml(path, e, "YAML syntax error: ");
+  }
+  if (documents.empty() || documents[0].IsNull()) failFile(path, 1, 1, "world file is empty");
+  if (documents.size() > 1)
+    FieldNode(documents[1], path, "", documents[1].Mark())
+        .fail("expected one YAML document, found " + std::to_string(documents.size()) +
+              " (remove the extra `---`)");
+  try {
+    return readWorld(documents[0], path);
+  } catch (const YAML::Exception& e) {
+    // the readers only use non-throwing yaml-cpp calls; this is a safety net
+    failYaml(path, e, "");
+  }
+}
+
+WorldSpec loadWorld(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) failFile(path, 0, 0, "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseWorld(text.str(), path);
+}
+
+}  // namespace fleet

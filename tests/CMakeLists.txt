@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# fleet_test(name SOURCES... DEPS...): one GoogleTest executable registered with ctest.
+function(fleet_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fleet_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(world)
+add_subdirectory(planning)
+add_subdirectory(app)

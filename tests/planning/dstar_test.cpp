@@ -1,0 +1,188 @@
+// The D* engine on a graph that is not a grid: a small directed graph given by arc lists,
+// with both storage policies.
+
+#include "fleet/planning/dstar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "fleet/planning/grid_graph.hpp"
+#include "support/reference_dijkstra.hpp"
+
+namespace fleet {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct ArcListGraph {
+  using State = std::uint32_t;
+  struct Arc {
+    State from, to;
+    double cost;
+  };
+  std::vector<Arc> arcs;
+  std::size_t count = 0;
+
+  template <class F>
+  void forEachSuccessor(State x, F&& f) const {
+    for (const Arc& a : arcs)
+      if (a.from == x) f(a.to, a.cost);
+  }
+  template <class F>
+  void forEachPredecessor(State x, F&& f) const {
+    for (const Arc& a : arcs)
+      if (a.to == x) f(a.from, a.cost);
+  }
+  void setCost(State from, State to, double c) {
+    for (Arc& a : arcs)
+      if (a.from == from && a.to == to) a.cost = c;
+  }
+};
+
+// Bellman-Ford on the arc list: cost from every state to `goal`
+std::vector<double> costsToGoal(const ArcListGraph& g, ArcListGraph::State goal) {
+  std::vector<double> d(g.count, kInf);
+  d[goal] = 0;
+  for (std::size_t i = 0; i < g.count; ++i)
+    for (const auto& a : g.arcs)
+      if (d[a.to] + a.cost < d[a.from]) d[a.from] = d[a.to] + a.cost;
+  return d;
+}
+
+ArcListGraph randomDirectedGraph(std::uint32_t seed, std::size_t n) {
+  std::mt19937 rng(seed);
+  ArcListGraph g;
+  g.count = n;
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t b = rng() % n;
+      if (b != a) g.arcs.push_back({a, b, 1.0 + (rng() % 9)});
+    }
+  return g;
+}
+
+template <class Store>
+void checkRandomDirectedGraphs() {
+  for (std::uint32_t seed = 1; seed <= 30; ++seed) {
+    ArcListGraph g = randomDirectedGraph(seed, 40);
+    const std::uint32_t goal = 0;
+    const std::uint32_t robot = 39;
+    DStar<ArcListGraph, Store> dstar(g, g.count);
+    dstar.reset(std::vector<std::uint32_t>{goal});
+    dstar.computePath(robot);
+    EXPECT_EQ(dstar.h(robot), costsToGoal(g, goal)[robot]) << "seed " << seed;
+    // raise and lower arc costs, repair, compare with the truth again
+    std::mt19937 rng(seed);
+    for (int round = 0; round < 10; ++round) {
+      auto& arc = g.arcs[rng() % g.arcs.size()];
+      arc.cost = (round % 3 == 0) ? kInf : 1.0 + (rng() % 9);
+      dstar.modifyCost(arc.to);
+      const PlanStatus status = dstar.computePath(robot);
+      const double truth = costsToGoal(g, goal)[robot];
+      EXPECT_EQ(dstar.h(robot), truth) << "seed " << seed << " round " << round;
+      EXPECT_EQ(status, std::isinf(truth) ? PlanStatus::NoPath : PlanStatus::Found);
+      if (status != PlanStatus::Found) continue;
+      // the backpointers form a path whose arc costs sum to h
+      const auto path = dstar.extractPath(robot, g.count);
+      ASSERT_FALSE(path.empty());
+      double sum = 0;
+      for (std::size_t i = 1; i < path.size(); ++i) {
+        double c = kInf;
+        g.forEachSuccessor(path[i - 1], [&](auto y, double cost) {
+          if (y == path[i]) c = std::min(c, cost);
+        });
+        sum += c;
+      }
+      EXPECT_EQ(sum, truth);
+    }
+  }
+}
+
+TEST(DStar, DirectedGraphsWithDenseStore) { checkRandomDirectedGraphs<DenseStore<std::uint32_t>>(); }
+
+TEST(DStar, DirectedGraphsWithHashStore) { checkRandomDirectedGraphs<HashStore<std::uint32_t>>(); }
+
+TEST(DStar, RaiseStatesPropagateAnIncreaseAlongTheChain) {
+  // 0 <- 1 <- 2 <- 3 (robot), and a long way round 3 -> 0 of cost 10
+  ArcListGraph g;
+  g.count = 4;
+  g.arcs = {{1, 0, 1}, {2, 1, 1}, {3, 2, 1}, {3, 0, 10}};
+  DStar<ArcListGraph> dstar(g, g.count);
+  dstar.reset(std::vector<std::uint32_t>{0});
+  ASSERT_EQ(dstar.computePath(3), PlanStatus::Found);
+  EXPECT_EQ(dstar.h(3), 3.0);
+  EXPECT_EQ(dstar.back(3), 2u);
+  g.setCost(2, 1, kInf);  // the chain breaks
+  dstar.modifyCost(1);
+  ASSERT_EQ(dstar.computePath(3), PlanStatus::Found);
+  EXPECT_EQ(dstar.h(3), 10.0);
+  EXPECT_EQ(dstar.back(3), 0u);
+  EXPECT_EQ(dstar.h(2), kInf);
+  g.setCost(2, 1, 1);  // and mends
+  dstar.modifyCost(1);
+  ASSERT_EQ(dstar.computePath(3), PlanStatus::Found);
+  EXPECT_EQ(dstar.h(3), 3.0);
+}
+
+TEST(DStar, OpenIsOrderedByKeyThenStateId) {
+  // two states with equal keys: the lower id is expanded first
+  ArcListGraph g;
+  g.count = 3;
+  g.arcs = {{2, 0, 1}, {1, 0, 1}};
+  DStar<ArcListGraph> dstar(g, g.count);
+  dstar.reset(std::vector<std::uint32_t>{0});
+  dstar.processState();  // the goal
+  EXPECT_EQ(dstar.tag(1), DStarTag::Open);
+  EXPECT_EQ(dstar.tag(2), DStarTag::Open);
+  dstar.processState();
+  EXPECT_EQ(dstar.tag(1), DStarTag::Closed);
+  EXPECT_EQ(dstar.tag(2), DStarTag::Open);
+  EXPECT_EQ(dstar.expansions(), 2u);
+}
+
+TEST(DStar, StopsWhenMinimumKeyReachesTheRobotsCost) {
+  // a line 0 - 1 - ... - 9; planning from 2 must not expand the far end
+  ArcListGraph g;
+  g.count = 10;
+  for (std::uint32_t i = 0; i + 1 < 10; ++i) {
+    g.arcs.push_back({i, i + 1, 1});
+    g.arcs.push_back({i + 1, i, 1});
+  }
+  DStar<ArcListGraph> dstar(g, g.count);
+  dstar.reset(std::vector<std::uint32_t>{0});
+  ASSERT_EQ(dstar.computePath(2), PlanStatus::Found);
+  EXPECT_EQ(dstar.tag(9), DStarTag::New);
+  EXPECT_LE(dstar.expansions(), 3u);
+  EXPECT_EQ(dstar.computePath(2, 0), PlanStatus::Found);  // already optimal: nothing to do
+}
+
+TEST(DStar, ExpansionLimitIsReported) {
+  const GridGraph grid(Grid<std::uint8_t>(50, 50, 0), {}, 1.0, GridWeights{});
+  DStar<GridGraph> dstar(grid, grid.stateCount());
+  dstar.reset(grid.goalStates({49, 49}));
+  EXPECT_EQ(dstar.computePath(grid.stateOf({0, 0}), 100), PlanStatus::LimitReached);
+  EXPECT_EQ(dstar.expansions(), 100u);
+  EXPECT_EQ(dstar.computePath(grid.stateOf({0, 0})), PlanStatus::Found);
+}
+
+TEST(DStar, HashStoreTouchesOnlyWhatTheSearchReaches) {
+  const GridGraph grid(Grid<std::uint8_t>(200, 200, 0), {}, 1.0, GridWeights{});
+  DStar<GridGraph, HashStore<GridGraph::State>> sparse(grid, 0);
+  DStar<GridGraph> dense(grid, grid.stateCount());
+  sparse.reset(grid.goalStates({5, 5}));
+  dense.reset(grid.goalStates({5, 5}));
+  const auto robot = grid.stateOf({0, 0});
+  ASSERT_EQ(sparse.computePath(robot), PlanStatus::Found);
+  ASSERT_EQ(dense.computePath(robot), PlanStatus::Found);
+  EXPECT_EQ(sparse.h(robot), dense.h(robot));
+  EXPECT_EQ(sparse.extractPath(robot, 1000), dense.extractPath(robot, 1000));
+  EXPECT_EQ(sparse.expansions(), dense.expansions());
+  EXPECT_LT(sparse.store().touched(), 500u);
+}
+
+}  // namespace
+}  // namespace fleet

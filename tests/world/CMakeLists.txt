@@ -1,0 +1,3 @@
+fleet_test(world_test
+  SOURCES world_loader_test.cpp world_errors_test.cpp color_test.cpp movingai_test.cpp
+  DEPS fleet::world)

@@ -1,0 +1,10 @@
+# Report figure 2: single-robot D* in a static world. A pink obstacle sits on Jay's diagonal
+# and D* plans around it. The block is off-centre (x 8..11, y 9..12) so exactly one detour,
+# below and right of it through cell (12,8), is optimal.
+name: single_static
+grid: {width: 21, height: 21, cell_size: 1.0}
+obstacles:
+  - {rect: [8, 9, 11, 12], color: pink}
+robots:
+  - {name: Jay, color: red, start: [0, 0], goal: [20, 20]}
+render: {width: 800, height: 800, fps: 10, view: perspective}
