@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -66,29 +67,38 @@ const Query& random1024() {
   return q;
 }
 
-void setCounters(benchmark::State& state, std::uint64_t expansions) {
+// expansions per query and nanoseconds per expansion (from the wall time of the whole loop)
+void setCounters(benchmark::State& state, std::uint64_t expansions,
+                 std::chrono::steady_clock::time_point began) {
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - began).count();
   state.counters["expansions"] = static_cast<double>(expansions);
-  // (time / iterations) / (expansions * 1e-9): nanoseconds per expansion
   state.counters["ns_per_expansion"] =
-      benchmark::Counter(static_cast<double>(expansions) * 1e-9,
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      ns / (static_cast<double>(state.iterations()) * static_cast<double>(expansions));
 }
 
 void initialPlan(benchmark::State& state, const Query& q) {
   const GridGraph graph(q.blocked, {}, 1.0, GridWeights{});
   std::uint64_t expansions = 0;
+  const auto began = std::chrono::steady_clock::now();
   for (auto _ : state) {
     GridPlanner planner(graph, q.goal);
     const GridPlan plan = planner.plan(q.start);
     benchmark::DoNotOptimize(plan.cost);
     expansions = plan.expansions;
   }
-  setCounters(state, expansions);
+  setCounters(state, expansions, began);
 }
 
-void BM_InitialPlan_Berlin(benchmark::State& s) { initialPlan(s, berlin()); }
-void BM_InitialPlan_Ost003d(benchmark::State& s) { initialPlan(s, ost003d()); }
-void BM_InitialPlan_Random1024(benchmark::State& s) { initialPlan(s, random1024()); }
+void BM_InitialPlan_Berlin(benchmark::State& s) {
+  initialPlan(s, berlin());
+}
+void BM_InitialPlan_Ost003d(benchmark::State& s) {
+  initialPlan(s, ost003d());
+}
+void BM_InitialPlan_Random1024(benchmark::State& s) {
+  initialPlan(s, random1024());
+}
 
 // a 5x5 block centred `ahead` cells ahead of the robot, which stands `walked` cells along the
 // initial path
@@ -144,19 +154,28 @@ void scratchFromRobot(benchmark::State& state, const Query& q) {
   const RepairCase rc = repairCase(q, 20, 6);
   const GridGraph graph(rc.changed, {}, 1.0, GridWeights{});
   std::uint64_t expansions = 0;
+  const auto began = std::chrono::steady_clock::now();
   for (auto _ : state) {
     GridPlanner planner(graph, q.goal);
     const GridPlan plan = planner.plan(rc.robot);
     benchmark::DoNotOptimize(plan.cost);
     expansions = plan.expansions;
   }
-  setCounters(state, expansions);
+  setCounters(state, expansions, began);
 }
 
-void BM_Repair5x5_Berlin(benchmark::State& s) { repair(s, berlin()); }
-void BM_Repair5x5_Ost003d(benchmark::State& s) { repair(s, ost003d()); }
-void BM_ScratchAfterBlock_Berlin(benchmark::State& s) { scratchFromRobot(s, berlin()); }
-void BM_ScratchAfterBlock_Ost003d(benchmark::State& s) { scratchFromRobot(s, ost003d()); }
+void BM_Repair5x5_Berlin(benchmark::State& s) {
+  repair(s, berlin());
+}
+void BM_Repair5x5_Ost003d(benchmark::State& s) {
+  repair(s, ost003d());
+}
+void BM_ScratchAfterBlock_Berlin(benchmark::State& s) {
+  scratchFromRobot(s, berlin());
+}
+void BM_ScratchAfterBlock_Ost003d(benchmark::State& s) {
+  scratchFromRobot(s, ost003d());
+}
 
 // the baseline the issue quotes: binary-heap Dijkstra from goal to start on flat arrays
 double plainDijkstra(const Query& q, std::uint64_t& expansions) {
@@ -196,8 +215,9 @@ double plainDijkstra(const Query& q, std::uint64_t& expansions) {
 
 void BM_PlainDijkstra_Berlin(benchmark::State& state) {
   std::uint64_t expansions = 0;
+  const auto began = std::chrono::steady_clock::now();
   for (auto _ : state) benchmark::DoNotOptimize(plainDijkstra(berlin(), expansions));
-  setCounters(state, expansions);
+  setCounters(state, expansions, began);
 }
 
 BENCHMARK(BM_InitialPlan_Berlin)->Unit(benchmark::kMillisecond);

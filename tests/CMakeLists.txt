@@ -11,7 +11,7 @@ function(fleet_test name)
     FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fleet_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(core)

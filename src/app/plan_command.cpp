@@ -69,8 +69,8 @@ std::string costText(double cost) {
 }
 
 // a cell given on the command line (user frame), checked against the map; Fleet frame
-Cell checkedCell(Cell user, const std::string& option, const Frame& frame,
-                 const GridGraph& graph, const std::string& mapPath, bool mustBeFree) {
+Cell checkedCell(Cell user, const std::string& option, const Frame& frame, const GridGraph& graph,
+                 const std::string& mapPath, bool mustBeFree) {
   const Cell c = frame.fromUser(user);
   const std::string where = "(" + std::to_string(user.x) + "," + std::to_string(user.y) + ")";
   if (!graph.contains(c))
@@ -95,8 +95,8 @@ int planScenarios(const PlanOptions& o) {
   const GridGraph graph(map.blocked, {}, 1.0, GridWeights{});
   for (std::size_t row = 0; row < queries.size(); ++row) {
     const MovingAiQuery& q = queries[row];
-    for (auto [x, y, name] : {std::tuple{q.startX, q.startY, "start"},
-                              std::tuple{q.goalX, q.goalY, "goal"}}) {
+    for (auto [x, y, name] :
+         {std::tuple{q.startX, q.startY, "start"}, std::tuple{q.goalX, q.goalY, "goal"}}) {
       if (x >= w || y >= h)
         throw InputError(Diagnostic{{o.scen, static_cast<int>(row) + 2, 0},
                                     std::string(name),
@@ -159,12 +159,10 @@ int planQuery(const PlanOptions& o) {
     for (Cell c : blocked) changed[c] = 1;
     GridPlanner fresh(GridGraph(changed, {}, 1.0, GridWeights{}), goal);
     scratch = fresh.plan(from);
-    out["replan"] = {{"status", toString(repaired->status)},
-                     {"cost", costJson(repaired->cost)},
-                     {"expansions", repaired->expansions},
-                     {"path", pathJson(repaired->path, frame)},
-                     {"scratch_cost", costJson(scratch->cost)},
-                     {"scratch_expansions", scratch->expansions}};
+    out["replan"] = {
+        {"status", toString(repaired->status)},    {"cost", costJson(repaired->cost)},
+        {"expansions", repaired->expansions},      {"path", pathJson(repaired->path, frame)},
+        {"scratch_cost", costJson(scratch->cost)}, {"scratch_expansions", scratch->expansions}};
   }
   if (o.json) {
     std::printf("%s\n", out.dump().c_str());

@@ -11,10 +11,10 @@ Command addValidateCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("world", *path, "World file (.yaml)")->required();
   return {cmd, [path] {
-    loadWorld(*path);  // throws InputError: main prints it and exits 2
-    std::printf("ok\n");
-    return kExitOk;
-  }};
+            loadWorld(*path);  // throws InputError: main prints it and exits 2
+            std::printf("ok\n");
+            return kExitOk;
+          }};
 }
 
 }  // namespace fleet::app

@@ -17,8 +17,7 @@ std::string Diagnostic::format() const {
   return out;
 }
 
-InputError::InputError(Diagnostic d)
-    : std::runtime_error(d.format()), diagnostic_(std::move(d)) {}
+InputError::InputError(Diagnostic d) : std::runtime_error(d.format()), diagnostic_(std::move(d)) {}
 
 int editDistance(std::string_view a, std::string_view b) {
   std::vector<int> row(b.size() + 1);

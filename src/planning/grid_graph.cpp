@@ -68,7 +68,9 @@ GridGraph::State GridGraph::stateOf(Cell c, int heading) const {
   return p * 9 + static_cast<std::uint32_t>(heading);
 }
 
-Cell GridGraph::cellOf(State s) const { return cellOfPadded(hasHeadings_ ? s / 9 : s); }
+Cell GridGraph::cellOf(State s) const {
+  return cellOfPadded(hasHeadings_ ? s / 9 : s);
+}
 
 std::vector<GridGraph::State> GridGraph::goalStates(Cell goal) const {
   std::vector<State> goals;

@@ -25,7 +25,8 @@ GridPlan GridPlanner::plan(Cell from, int heading, std::uint64_t limit) {
   result.expansions = dstar_.expansions() - before;
   if (result.status != PlanStatus::Found) return result;
   result.cost = dstar_.h(robot);
-  for (auto s : dstar_.extractPath(robot, graph_.stateCount())) result.path.push_back(graph_.cellOf(s));
+  for (auto s : dstar_.extractPath(robot, graph_.stateCount()))
+    result.path.push_back(graph_.cellOf(s));
   if (result.path.empty()) result.status = PlanStatus::NoPath;  // broken backpointers: a bug
   return result;
 }

@@ -47,12 +47,6 @@ int hexDigit(char c) {
   return -1;
 }
 
-Rgb named(std::string_view name) {
-  for (const NamedColor& c : kNamedColors)
-    if (c.name == name) return c.rgb;
-  return {};
-}
-
 std::uint8_t channel(double v) {
   return static_cast<std::uint8_t>(std::lround(v * 255.0));
 }
@@ -76,7 +70,7 @@ std::optional<Rgb> parseColor(std::string_view text) {
 }
 
 Rgb defaultRobotColor(std::size_t i) {
-  if (i < kRobotPalette.size()) return named(kRobotPalette[i]);
+  if (i < kRobotPalette.size()) return *parseColor(kRobotPalette[i]);
   // beyond the palette: hues spaced by the golden angle, fixed saturation and value
   const double hue = std::fmod(static_cast<double>(i) * 137.50776405, 360.0) / 60.0;
   const double s = 0.65;

@@ -84,8 +84,8 @@ MovingAiMap parseMovingAiMap(const std::string& text, const std::string& path) {
       row0 = i + 1;
       break;
     } else {
-      fail(path, lineNo, 1, "header", "expected `height N`, `width N` or `map`, found `" + line +
-                                          "`");
+      fail(path, lineNo, 1, "header",
+           "expected `height N`, `width N` or `map`, found `" + line + "`");
     }
   }
   if (row0 == 0) fail(path, static_cast<int>(lines.size()), 1, "map", "missing `map` line");
@@ -118,7 +118,9 @@ MovingAiMap parseMovingAiMap(const std::string& text, const std::string& path) {
   return map;
 }
 
-MovingAiMap loadMovingAiMap(const std::string& path) { return parseMovingAiMap(readFile(path), path); }
+MovingAiMap loadMovingAiMap(const std::string& path) {
+  return parseMovingAiMap(readFile(path), path);
+}
 
 std::vector<MovingAiQuery> parseMovingAiScenarios(const std::string& text,
                                                   const std::string& path) {
@@ -142,7 +144,7 @@ std::vector<MovingAiQuery> parseMovingAiScenarios(const std::string& text,
     if (fields.size() != 9)
       fail(path, lineNo, 1, "row",
            "expected 9 tab-separated fields, found " + std::to_string(fields.size()));
-    static const char* kNames[9] = {"bucket", "map",    "width",  "height",        "start_x",
+    static const char* kNames[9] = {"bucket",  "map",    "width",  "height",        "start_x",
                                     "start_y", "goal_x", "goal_y", "optimal_length"};
     MovingAiQuery q;
     q.map = fields[1];

@@ -44,20 +44,16 @@ std::string gridText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height) + " grid";
 }
 
-// the grid the world's coordinates refer to, filled in before anything that names a cell
-struct Frame {
-  int width = 0;
-  int height = 0;
-
-  bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
-  void check(const FieldNode& at, Cell c, std::string_view what = "cell") const {
-    if (!contains(c))
-      at.fail(std::string(what) + " " + cellText(c) + " is outside the " + gridText(width, height));
-  }
-};
+// fails unless the cell lies inside the world's grid
+void checkInside(const Grid<std::uint8_t>& grid, const FieldNode& at, Cell c,
+                 std::string_view what = "cell") {
+  if (!grid.contains(c))
+    at.fail(std::string(what) + " " + cellText(c) + " is outside the " +
+            gridText(grid.width(), grid.height()));
+}
 
 // reads {rect: [x0, y0, x1, y1]} or {cells: [[x, y], ...]}, plus an optional colour
-ObstacleSpec readObstacle(const FieldNode& node, const Frame& frame, Rgb defaultColor) {
+ObstacleSpec readObstacle(const FieldNode& node, const Grid<std::uint8_t>& grid, Rgb defaultColor) {
   const MapReader m(node, {"rect", "cells", "color"});
   const std::optional<FieldNode> rect = m.find("rect");
   const std::optional<FieldNode> cells = m.find("cells");
@@ -71,8 +67,8 @@ ObstacleSpec readObstacle(const FieldNode& node, const Frame& frame, Rgb default
         rect->asIntegers({"x0", "y0", "x1", "y1"}, "a rect [x0, y0, x1, y1] of 4 integers");
     const Cell lo{r[0], r[1]};
     const Cell hi{r[2], r[3]};
-    frame.check(*rect, lo, "corner");
-    frame.check(*rect, hi, "corner");
+    checkInside(grid, *rect, lo, "corner");
+    checkInside(grid, *rect, hi, "corner");
     if (lo.x > hi.x || lo.y > hi.y)
       rect->fail(lo.x > hi.x ? "x0 = " + std::to_string(lo.x) +
                                    " is greater than x1 = " + std::to_string(hi.x) +
@@ -88,24 +84,25 @@ ObstacleSpec readObstacle(const FieldNode& node, const Frame& frame, Rgb default
     for (std::size_t i = 0; i < n; ++i) {
       const FieldNode item = cells->item(i);
       const Cell c = item.asCell();
-      frame.check(item, c);
+      checkInside(grid, item, c);
       obstacle.cells.push_back(c);
     }
   }
   return obstacle;
 }
 
-std::vector<ObstacleSpec> readObstacleList(const std::optional<FieldNode>& node, const Frame& frame,
-                                           Rgb defaultColor) {
+std::vector<ObstacleSpec> readObstacleList(const std::optional<FieldNode>& node,
+                                           const Grid<std::uint8_t>& grid, Rgb defaultColor) {
   std::vector<ObstacleSpec> out;
   if (!node) return out;
   const std::size_t n = node->expectSequence("a list of obstacles");
   for (std::size_t i = 0; i < n; ++i)
-    out.push_back(readObstacle(node->item(i), frame, defaultColor));
+    out.push_back(readObstacle(node->item(i), grid, defaultColor));
   return out;
 }
 
-std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node, const Frame& frame) {
+std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node,
+                                  const Grid<std::uint8_t>& grid) {
   std::vector<DropEvent> events;
   if (!node) return events;
   const std::size_t n = node->expectSequence("a list of events");
@@ -113,7 +110,7 @@ std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node, const Fr
     const MapReader e(node->item(i), {"at", "drop"});
     DropEvent event;
     event.at = e.required("at").asNumber(NumberRange::nonNegative(kMaxTime));
-    event.obstacle = readObstacle(e.required("drop"), frame, kHiddenColor);
+    event.obstacle = readObstacle(e.required("drop"), grid, kHiddenColor);
     events.push_back(std::move(event));
   }
   std::stable_sort(events.begin(), events.end(),
@@ -127,7 +124,7 @@ std::string resolveMapPath(const std::string& worldPath, const std::string& mapP
   return p.lexically_normal().string();
 }
 
-// map: and grid: together fix the frame, the prior map's map cells and the cell size
+// map: and grid: together fix the grid size, the map cells of the prior map and the cell size
 void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpec& spec) {
   std::optional<MovingAiMap> map;
   if (const std::optional<FieldNode> node = top.find("map")) {
@@ -202,7 +199,7 @@ struct RobotFields {
   FieldNode goal;
 };
 
-std::vector<RobotFields> readRobots(const FieldNode& node, const Frame& frame, WorldSpec& spec) {
+std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
   const std::size_t n = node.expectSequence("a list of robots");
   if (n == 0) node.fail("expected at least one robot");
   std::vector<RobotFields> fields;
@@ -219,9 +216,9 @@ std::vector<RobotFields> readRobots(const FieldNode& node, const Frame& frame, W
     robot.color = r.color("color", defaultRobotColor(i));
     RobotFields f{r.required("start"), r.required("goal")};
     robot.start = f.start.asCell();
-    frame.check(f.start, robot.start);
+    checkInside(spec.blocked, f.start, robot.start);
     robot.goal = f.goal.asCell();
-    frame.check(f.goal, robot.goal);
+    checkInside(spec.blocked, f.goal, robot.goal);
     robot.speed = r.number("speed", robot.speed, NumberRange::positive(kMaxSpeed));
     robot.size = r.number("size", robot.size, NumberRange::positive(kMaxRobotSize));
     robot.priority = r.number("priority", robot.priority, NumberRange::nonNegative(kMaxWeight));
@@ -346,16 +343,15 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
     if (spec.name.empty()) name->fail("must not be empty");
   }
   readGridAndMap(m, path, spec);
-  const Frame frame{spec.width(), spec.height()};
   if (const std::optional<FieldNode> terrain = m.find("terrain")) readTerrain(*terrain, spec);
 
-  spec.obstacles = readObstacleList(m.find("obstacles"), frame, kObstacleColor);
+  spec.obstacles = readObstacleList(m.find("obstacles"), spec.blocked, kObstacleColor);
   for (const ObstacleSpec& o : spec.obstacles)
     for (Cell c : o.cells) spec.blocked[c] = 1;
-  spec.hiddenObstacles = readObstacleList(m.find("hidden_obstacles"), frame, kHiddenColor);
-  spec.events = readEvents(m.find("events"), frame);
+  spec.hiddenObstacles = readObstacleList(m.find("hidden_obstacles"), spec.blocked, kHiddenColor);
+  spec.events = readEvents(m.find("events"), spec.blocked);
 
-  const std::vector<RobotFields> robotFields = readRobots(m.required("robots"), frame, spec);
+  const std::vector<RobotFields> robotFields = readRobots(m.required("robots"), spec);
   checkRobotCells(spec, robotFields);
 
   if (const std::optional<FieldNode> n = m.find("weights")) readWeights(*n, spec.weights);
@@ -366,43 +362,23 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
   return spec;
 }
 
-[[noreturn]] void failFile(const std::string& path, int line, int column,
-                           const std::string& message) {
-  throw InputError(Diagnostic{{path, line, column}, "", message});
-}
-
-[[noreturn]] void failYaml(const std::string& path, const YAML::Exception& e,
-                           const std::string& what) {
-  const bool hasMark = e.mark.line >= 0;
-  failFile(path, hasMark ? e.mark.line + 1 : 0, hasMark ? e.mark.column + 1 : 0, what + e.msg);
-}
-
 }  // namespace
 
 WorldSpec parseWorld(const std::string& yamlText, const std::string& path) {
-  std::vector<YAML::Node> documents;
+  const YAML::Node root = loadSingleDocument(yamlText, path);
   try {
-    documents = YAML::LoadAll(yamlText);
-  } catch (const YAML::ParserException& e) {
-    failYaml(path, e, "YAML syntax error: ");
-  }
-  if (documents.empty() || documents[0].IsNull()) failFile(path, 1, 1, "world file is empty");
-  if (documents.size() > 1)
-    FieldNode(documents[1], path, "", documents[1].Mark())
-        .fail("expected one YAML document, found " + std::to_string(documents.size()) +
-              " (remove the extra `---`)");
-  try {
-    return readWorld(documents[0], path);
+    return readWorld(root, path);
   } catch (const YAML::Exception& e) {
     // the readers only use non-throwing yaml-cpp calls; this is a safety net
-    failYaml(path, e, "");
+    failAt(path, e.mark, e.msg);
   }
 }
 
 WorldSpec loadWorld(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) failFile(path, 0, 0, "cannot open file");
+  if (!in || std::filesystem::is_directory(path, ec))
+    failAt(path, YAML::Mark::null_mark(), "cannot open file");
   std::ostringstream text;
   text << in.rdbuf();
   return parseWorld(text.str(), path);

@@ -1,5 +1,8 @@
 #include "world/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -74,7 +77,94 @@ std::string joinKeys(std::initializer_list<std::string_view> keys) {
   return out;
 }
 
+// records the root of each document: its position and whether it is null
+class DocumentRoots : public YAML::EventHandler {
+ public:
+  struct Root {
+    YAML::Mark mark;    ///< where the root node starts
+    bool empty = true;  ///< the document holds only null
+  };
+  const std::vector<Root>& roots() const { return roots_; }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    roots_.push_back({mark, true});
+    seen_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { root(mark, true); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { root(mark, false); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    root(mark, false);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    root(mark, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    root(mark, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void root(const YAML::Mark& mark, bool empty) {
+    if (seen_) return;
+    seen_ = true;
+    roots_.back() = {mark, empty};
+  }
+  std::vector<Root> roots_;
+  bool seen_ = false;
+};
+
 }  // namespace
+
+YAML::Node loadSingleDocument(const std::string& text, const std::string& file) {
+  // a first pass over the event stream finds the documents; yaml-cpp 0.7 repeats an empty
+  // document forever at some invalid tokens (e.g. a leading `,`), so stop when one repeats
+  DocumentRoots scan;
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(scan)) {
+      const std::vector<DocumentRoots::Root>& roots = scan.roots();
+      const std::size_t n = roots.size();
+      if (n >= 2 && roots[n - 1].empty && roots[n - 2].empty &&
+          roots[n - 1].mark.pos == roots[n - 2].mark.pos) {
+        const YAML::Mark& at = roots[n - 1].mark;
+        const std::size_t pos = static_cast<std::size_t>(std::max(at.pos, 0));
+        failAt(file, at,
+               "YAML syntax error: unexpected " +
+                   (pos < text.size() ? "`" + text.substr(pos, 1) + "`" : "end of file"));
+      }
+    }
+  } catch (const YAML::ParserException& e) {
+    failAt(file, e.mark, "YAML syntax error: " + e.msg);
+  }
+  std::vector<std::size_t> documents;  // indices of the non-empty documents
+  for (std::size_t i = 0; i < scan.roots().size(); ++i)
+    if (!scan.roots()[i].empty) documents.push_back(i);
+  if (documents.empty()) failAt(file, YAML::Mark(), "world file is empty");
+  if (documents.size() > 1 || documents[0] != 0) {
+    const YAML::Mark& at = scan.roots()[documents.size() > 1 ? documents[1] : documents[0]].mark;
+    failAt(file, at, "expected a single YAML document, found another one here (remove the `---`)");
+  }
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    failAt(file, e.mark, "YAML syntax error: " + e.msg);
+  }
+}
+
+SourceLocation toLocation(const std::string& file, const YAML::Mark& mark) {
+  if (mark.line < 0) return {file, 0, 0};
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+void failAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
+  throw InputError(Diagnostic{toLocation(file, mark), "", message});
+}
 
 std::string formatNumber(double v) {
   if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) {
@@ -103,8 +193,7 @@ FieldNode::FieldNode(YAML::Node node, std::string file, std::string path, YAML::
 }
 
 SourceLocation FieldNode::location() const {
-  if (mark_.line < 0) return {file_, 0, 0};
-  return {file_, mark_.line + 1, mark_.column + 1};
+  return toLocation(file_, mark_);
 }
 
 void FieldNode::fail(const std::string& message) const {

@@ -118,6 +118,18 @@ class MapReader {
   std::vector<Entry> entries_;
 };
 
+/// The 1-based position of a yaml-cpp mark (0-based) in `file`; 0:0 for an unknown mark.
+SourceLocation toLocation(const std::string& file, const YAML::Mark& mark);
+
+/// Throws InputError `file:line:col: message` with no field.
+[[noreturn]] void failAt(const std::string& file, const YAML::Mark& mark,
+                         const std::string& message);
+
+/// Parses YAML text holding one document (empty trailing `---` documents are ignored); throws
+/// InputError on a syntax error, an empty file or a second document. Guards against yaml-cpp
+/// 0.7 looping forever on some invalid input (jbeder/yaml-cpp#1040).
+YAML::Node loadSingleDocument(const std::string& text, const std::string& file);
+
 /// The child path `parent.key` (or `key` at the top level).
 std::string childPath(const std::string& parent, std::string_view key);
 

@@ -102,9 +102,13 @@ void checkRandomDirectedGraphs() {
   }
 }
 
-TEST(DStar, DirectedGraphsWithDenseStore) { checkRandomDirectedGraphs<DenseStore<std::uint32_t>>(); }
+TEST(DStar, DirectedGraphsWithDenseStore) {
+  checkRandomDirectedGraphs<DenseStore<std::uint32_t>>();
+}
 
-TEST(DStar, DirectedGraphsWithHashStore) { checkRandomDirectedGraphs<HashStore<std::uint32_t>>(); }
+TEST(DStar, DirectedGraphsWithHashStore) {
+  checkRandomDirectedGraphs<HashStore<std::uint32_t>>();
+}
 
 TEST(DStar, RaiseStatesPropagateAnIncreaseAlongTheChain) {
   // 0 <- 1 <- 2 <- 3 (robot), and a long way round 3 -> 0 of cost 10

@@ -8,7 +8,9 @@
 namespace fleet {
 namespace {
 
-Grid<std::uint8_t> openGrid(int w, int h) { return Grid<std::uint8_t>(w, h, 0); }
+Grid<std::uint8_t> openGrid(int w, int h) {
+  return Grid<std::uint8_t>(w, h, 0);
+}
 
 TEST(GridGraph, EightNeighboursInsideAndFewerAtTheBorder) {
   const GridGraph g(openGrid(3, 3), {}, 1.0, GridWeights{});
@@ -48,9 +50,7 @@ TEST(GridGraph, PredecessorsMirrorSuccessors) {
     for (int x = 0; x < 5; ++x)
       for (int h = 0; h <= GridGraph::kNoHeading; ++h) {
         const auto s = g.stateOf({x, y}, h);
-        g.forEachPredecessor(s, [&](GridGraph::State p, double c) {
-          EXPECT_EQ(g.cost(p, s), c);
-        });
+        g.forEachPredecessor(s, [&](GridGraph::State p, double c) { EXPECT_EQ(g.cost(p, s), c); });
       }
 }
 

@@ -56,8 +56,8 @@ std::vector<WeightCase> weightCases() {
   GridWeights turn;
   turn.turn = 0.7;
   GridWeights all{1.0, 2.0, 0.8, 2.5, 0.3};
-  return {{"plain", plain}, {"clearance", clearance}, {"slope", slope}, {"turn", turn},
-          {"all", all}};
+  return {
+      {"plain", plain}, {"clearance", clearance}, {"slope", slope}, {"turn", turn}, {"all", all}};
 }
 
 TEST(GridPlanner, AgreesWithAnIndependentDijkstraOnRandomMaps) {

@@ -93,7 +93,7 @@ TEST(MovingAi, BadScenarioRow) {
   EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\tx\t0\t1\t1\t1.4\n"),
             "s.scen:2:13: start_x: expected a non-negative integer, found `x`");
   EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\tlong\n"),
-            "s.scen:2:19: optimal_length: expected a non-negative number, found `long`");
+            "s.scen:2:21: optimal_length: expected a non-negative number, found `long`");
 }
 
 }  // namespace

@@ -62,7 +62,15 @@ TEST(WorldErrors, ValidBaseWorldLoads) {
 
 TEST(WorldErrors, YamlSyntaxError) {
   EXPECT_EQ(errorOf("grid: {width: 21, height: 21\nrobots: []\n"),
-            "inline.yaml:3:1: YAML syntax error: end of map flow not found");
+            "inline.yaml:2:7: YAML syntax error: end of map flow not found");
+}
+
+// yaml-cpp 0.7's LoadAll loops forever (allocating) on these; they must be syntax errors
+TEST(WorldErrors, YamlInputThatHangsYamlCpp) {
+  EXPECT_EQ(errorOf(",name: m\n" + withRobot(kJay)),
+            "inline.yaml:1:1: YAML syntax error: unexpected `,`");
+  EXPECT_EQ(errorOf(withRobot(kJay) + "--- ,\n"),
+            "inline.yaml:4:5: YAML syntax error: unexpected `,`");
 }
 
 TEST(WorldErrors, EmptyFile) {
@@ -81,7 +89,12 @@ TEST(WorldErrors, TopLevelNotAMap) {
 
 TEST(WorldErrors, SeveralDocuments) {
   EXPECT_EQ(errorOf(withRobot(kJay) + "---\nname: x\n"),
-            "inline.yaml:5:1: expected one YAML document, found 2 (remove the extra `---`)");
+            "inline.yaml:5:1: expected a single YAML document, found another one here (remove "
+            "the `---`)");
+  EXPECT_EQ(errorOf("---\n---\n" + withRobot(kJay)),
+            "inline.yaml:3:1: expected a single YAML document, found another one here (remove "
+            "the `---`)");
+  EXPECT_EQ(errorOf(withRobot(kJay) + "---\n"), "no error");  // an empty trailing document
 }
 
 TEST(WorldErrors, NonScalarKey) {
@@ -98,7 +111,7 @@ TEST(WorldErrors, UnknownTopLevelKeySuggestsNearest) {
 
 TEST(WorldErrors, UnknownRobotKeySuggestsNearest) {
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], sped: 2}")),
-            "inline.yaml:3:46: robots[0]: unknown key \"sped\" (did you mean \"speed\"?)");
+            "inline.yaml:3:48: robots[0]: unknown key \"sped\" (did you mean \"speed\"?)");
 }
 
 TEST(WorldErrors, UnknownKeyWithoutNearMatchListsValidKeys) {
@@ -147,16 +160,16 @@ TEST(WorldErrors, ObstacleNeedsExactlyOneOfRectAndCells) {
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {color: pink}\n")),
             "inline.yaml:5:5: obstacles[0]: missing required key \"rect\" or \"cells\"");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [1, 1, 2, 2], cells: [[3, 3]]}\n")),
-            "inline.yaml:5:30: obstacles[0]: give either \"rect\" or \"cells\", not both");
+            "inline.yaml:5:33: obstacles[0]: give either \"rect\" or \"cells\", not both");
 }
 
 // ---- types ----------------------------------------------------------------------------------
 
 TEST(WorldErrors, StringWhereNumberExpected) {
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: fast}")),
-            "inline.yaml:3:53: robots[0].speed: expected a number, found \"fast\"");
+            "inline.yaml:3:55: robots[0].speed: expected a number, found \"fast\"");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: \"2\"}")),
-            "inline.yaml:3:53: robots[0].speed: expected a number, found the string \"2\"");
+            "inline.yaml:3:55: robots[0].speed: expected a number, found the string \"2\"");
   EXPECT_EQ(errorOf(withRobot(kJay, "weights:\n  turn:\n")),
             "inline.yaml:5:3: weights.turn: expected a number, found nothing (null)");
 }
@@ -174,12 +187,12 @@ TEST(WorldErrors, ScalarWhereListOrMapExpected) {
 
 TEST(WorldErrors, RectOfOtherThanFourIntegers) {
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [1, 1, 2]}\n")),
-            "inline.yaml:5:11: obstacles[0].rect: expected a rect [x0, y0, x1, y1] of 4 "
+            "inline.yaml:5:12: obstacles[0].rect: expected a rect [x0, y0, x1, y1] of 4 "
             "integers, found a list of 3 values");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [1, 1, 2, x]}\n")),
-            "inline.yaml:5:21: obstacles[0].rect: y1 must be an integer, found \"x\"");
+            "inline.yaml:5:22: obstacles[0].rect: y1 must be an integer, found \"x\"");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: 4}\n")),
-            "inline.yaml:5:11: obstacles[0].rect: expected a rect [x0, y0, x1, y1] of 4 "
+            "inline.yaml:5:12: obstacles[0].rect: expected a rect [x0, y0, x1, y1] of 4 "
             "integers, found 4");
 }
 
@@ -193,10 +206,10 @@ TEST(WorldErrors, CellThatIsNotTwoIntegers) {
             "inline.yaml:3:24: robots[0].start: expected a cell [x, y] of two integers, found a "
             "map");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {cells: [[1, 1], [2]]}\n")),
-            "inline.yaml:5:21: obstacles[0].cells[1]: expected a cell [x, y] of two integers, "
+            "inline.yaml:5:22: obstacles[0].cells[1]: expected a cell [x, y] of two integers, "
             "found a list of 1 value");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {cells: []}\n")),
-            "inline.yaml:5:12: obstacles[0].cells: expected at least one cell [x, y]");
+            "inline.yaml:5:13: obstacles[0].cells: expected at least one cell [x, y]");
 }
 
 TEST(WorldErrors, NonIntegerCoordinate) {
@@ -234,7 +247,7 @@ TEST(WorldErrors, UnknownRenderView) {
 
 TEST(WorldErrors, EmptyNames) {
   EXPECT_EQ(errorOf(withRobot("{name: \"\", start: [0, 0], goal: [20, 20]}")),
-            "inline.yaml:3:11: robots[0].name: must not be empty");
+            "inline.yaml:3:12: robots[0].name: must not be empty");
   EXPECT_EQ(errorOf("name: \"\"\n" + withRobot(kJay)), "inline.yaml:1:7: name: must not be empty");
 }
 
@@ -242,10 +255,10 @@ TEST(WorldErrors, EmptyNames) {
 
 TEST(WorldErrors, NanAndInfinity) {
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: .nan}")),
-            "inline.yaml:3:53: robots[0].speed: must be a finite number > 0 and <= 1000000, "
+            "inline.yaml:3:55: robots[0].speed: must be a finite number > 0 and <= 1000000, "
             "found .nan");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], size: -.inf}")),
-            "inline.yaml:3:52: robots[0].size: must be a finite number > 0 and <= 100, found "
+            "inline.yaml:3:54: robots[0].size: must be a finite number > 0 and <= 100, found "
             "-.inf");
   EXPECT_EQ(errorOf(withRobot(kJay, "weights: {distance: 1e999}\n")),
             "inline.yaml:4:21: weights.distance: must be a finite number >= 0 and <= 1000000, "
@@ -256,7 +269,7 @@ TEST(WorldErrors, AbsurdNumbers) {
   EXPECT_EQ(errorOf("grid: {width: 9000, height: 21}\nrobots:\n  - " + kJay + "\n"),
             "inline.yaml:1:15: grid.width: must be an integer in 1..8192, found 9000");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: 2e6}")),
-            "inline.yaml:3:53: robots[0].speed: must be a finite number > 0 and <= 1000000, "
+            "inline.yaml:3:55: robots[0].speed: must be a finite number > 0 and <= 1000000, "
             "found 2e6");
   EXPECT_EQ(errorOf(withRobot(kJay, "render: {width: 100000}\n")),
             "inline.yaml:4:17: render.width: must be an integer in 1..16384, found 100000");
@@ -267,10 +280,10 @@ TEST(WorldErrors, AbsurdNumbers) {
 
 TEST(WorldErrors, NonPositiveValues) {
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: 0}")),
-            "inline.yaml:3:53: robots[0].speed: must be a finite number > 0 and <= 1000000, "
+            "inline.yaml:3:55: robots[0].speed: must be a finite number > 0 and <= 1000000, "
             "found 0");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], size: -1}")),
-            "inline.yaml:3:52: robots[0].size: must be a finite number > 0 and <= 100, found -1");
+            "inline.yaml:3:54: robots[0].size: must be a finite number > 0 and <= 100, found -1");
   EXPECT_EQ(errorOf("grid: {width: 21, height: 21, cell_size: 0}\nrobots:\n  - " + kJay + "\n"),
             "inline.yaml:1:42: grid.cell_size: must be a finite number > 0 and <= 1000, found 0");
   EXPECT_EQ(errorOf(withRobot(kJay, "sim: {dt: 0}\n")),
@@ -299,13 +312,13 @@ TEST(WorldErrors, NegativeValues) {
             "inline.yaml:4:31: coordination.safety_margin: must be a finite number >= 0 and <= "
             "100, found -0.1");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], priority: -1}")),
-            "inline.yaml:3:56: robots[0].priority: must be a finite number >= 0 and <= 1000000, "
+            "inline.yaml:3:58: robots[0].priority: must be a finite number >= 0 and <= 1000000, "
             "found -1");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], sensor_range: -2}")),
-            "inline.yaml:3:60: robots[0].sensor_range: must be a finite number >= 0 and <= "
+            "inline.yaml:3:62: robots[0].sensor_range: must be a finite number >= 0 and <= "
             "16384, found -2");
   EXPECT_EQ(errorOf(withRobot(kJay, "events:\n  - {at: -1, drop: {cells: [[5, 5]]}}\n")),
-            "inline.yaml:5:11: events[0].at: must be a finite number >= 0 and <= 10000000, found "
+            "inline.yaml:5:10: events[0].at: must be a finite number >= 0 and <= 10000000, found "
             "-1");
 }
 
@@ -318,29 +331,29 @@ TEST(WorldErrors, TimeStepLongerThanRun) {
 
 TEST(WorldErrors, CellsOutsideTheGrid) {
   EXPECT_EQ(errorOf(withRobot(kJay) + "  - {name: Stella, start: [20, 0], goal: [25, 3]}\n"),
-            "inline.yaml:4:43: robots[1].goal: cell (25,3) is outside the 21x21 grid");
+            "inline.yaml:4:42: robots[1].goal: cell (25,3) is outside the 21x21 grid");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [-1, 0], goal: [20, 20]}")),
             "inline.yaml:3:24: robots[0].start: cell (-1,0) is outside the 21x21 grid");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {cells: [[3, 3], [3, 21]]}\n")),
             "inline.yaml:5:22: obstacles[0].cells[1]: cell (3,21) is outside the 21x21 grid");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [9, 4, 21, 6]}\n")),
-            "inline.yaml:5:11: obstacles[0].rect: corner (21,6) is outside the 21x21 grid");
+            "inline.yaml:5:12: obstacles[0].rect: corner (21,6) is outside the 21x21 grid");
   EXPECT_EQ(errorOf(withRobot(kJay, "hidden_obstacles:\n  - {rect: [-2, 4, 1, 6]}\n")),
-            "inline.yaml:5:11: hidden_obstacles[0].rect: corner (-2,4) is outside the 21x21 "
+            "inline.yaml:5:12: hidden_obstacles[0].rect: corner (-2,4) is outside the 21x21 "
             "grid");
   EXPECT_EQ(errorOf(withRobot(kJay,
                               "events:\n  - {at: 1, drop: {cells: [[1, 1]]}}\n"
                               "  - {at: 2, drop: {cells: [[1, 1]]}}\n"
                               "  - {at: 3, drop: {cells: [[1, 1], [30, 1]]}}\n")),
-            "inline.yaml:7:35: events[2].drop.cells[1]: cell (30,1) is outside the 21x21 grid");
+            "inline.yaml:7:36: events[2].drop.cells[1]: cell (30,1) is outside the 21x21 grid");
 }
 
 TEST(WorldErrors, InvertedRect) {
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [11, 4, 9, 6]}\n")),
-            "inline.yaml:5:11: obstacles[0].rect: x0 = 11 is greater than x1 = 9; a rect is "
+            "inline.yaml:5:12: obstacles[0].rect: x0 = 11 is greater than x1 = 9; a rect is "
             "[x0, y0, x1, y1] with x0 <= x1");
   EXPECT_EQ(errorOf(withRobot(kJay, "obstacles:\n  - {rect: [9, 6, 11, 4]}\n")),
-            "inline.yaml:5:11: obstacles[0].rect: y0 = 6 is greater than y1 = 4; a rect is "
+            "inline.yaml:5:12: obstacles[0].rect: y0 = 6 is greater than y1 = 4; a rect is "
             "[x0, y0, x1, y1] with y0 <= y1");
 }
 
@@ -348,7 +361,7 @@ TEST(WorldErrors, StartOrGoalInsideObstacle) {
   const std::string obstacles =
       "obstacles:\n  - {cells: [[5, 5]]}\n  - {rect: [18, 18, 20, 20], color: pink}\n";
   EXPECT_EQ(errorOf(withRobot(kJay, obstacles)),
-            "inline.yaml:3:39: robots[0].goal: goal cell (20,20) is inside obstacles[1]");
+            "inline.yaml:3:38: robots[0].goal: goal cell (20,20) is inside obstacles[1]");
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [5, 5], goal: [10, 10]}", obstacles)),
             "inline.yaml:3:24: robots[0].start: start cell (5,5) is inside obstacles[0]");
 }
@@ -375,14 +388,14 @@ TEST(WorldErrors, EmptyRobotList) {
 
 TEST(WorldErrors, DuplicateRobotNames) {
   EXPECT_EQ(errorOf(withRobot(kJay) + "  - {name: Jay, start: [20, 0], goal: [0, 20]}\n"),
-            "inline.yaml:4:11: robots[1].name: duplicate robot name \"Jay\" (also robots[0])");
+            "inline.yaml:4:12: robots[1].name: duplicate robot name \"Jay\" (also robots[0])");
 }
 
 TEST(WorldErrors, SharedStartOrGoal) {
   EXPECT_EQ(errorOf(withRobot(kJay) + "  - {name: Stella, start: [0, 0], goal: [0, 20]}\n"),
-            "inline.yaml:4:26: robots[1].start: robots \"Jay\" and \"Stella\" both start at (0,0)");
+            "inline.yaml:4:27: robots[1].start: robots \"Jay\" and \"Stella\" both start at (0,0)");
   EXPECT_EQ(errorOf(withRobot(kJay) + "  - {name: Stella, start: [20, 0], goal: [20, 20]}\n"),
-            "inline.yaml:4:43: robots[1].goal: robots \"Jay\" and \"Stella\" share the goal "
+            "inline.yaml:4:42: robots[1].goal: robots \"Jay\" and \"Stella\" share the goal "
             "(20,20)");
 }
 

@@ -323,7 +323,9 @@ TEST(WorldFiles, ScenariosMatchTheReport) {
   for (int i = 0; i <= 20; ++i)
     for (int d = -1; d <= 1; ++d) {
       for (const Cell c : {Cell{i, i + d}, Cell{i, 20 - i + d}}) {
-        if (obstacles.blocked.contains(c)) EXPECT_EQ(obstacles.blocked[c], 0) << c.x << "," << c.y;
+        if (obstacles.blocked.contains(c)) {
+          EXPECT_EQ(obstacles.blocked[c], 0) << c.x << "," << c.y;
+        }
       }
     }
 }

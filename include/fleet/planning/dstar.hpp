@@ -39,11 +39,16 @@ enum class PlanStatus : std::uint8_t {
 /// Human-readable name of a status (`found`, `no_path`, ...).
 constexpr const char* toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Found: return "found";
-    case PlanStatus::NoPath: return "no_path";
-    case PlanStatus::InvalidStart: return "invalid_start";
-    case PlanStatus::InvalidGoal: return "invalid_goal";
-    case PlanStatus::LimitReached: return "limit_reached";
+    case PlanStatus::Found:
+      return "found";
+    case PlanStatus::NoPath:
+      return "no_path";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
+    case PlanStatus::LimitReached:
+      return "limit_reached";
   }
   return "unknown";
 }
@@ -245,16 +250,24 @@ class DStar {
     State x;
   };
   // min-heap on (k, state id): deterministic ties
-  static bool later(const Entry& a, const Entry& b) { return a.k > b.k || (a.k == b.k && a.x > b.x); }
+  static bool later(const Entry& a, const Entry& b) {
+    return a.k > b.k || (a.k == b.k && a.x > b.x);
+  }
 
   // INSERT(X, h_new) from the paper
   void insert(State x, double hNew) {
     auto& r = store_.at(x);
     double k;
     switch (r.tag) {
-      case DStarTag::New: k = hNew; break;
-      case DStarTag::Open: k = std::min(r.k, hNew); break;
-      default: k = std::min(r.h, hNew); break;
+      case DStarTag::New:
+        k = hNew;
+        break;
+      case DStarTag::Open:
+        k = std::min(r.k, hNew);
+        break;
+      default:
+        k = std::min(r.h, hNew);
+        break;
     }
     r.h = hNew;
     const bool wasOpenWithKey = r.tag == DStarTag::Open && r.k == k;

@@ -93,11 +93,11 @@ class GridGraph {
   bool hasHeadings_;
   double cellSize_;
   GridWeights weights_;
-  std::int32_t offset_[8];          // padded index step per direction
-  double stepLength_[8];            // 1 or sqrt(2)
-  std::vector<std::uint8_t> flags_; // free / blocked / outside, padded by one cell
-  std::vector<double> elevation_;   // padded; empty when the slope weight is 0
-  std::vector<double> penalty_;     // padded; empty when the obstacle weight is 0
+  std::int32_t offset_[8];           // padded index step per direction
+  double stepLength_[8];             // 1 or sqrt(2)
+  std::vector<std::uint8_t> flags_;  // free / blocked / outside, padded by one cell
+  std::vector<double> elevation_;    // padded; empty when the slope weight is 0
+  std::vector<double> penalty_;      // padded; empty when the obstacle weight is 0
   struct Offset {
     int dx, dy;
     double distance;

@@ -13,10 +13,10 @@ namespace fleet {
 
 /// The result of one planning call on the grid.
 struct GridPlan {
-  PlanStatus status = PlanStatus::NoPath;  ///< found / no_path / invalid_start / ...
+  PlanStatus status = PlanStatus::NoPath;                 ///< found / no_path / invalid_start / ...
   double cost = std::numeric_limits<double>::infinity();  ///< sum of arc costs; inf if none
-  std::vector<Cell> path;        ///< start .. goal, empty unless Found
-  std::uint64_t expansions = 0;  ///< PROCESS-STATE calls made by this call
+  std::vector<Cell> path;                                 ///< start .. goal, empty unless Found
+  std::uint64_t expansions = 0;                           ///< PROCESS-STATE calls made by this call
 };
 
 /// One robot's D* on a grid graph towards a fixed goal: plan, learn of changed cells, repair.

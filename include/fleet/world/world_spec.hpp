@@ -12,11 +12,11 @@ namespace fleet {
 
 /// Weights of the grid arc cost (DESIGN.md "Grid and cost function"); all non-negative.
 struct GridWeights {
-  double distance = 1.0;       ///< weight of the Euclidean step length (cells)
-  double slope = 0.0;          ///< weight of |delta elevation| / (step length * cell_size)
-  double obstacle = 0.0;       ///< weight of the clearance penalty of the cell entered
-  double obstacleRadius = 2.0; ///< cells from the nearest obstacle where the penalty reaches 0
-  double turn = 0.0;           ///< weight per 45 degrees of heading change
+  double distance = 1.0;        ///< weight of the Euclidean step length (cells)
+  double slope = 0.0;           ///< weight of |delta elevation| / (step length * cell_size)
+  double obstacle = 0.0;        ///< weight of the clearance penalty of the cell entered
+  double obstacleRadius = 2.0;  ///< cells from the nearest obstacle where the penalty reaches 0
+  double turn = 0.0;            ///< weight per 45 degrees of heading change
 };
 
 /// Weights of the coordination-diagram move cost (DESIGN.md "Coordination diagram").
@@ -36,16 +36,16 @@ struct SimSpec {
 
 /// Frame output settings.
 struct RenderSpec {
-  int width = 800;                    ///< pixels
-  int height = 800;                   ///< pixels
-  double fps = 10.0;                  ///< frames per simulated second
-  std::string view = "perspective";   ///< `perspective` or `top`
+  int width = 800;                   ///< pixels
+  int height = 800;                  ///< pixels
+  double fps = 10.0;                 ///< frames per simulated second
+  std::string view = "perspective";  ///< `perspective` or `top`
 };
 
 /// A set of obstacle cells with a display colour.
 struct ObstacleSpec {
-  std::vector<Cell> cells;  ///< cells covered, in the order listed (rect: row-major)
-  Rgb color{128, 128, 128}; ///< display colour
+  std::vector<Cell> cells;   ///< cells covered, in the order listed (rect: row-major)
+  Rgb color{128, 128, 128};  ///< display colour
 };
 
 /// An obstacle that appears (is dropped) at a simulated time.
@@ -68,15 +68,15 @@ struct RobotSpec {
 
 /// A validated world: immutable once loaded (DESIGN.md "World file").
 struct WorldSpec {
-  std::string name;            ///< world name (defaults to the file's stem)
-  std::string sourcePath;      ///< file it was loaded from
-  std::string mapPath;         ///< resolved MovingAI map path, empty if none
-  double cellSize = 1.0;       ///< metres per cell, > 0
-  Grid<std::uint8_t> blocked;  ///< prior map: 1 where the map or `obstacles` block a cell
-  std::vector<ObstacleSpec> obstacles;        ///< listed static obstacles (prior map)
+  std::string name;                     ///< world name (defaults to the file's stem)
+  std::string sourcePath;               ///< file it was loaded from
+  std::string mapPath;                  ///< resolved MovingAI map path, empty if none
+  double cellSize = 1.0;                ///< metres per cell, > 0
+  Grid<std::uint8_t> blocked;           ///< prior map: 1 where the map or `obstacles` block a cell
+  std::vector<ObstacleSpec> obstacles;  ///< listed static obstacles (prior map)
   std::vector<ObstacleSpec> hiddenObstacles;  ///< true world only, to be sensed
   std::vector<DropEvent> events;              ///< obstacles dropped mid-run, sorted by time
-  Grid<double> elevation;      ///< metres per cell, same shape as `blocked`; zeros if none
+  Grid<double> elevation;         ///< metres per cell, same shape as `blocked`; zeros if none
   std::vector<RobotSpec> robots;  ///< in file order; robot id = index
   GridWeights weights;            ///< grid cost weights
   CoordinationSpec coordination;  ///< coordination cost weights
