@@ -1,6 +1,7 @@
 // Planning benchmarks (issue 2): D*'s initial plan and repair on MovingAI maps and a large
 // random map, next to a plain flat-array Dijkstra doing the same unfocussed work.
 //   ./build/bench/planning_bench --benchmark_counters_tabular=true
+// The repair cases run a fixed 300 iterations: each needs an untimed initial plan first.
 
 #include <benchmark/benchmark.h>
 
@@ -224,9 +225,9 @@ BENCHMARK(BM_InitialPlan_Berlin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlainDijkstra_Berlin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InitialPlan_Ost003d)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InitialPlan_Random1024)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Repair5x5_Berlin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Repair5x5_Berlin)->Unit(benchmark::kMillisecond)->Iterations(300);
 BENCHMARK(BM_ScratchAfterBlock_Berlin)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Repair5x5_Ost003d)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Repair5x5_Ost003d)->Unit(benchmark::kMillisecond)->Iterations(300);
 BENCHMARK(BM_ScratchAfterBlock_Ost003d)->Unit(benchmark::kMillisecond);
 
 }  // namespace
