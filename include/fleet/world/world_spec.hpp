@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,28 @@ struct CoordinationSpec {
 struct SimSpec {
   double dt = 1.0 / 60.0;  ///< seconds per physics step
   double maxTime = 300.0;  ///< seconds of simulated time before status `timeout`
+  double sensorRate = 10.0;  ///< sensing passes per simulated second (and at every drop)
+};
+
+/// Expectations about one robot's run (`expect.robots.NAME`); unset fields are not checked.
+struct RobotExpectSpec {
+  std::string name;                       ///< robot name (must exist)
+  std::optional<bool> reachesGoal;        ///< `reaches_goal`
+  std::optional<double> maxArrivalTime;   ///< `max_arrival_time`, seconds
+  std::optional<double> maxIdleTime;      ///< `max_idle_time`, seconds
+  std::optional<int> minReplans;          ///< `min_replans`
+  std::optional<int> maxReplans;          ///< `max_replans`
+};
+
+/// A world's regression expectations (`expect:`), checked by `fleet run --check`.
+struct ExpectSpec {
+  bool present = false;                       ///< true when the world has an `expect:` block
+  std::optional<std::string> status;          ///< `status`: ok|timeout|unreachable|deadlock
+  std::optional<bool> allArrive;              ///< `all_arrive`
+  std::optional<double> maxMakespan;          ///< `max_makespan`, seconds
+  std::optional<int> maxRobotRobotContacts;   ///< `robot_robot_contacts` (at most)
+  std::optional<int> maxRobotObstacleContacts;  ///< `robot_obstacle_contacts` (at most)
+  std::vector<RobotExpectSpec> robots;        ///< per-robot expectations, in file order
 };
 
 /// Frame output settings.
@@ -64,6 +87,7 @@ struct RobotSpec {
   double size = 0.8;         ///< side of the square footprint, cells, > 0
   double priority = 1.0;     ///< importance; higher gives way less; >= 0
   double sensorRange = 3.0;  ///< cells, >= 0
+  bool lineOfSight = true;   ///< `line_of_sight`: cells behind obstacles are not sensed
 };
 
 /// A validated world: immutable once loaded (DESIGN.md "World file").
@@ -82,6 +106,7 @@ struct WorldSpec {
   CoordinationSpec coordination;  ///< coordination cost weights
   SimSpec sim;                    ///< simulation settings
   RenderSpec render;              ///< frame settings
+  ExpectSpec expect;              ///< regression expectations (may be absent)
 
   /// Grid width in cells.
   int width() const { return blocked.width(); }

@@ -1,0 +1,61 @@
+#pragma once
+
+// Reliable broadcast between agents: the only thing agents share.
+
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+#include "fleet/core/vec2.hpp"
+
+namespace fleet {
+
+/// A waypoint of a timed path: where, and when the robot will be there moving at its fixed
+/// speed (cumulative distance / speed, from the time the path was made).
+struct TimedWaypoint {
+  Vec2 position;      ///< cell units
+  double time = 0.0;  ///< simulated seconds
+};
+
+/// "This is my path from now on" (seed step 2).
+struct PathMessage {
+  std::vector<TimedWaypoint> path;  ///< from the sender's current position to its goal
+  double speed = 0.0;               ///< cells/s
+  double size = 0.0;                ///< footprint side, cells
+  bool replanned = false;           ///< true when it repairs an earlier path
+};
+
+/// Any message on the bus (later issues add velocity-profile proposals).
+using MessageBody = std::variant<PathMessage>;
+
+/// A message with its sender and the time it was sent.
+struct Envelope {
+  int sender = 0;       ///< robot id
+  double sentAt = 0.0;  ///< simulated seconds
+  std::uint64_t sequence = 0;  ///< global send order (ties broken deterministically)
+  MessageBody body;     ///< the payload
+};
+
+/// A reliable broadcast bus: every message reaches every other agent, in send order, at the
+/// next delivery (the next simulation step). Nothing is lost, duplicated or reordered.
+class MessageBus {
+ public:
+  /// A bus for `agents` agents (ids 0..agents-1).
+  explicit MessageBus(int agents);
+  /// Queues a message from `sender` for every other agent.
+  void broadcast(int sender, double time, MessageBody body);
+  /// Makes everything broadcast so far deliverable (called once per step by the loop).
+  void flush();
+  /// Takes the delivered messages addressed to `receiver`, in send order.
+  std::vector<Envelope> receive(int receiver);
+  /// Messages broadcast so far.
+  std::uint64_t sent() const { return sequence_; }
+
+ private:
+  int agents_;
+  std::uint64_t sequence_ = 0;
+  std::vector<Envelope> pending_;                 // broadcast, not yet flushed
+  std::vector<std::vector<Envelope>> inboxes_;    // per receiver, delivered
+};
+
+}  // namespace fleet

@@ -1,0 +1,47 @@
+#pragma once
+
+// The velocity layer: a robot moves along its path at its fixed speed or halts, switching
+// instantly (the report's assumptions 6 and 7).
+
+#include <vector>
+
+#include "fleet/core/vec2.hpp"
+
+namespace fleet {
+
+/// Follows a polyline at a fixed speed, parametrised by the distance walked along it.
+class PathFollower {
+ public:
+  /// A follower at `speed` cells/s (> 0) with no path (it stays put).
+  explicit PathFollower(double speed);
+
+  /// Starts a new path (waypoints in cell units; the first is where the robot is now).
+  void setPath(std::vector<Vec2> waypoints);
+  /// The velocity (cells/s) to command for the next step of dt seconds from `position`:
+  /// zero when halted or done; otherwise the one that lands exactly on the path point
+  /// `progress() + speed * dt` along it (never past the last waypoint, so no overshoot).
+  /// Advances progress() unless halted.
+  Vec2 command(const Vec2& position, double dt, bool halted);
+
+  /// Distance walked along the current path (cells).
+  double progress() const { return progress_; }
+  /// Length of the current path (cells).
+  double length() const { return length_; }
+  /// True once progress() reached length() (also true with no path).
+  bool done() const { return progress_ >= length_; }
+  /// The point at distance s along the path (clamped to its ends).
+  Vec2 pointAt(double s) const;
+  /// The waypoints of the current path.
+  const std::vector<Vec2>& waypoints() const { return waypoints_; }
+  /// Speed in cells/s.
+  double speed() const { return speed_; }
+
+ private:
+  double speed_;
+  std::vector<Vec2> waypoints_;
+  std::vector<double> cumulative_;  // distance from the start to each waypoint
+  double length_ = 0.0;
+  double progress_ = 0.0;
+};
+
+}  // namespace fleet

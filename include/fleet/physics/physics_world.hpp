@@ -1,0 +1,88 @@
+#pragma once
+
+// The true world as Box2D bodies. Only src/physics/ includes Box2D; this header does not.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "fleet/core/cell.hpp"
+#include "fleet/core/vec2.hpp"
+#include "fleet/world/world_spec.hpp"
+
+namespace fleet {
+
+/// A static obstacle body: an inclusive rectangle of blocked cells.
+struct ObstacleBlock {
+  Cell lo;            ///< lower-left cell
+  Cell hi;            ///< upper-right cell (inclusive)
+  int source = 0;     ///< 0 = prior map / `obstacles`, 1 = `hidden_obstacles`, 2 = a drop
+  int eventIndex = -1;  ///< index into WorldSpec::events for drops, else -1
+};
+
+/// What touched what, and when (a Box2D begin-contact report).
+struct ContactEvent {
+  /// Kinds of contact.
+  enum class Kind : std::uint8_t { RobotRobot, RobotObstacle };
+  double time = 0.0;   ///< simulated seconds
+  Kind kind = Kind::RobotRobot;
+  int robot = 0;       ///< robot id (index in WorldSpec::robots); the lower id for RobotRobot
+  int other = 0;       ///< the other robot's id, or the obstacle block's index
+};
+
+/// Box2D world: robots are dynamic bodies with square fixtures (side = robot size, cells),
+/// zero gravity, fixed rotation, velocity set every step; obstacles are static bodies, blocked
+/// cells merged into rectangles. Units: 1 Box2D metre = 1 cell. Bodies are created in a fixed
+/// order (obstacle blocks row-major, then robots by id), so runs are reproducible.
+class PhysicsWorld {
+ public:
+  /// Builds the true world: prior-map cells (`WorldSpec::blocked`) and hidden obstacles as
+  /// static bodies, robots at their start cells' centres.
+  explicit PhysicsWorld(const WorldSpec& world);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Adds a dropped obstacle (WorldSpec::events[eventIndex]) as static bodies; call between
+  /// steps.
+  void dropObstacle(int eventIndex);
+  /// Sets a robot's velocity (cells/s) for the next step.
+  void setVelocity(int robot, const Vec2& velocity);
+  /// Advances by dt seconds (one fixed step) and records the contacts that began.
+  void step(double dt);
+
+  /// Simulated time: the sum of the steps taken.
+  double time() const;
+  /// A robot's centre (cells).
+  Vec2 position(int robot) const;
+  /// A robot's velocity (cells/s).
+  Vec2 velocity(int robot) const;
+  /// Number of robots.
+  int robotCount() const;
+
+  /// Every contact that began so far, in the order Box2D reported them.
+  const std::vector<ContactEvent>& contacts() const;
+  /// The obstacle blocks created so far (index = ContactEvent::other for RobotObstacle).
+  const std::vector<ObstacleBlock>& obstacleBlocks() const;
+
+  /// Cells of obstacle fixtures whose AABB overlaps the box [lo, hi] (cell units), found with
+  /// a Box2D AABB query; sorted, unique. Robots are not obstacles.
+  std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const;
+  /// The nearest point where the segment from -> to hits an obstacle fixture (Box2D ray cast;
+  /// robots are ignored), or nullopt if it hits none.
+  std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const;
+  /// A hash of every robot's position and velocity bits (for determinism tests).
+  std::uint64_t stateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Merges blocked cells into rectangles (greedy, row-major, maximal runs then grown upward):
+/// deterministic, covers exactly the blocked cells, no two rectangles overlap.
+std::vector<ObstacleBlock> mergeIntoBlocks(const Grid<std::uint8_t>& blocked, int source,
+                                           int eventIndex = -1);
+
+}  // namespace fleet

@@ -1,0 +1,48 @@
+#pragma once
+
+// What a run produced, as written to summary.json.
+
+#include <string>
+#include <vector>
+
+namespace fleet {
+
+/// A time interval during which a robot halted although it had not reached its goal.
+struct HaltInterval {
+  double from = 0.0;  ///< simulated seconds
+  double to = 0.0;    ///< simulated seconds
+};
+
+/// One robot's outcome.
+struct RobotSummary {
+  std::string name;            ///< robot name
+  bool reachedGoal = false;    ///< true if it arrived
+  bool unreachable = false;    ///< true if its goal became unreachable (it halted)
+  double arrivalTime = 0.0;    ///< seconds; the end time if it never arrived
+  double pathLength = 0.0;     ///< cells actually travelled
+  double idleTime = 0.0;       ///< seconds halted before arriving
+  int replans = 0;             ///< D* repairs after sensed changes
+  std::vector<HaltInterval> halts;  ///< when it halted
+};
+
+/// The outcome of a run.
+struct RunSummary {
+  std::string world;                 ///< world name
+  std::string status = "ok";         ///< ok | timeout | unreachable | deadlock
+  double time = 0.0;                 ///< simulated seconds at the end
+  double makespan = 0.0;             ///< latest arrival time (seconds)
+  int robotRobotContacts = 0;        ///< Box2D begin-contacts between robots
+  int robotObstacleContacts = 0;     ///< Box2D begin-contacts between robots and obstacles
+  double performanceIndex = 0.0;     ///< J of the adopted coordination (0 without)
+  int framesWritten = 0;             ///< PNG frames written
+  std::vector<RobotSummary> robots;  ///< in robot id order
+};
+
+/// One expectation that did not hold.
+struct ExpectationFailure {
+  std::string what;      ///< e.g. `makespan` or `robots.Jay.replans`
+  std::string expected;  ///< e.g. `<= 40`
+  std::string got;       ///< e.g. `41.25`
+};
+
+}  // namespace fleet
