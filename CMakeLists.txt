@@ -20,10 +20,12 @@ include(FleetModule)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
 
 fleet_module(core
-  SOURCES src/core/diagnostic.cpp
-  DEPS)
+  SOURCES src/core/diagnostic.cpp src/core/vec2.cpp
+  DEPS Eigen3::Eigen)
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
           src/world/yaml_reader.cpp
@@ -32,11 +34,29 @@ target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning
   SOURCES src/planning/grid_graph.cpp src/planning/grid_planner.cpp
   DEPS fleet::core fleet::world)
+fleet_module(comms
+  SOURCES src/comms/message_bus.cpp
+  DEPS fleet::core)
+fleet_module(sensing
+  SOURCES src/sensing/sensor.cpp
+  DEPS fleet::core)
+fleet_module(physics
+  SOURCES src/physics/physics_world.cpp src/physics/obstacle_blocks.cpp
+  DEPS fleet::core fleet::world)
+target_link_libraries(fleet_physics PRIVATE box2d::box2d)  # only physics/ sees Box2D
+fleet_module(control
+  SOURCES src/control/path_follower.cpp
+  DEPS fleet::core)
+fleet_module(sim
+  SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
+          src/sim/expectations.cpp
+  DEPS fleet::planning fleet::comms fleet::sensing fleet::physics fleet::control)
+target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
-                     src/app/validate_command.cpp)
+                     src/app/validate_command.cpp src/app/run_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fleet PRIVATE fleet::planning fleet::world CLI11::CLI11
+target_link_libraries(fleet PRIVATE fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 fleet_warnings(fleet)
 

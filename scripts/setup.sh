@@ -5,7 +5,7 @@
 # may be set in the environment.
 
 FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
-                libbenchmark-dev)
+                libbenchmark-dev libeigen3-dev libbox2d-dev)
 
 fleet_install_packages() {
   local missing=()
