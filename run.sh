@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Fleet's main job: set up (installs what is missing, builds), then plan every robot of a
-# world with D* and print the paths. Usage: ./run.sh [WORLD.yaml]
+# Fleet's main job: set up (installs what is missing, builds), then simulate a world headless
+# and write its outputs under renders/<world>/. Usage: ./run.sh [WORLD.yaml]
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
 fleet_setup
-world="${1:-worlds/showcase.yaml}"
-echo "fleet: planning $world" >&2
-./build/fleet plan "$world"
+world="${1:-worlds/single_dynamic.yaml}"
+name="$(basename "$world" .yaml)"
+echo "fleet: running $world" >&2
+./build/fleet run "$world" --out "renders/$name"

@@ -11,3 +11,12 @@ events:
 robots:
   - {name: Jay, color: red, start: [0, 0], goal: [20, 20]}
 render: {width: 800, height: 800, fps: 10, view: perspective}
+# regression expectations (`fleet run --check`): Jay senses the drop and repairs at least once
+expect:
+  status: ok
+  all_arrive: true
+  max_makespan: 38
+  robot_robot_contacts: 0
+  robot_obstacle_contacts: 0
+  robots:
+    Jay: {min_replans: 1, max_idle_time: 0}

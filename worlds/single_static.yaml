@@ -8,3 +8,12 @@ obstacles:
 robots:
   - {name: Jay, color: red, start: [0, 0], goal: [20, 20]}
 render: {width: 800, height: 800, fps: 10, view: perspective}
+# regression expectations (`fleet run --check`)
+expect:
+  status: ok
+  all_arrive: true
+  max_makespan: 31
+  robot_robot_contacts: 0
+  robot_obstacle_contacts: 0
+  robots:
+    Jay: {max_idle_time: 0, max_replans: 0}

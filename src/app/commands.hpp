@@ -24,5 +24,7 @@ struct Command {
 Command addValidateCommand(CLI::App& app);
 /// Registers `fleet plan` (MovingAI scenarios, single queries with repair, worlds).
 Command addPlanCommand(CLI::App& app);
+/// Registers `fleet run WORLD... [--out DIR] [--no-frames] [--check] [--junit FILE]`.
+Command addRunCommand(CLI::App& app);
 
 }  // namespace fleet::app

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Fleet: multi-robot planning with Stentz's D* and coordination diagrams", "fleet"};
   app.set_version_flag("--version", "fleet 0.1.0");
   app.require_subcommand(1);
-  const Command commands[] = {addValidateCommand(app), addPlanCommand(app)};
+  const Command commands[] = {addValidateCommand(app), addPlanCommand(app), addRunCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const fleet::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
+  } catch (const std::runtime_error& e) {  // an output could not be written
+    std::fprintf(stderr, "fleet: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fleet: internal error: %s\n", e.what());
     return 1;

@@ -1,1 +1,51 @@
-// being written
+#include "fleet/comms/message_bus.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fleet {
+namespace {
+
+// Bad ids are programmer errors; they throw (also in release builds) rather than corrupt.
+void checkId(int id, int agents, const char* what) {
+  if (id < 0 || id >= agents)
+    throw std::invalid_argument(std::string("MessageBus: ") + what + " id " + std::to_string(id) +
+                                " is outside 0.." + std::to_string(agents - 1));
+}
+
+}  // namespace
+
+MessageBus::MessageBus(int agents) : agents_(agents) {
+  if (agents < 0)
+    throw std::invalid_argument("MessageBus: negative agent count " + std::to_string(agents));
+  inboxes_.resize(static_cast<std::size_t>(agents));
+}
+
+void MessageBus::broadcast(int sender, double time, MessageBody body) {
+  checkId(sender, agents_, "sender");
+  pending_.push_back(Envelope{sender, time, sequence_++, std::move(body)});
+}
+
+void MessageBus::flush() {
+  // pending_ is already in sequence order; appending keeps every inbox in that order.
+  for (Envelope& e : pending_) {
+    const int last = e.sender == agents_ - 1 ? agents_ - 2 : agents_ - 1;  // last receiver
+    for (int r = 0; r < agents_; ++r) {
+      if (r == e.sender) continue;
+      auto& inbox = inboxes_[static_cast<std::size_t>(r)];
+      if (r == last)
+        inbox.push_back(std::move(e));  // the last copy can take the payload
+      else
+        inbox.push_back(e);
+    }
+  }
+  pending_.clear();
+}
+
+std::vector<Envelope> MessageBus::receive(int receiver) {
+  checkId(receiver, agents_, "receiver");
+  return std::exchange(inboxes_[static_cast<std::size_t>(receiver)], {});
+}
+
+}  // namespace fleet

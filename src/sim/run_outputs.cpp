@@ -1,1 +1,111 @@
-// being written
+#include "fleet/sim/run_outputs.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace fleet {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// shortest text that reads back as the same double (like JSON's), for the CSV
+std::string number(double v) {
+  char buffer[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+    if (std::strtod(buffer, nullptr) == v) break;
+  }
+  return buffer;
+}
+
+}  // namespace
+
+std::string summaryJson(const RunSummary& s) {
+  Json robots = Json::array();
+  for (const RobotSummary& r : s.robots) {
+    Json halts = Json::array();
+    for (const HaltInterval& h : r.halts) halts.push_back({{"from", h.from}, {"to", h.to}});
+    robots.push_back({{"name", r.name},
+                      {"reached_goal", r.reachedGoal},
+                      {"unreachable", r.unreachable},
+                      {"arrival_time", r.arrivalTime},
+                      {"path_length", r.pathLength},
+                      {"idle_time", r.idleTime},
+                      {"replans", r.replans},
+                      {"halts", halts}});
+  }
+  const Json out = {{"world", s.world},
+                    {"status", s.status},
+                    {"time", s.time},
+                    {"makespan", s.makespan},
+                    {"robot_robot_contacts", s.robotRobotContacts},
+                    {"robot_obstacle_contacts", s.robotObstacleContacts},
+                    {"performance_index", s.performanceIndex},
+                    {"frames_written", s.framesWritten},
+                    {"robots", robots}};
+  return out.dump(2) + "\n";
+}
+
+std::string traceCsv(const Simulation& sim) {
+  std::string out = "t,robot,x,y,vx,vy,mode\n";
+  const auto& robots = sim.world().robots;
+  for (const TraceRow& row : sim.trace()) {
+    out += number(row.time) + "," + robots[row.robot].name + "," + number(row.position.x()) + "," +
+           number(row.position.y()) + "," + number(row.velocity.x()) + "," +
+           number(row.velocity.y()) + "," + toString(row.mode) + "\n";
+  }
+  return out;
+}
+
+std::string pathsJson(const Simulation& sim) {
+  Json robots = Json::array();
+  for (const auto& agent : sim.agents()) {
+    Json paths = Json::array();
+    for (const PathRecord& p : agent->paths()) {
+      Json cells = Json::array();
+      for (Cell c : p.cells) cells.push_back({c.x, c.y});
+      paths.push_back({{"time", p.time},
+                       {"reason", p.reason},
+                       {"cost", p.cost},
+                       {"expansions", p.expansions},
+                       {"cells", cells}});
+    }
+    robots.push_back({{"name", sim.world().robots[agent->id()].name}, {"paths", paths}});
+  }
+  const Json out = {{"world", sim.world().name}, {"robots", robots}};
+  return out.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  std::FILE* f = std::fopen(temporary.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int savedErrno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path +
+                             ": cannot write: " + std::strerror(written ? errno : savedErrno));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(e));
+  }
+}
+
+void writeRunOutputs(const Simulation& sim, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
+  writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
+  writeFileAtomically(dir + "/paths.json", pathsJson(sim));
+  writeFileAtomically(dir + "/summary.json", summaryJson(sim.summary()));
+}
+
+}  // namespace fleet

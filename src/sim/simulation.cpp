@@ -1,1 +1,156 @@
-// being written
+#include "fleet/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fleet {
+namespace {
+
+// the sensor's view of the true world, through Box2D queries
+class PhysicsProbe final : public WorldProbe {
+ public:
+  explicit PhysicsProbe(const PhysicsWorld& physics) : physics_(physics) {}
+  std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const override {
+    return physics_.obstacleCellsInBox(lo, hi);
+  }
+  std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const override {
+    return physics_.firstObstacleHit(from, to);
+  }
+
+ private:
+  const PhysicsWorld& physics_;
+};
+
+bool stopped(RobotMode m) {
+  return m == RobotMode::Halted || m == RobotMode::Unreachable;
+}
+
+}  // namespace
+
+Simulation::Simulation(const WorldSpec& world)
+    : world_(world),
+      physics_(std::make_unique<PhysicsWorld>(world)),
+      probe_(std::make_unique<PhysicsProbe>(*physics_)),
+      bus_(static_cast<int>(world.robots.size())) {
+  const double dt = world_.sim.dt;
+  maxSteps_ = static_cast<std::uint64_t>(std::ceil(world_.sim.maxTime / dt - 1e-9));
+  senseEvery_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(1.0 / (world_.sim.sensorRate * dt))));
+  summary_.world = world_.name;
+  haltStart_.assign(world_.robots.size(), -1.0);
+  for (std::size_t i = 0; i < world_.robots.size(); ++i) {
+    agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_));
+    RobotSummary r;
+    r.name = world_.robots[i].name;
+    summary_.robots.push_back(r);
+  }
+  // seed step 1-2: everyone senses where it stands, plans and broadcasts its path
+  for (auto& agent : agents_) agent->planInitial(0.0, bus_);
+  sense(true);
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    if (stopped(agents_[i]->mode())) haltStart_[i] = 0.0;
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::time() const {
+  return static_cast<double>(steps_) * world_.sim.dt;
+}
+
+void Simulation::sense(bool force) {
+  if (!force && steps_ % senseEvery_ != 0) return;
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(), bus_);
+}
+
+void Simulation::step() {
+  if (finished_) return;
+  const double dt = world_.sim.dt;
+  const double now = time();
+  // drops due by now appear before anyone senses
+  bool dropped = false;
+  while (nextEvent_ < world_.events.size() && world_.events[nextEvent_].at <= now + 1e-9) {
+    physics_->dropObstacle(static_cast<int>(nextEvent_));
+    dropsDone_.push_back(static_cast<int>(nextEvent_));
+    ++nextEvent_;
+    dropped = true;
+  }
+  bus_.flush();
+  for (auto& agent : agents_) agent->receive(bus_);
+  sense(dropped);
+  // velocity layer, then physics
+  std::vector<Vec2> commands(agents_.size());
+  std::vector<Vec2> before(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const int id = static_cast<int>(i);
+    before[i] = physics_->position(id);
+    commands[i] = agents_[i]->command(before[i], dt);
+    physics_->setVelocity(id, commands[i]);
+  }
+  physics_->step(dt);
+  ++steps_;
+  const double end = time();
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const int id = static_cast<int>(i);
+    const Vec2 after = physics_->position(id);
+    RobotSummary& r = summary_.robots[i];
+    r.pathLength += (after - before[i]).norm();
+    const RobotMode mode = agents_[i]->mode();
+    if (mode == RobotMode::Arrived && !r.reachedGoal) {
+      r.reachedGoal = true;
+      r.arrivalTime = end;
+    }
+    // halts: intervals spent stopped before the goal
+    if (stopped(mode) && haltStart_[i] < 0) haltStart_[i] = now;
+    if (!stopped(mode) && haltStart_[i] >= 0) {
+      r.halts.push_back({haltStart_[i], now});
+      haltStart_[i] = -1.0;
+    }
+    if (recordTrace_) trace_.push_back({end, id, after, commands[i], mode});
+  }
+  const bool allDone = std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
+    return a->mode() == RobotMode::Arrived || a->mode() == RobotMode::Unreachable;
+  });
+  if (allDone) {
+    const bool anyUnreachable = std::any_of(agents_.begin(), agents_.end(), [](const auto& a) {
+      return a->mode() == RobotMode::Unreachable;
+    });
+    finish(anyUnreachable ? "unreachable" : "ok");
+  } else if (steps_ >= maxSteps_) {
+    finish("timeout");
+  }
+}
+
+void Simulation::finish(const std::string& status) {
+  finished_ = true;
+  const double end = time();
+  summary_.status = status;
+  summary_.time = end;
+  summary_.makespan = 0.0;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    RobotSummary& r = summary_.robots[i];
+    if (haltStart_[i] >= 0) {
+      r.halts.push_back({haltStart_[i], end});
+      haltStart_[i] = -1.0;
+    }
+    r.unreachable = agents_[i]->mode() == RobotMode::Unreachable;
+    r.replans = agents_[i]->replans();
+    if (!r.reachedGoal) r.arrivalTime = end;
+    r.idleTime = 0.0;
+    for (const HaltInterval& h : r.halts) r.idleTime += h.to - h.from;
+    if (r.reachedGoal) summary_.makespan = std::max(summary_.makespan, r.arrivalTime);
+  }
+  for (const ContactEvent& c : physics_->contacts()) {
+    if (c.kind == ContactEvent::Kind::RobotRobot)
+      ++summary_.robotRobotContacts;
+    else
+      ++summary_.robotObstacleContacts;
+  }
+}
+
+const RunSummary& Simulation::run() {
+  while (!finished_) step();
+  return summary_;
+}
+
+}  // namespace fleet

@@ -27,6 +27,8 @@ constexpr int kMaxImageSide = 16384;        // pixels
 constexpr double kMaxFps = 1000.0;          // frames per simulated second
 constexpr double kMaxSafetyMargin = 100.0;  // cells
 constexpr std::size_t kMaxNameLength = 64;
+constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
+constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
@@ -205,7 +207,7 @@ std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
   std::vector<RobotFields> fields;
   for (std::size_t i = 0; i < n; ++i) {
     const MapReader r(node.item(i), {"name", "color", "start", "goal", "speed", "size", "priority",
-                                     "sensor_range"});
+                                     "sensor_range", "line_of_sight"});
     RobotSpec robot;
     const FieldNode nameNode = r.required("name");
     robot.name = readRobotName(nameNode);
@@ -224,6 +226,7 @@ std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
     robot.priority = r.number("priority", robot.priority, NumberRange::nonNegative(kMaxWeight));
     robot.sensorRange =
         r.number("sensor_range", robot.sensorRange, NumberRange::nonNegative(2.0 * kMaxGridSide));
+    robot.lineOfSight = r.boolean("line_of_sight", robot.lineOfSight);
     spec.robots.push_back(std::move(robot));
     fields.push_back(std::move(f));
   }
@@ -299,9 +302,10 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
 }
 
 void readSim(const FieldNode& node, SimSpec& sim) {
-  const MapReader m(node, {"dt", "max_time"});
+  const MapReader m(node, {"dt", "max_time", "sensor_rate"});
   sim.dt = m.number("dt", sim.dt, NumberRange::positive(kMaxDt));
   sim.maxTime = m.number("max_time", sim.maxTime, NumberRange::positive(kMaxTime));
+  sim.sensorRate = m.number("sensor_rate", sim.sensorRate, NumberRange::positive(kMaxSensorRate));
   const FieldNode at = m.find("dt").value_or(node);
   if (sim.dt > sim.maxTime)
     at.failAs(childPath(node.path(), "dt"),
@@ -329,12 +333,93 @@ void readRender(const FieldNode& node, RenderSpec& render) {
   }
 }
 
+// a string at `key` that must be one of `allowed` (`what` names it in the message)
+template <std::size_t N>
+std::optional<std::string> readChoice(const MapReader& m, std::string_view key,
+                                      const std::string_view (&allowed)[N], std::string_view what) {
+  const std::optional<FieldNode> node = m.find(key);
+  if (!node) return std::nullopt;
+  std::string value = node->asString();
+  if (std::find(std::begin(allowed), std::end(allowed), value) != std::end(allowed)) return value;
+  std::string message = "unknown " + std::string(what) + " \"" + value + "\"";
+  if (const std::optional<std::string> near = nearestWord(value, allowed))
+    message += " (did you mean \"" + *near + "\"?)";
+  message += "; expected one of";
+  for (std::size_t i = 0; i < N; ++i)
+    message += std::string(i == 0 ? " " : ", ") + "\"" + std::string(allowed[i]) + "\"";
+  node->fail(message);
+}
+
+template <class T>
+std::optional<T> readOptional(const MapReader& m, std::string_view key,
+                              T (*read)(const FieldNode&)) {
+  const std::optional<FieldNode> node = m.find(key);
+  return node ? std::optional<T>(read(*node)) : std::nullopt;
+}
+
+double readSeconds(const FieldNode& n) {
+  return n.asNumber(NumberRange::nonNegative(kMaxTime));
+}
+int readCount(const FieldNode& n) {
+  return n.asInt(0, kMaxCount);
+}
+bool readBool(const FieldNode& n) {
+  return n.asBool();
+}
+
+RobotExpectSpec readRobotExpect(const FieldNode& node, std::string name) {
+  const MapReader m(
+      node, {"reaches_goal", "max_arrival_time", "max_idle_time", "min_replans", "max_replans"});
+  RobotExpectSpec r;
+  r.name = std::move(name);
+  r.reachesGoal = readOptional(m, "reaches_goal", readBool);
+  r.maxArrivalTime = readOptional(m, "max_arrival_time", readSeconds);
+  r.maxIdleTime = readOptional(m, "max_idle_time", readSeconds);
+  r.minReplans = readOptional(m, "min_replans", readCount);
+  r.maxReplans = readOptional(m, "max_replans", readCount);
+  if (r.minReplans && r.maxReplans && *r.minReplans > *r.maxReplans)
+    m.find("min_replans")
+        ->fail(std::to_string(*r.minReplans) + " is greater than max_replans (" +
+               std::to_string(*r.maxReplans) + ")");
+  return r;
+}
+
+// expect: the world's regression expectations, checked against the run by `fleet run --check`
+ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robots) {
+  const MapReader m(node, {"status", "all_arrive", "max_makespan", "robot_robot_contacts",
+                           "robot_obstacle_contacts", "robots"});
+  static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock"};
+  ExpectSpec e;
+  e.present = true;
+  e.status = readChoice(m, "status", kStatuses, "status");
+  e.allArrive = readOptional(m, "all_arrive", readBool);
+  e.maxMakespan = readOptional(m, "max_makespan", readSeconds);
+  e.maxRobotRobotContacts = readOptional(m, "robot_robot_contacts", readCount);
+  e.maxRobotObstacleContacts = readOptional(m, "robot_obstacle_contacts", readCount);
+  if (const std::optional<FieldNode> n = m.find("robots")) {
+    const MapReader byName(*n);
+    std::vector<std::string> names;
+    for (const RobotSpec& r : robots) names.push_back(r.name);
+    for (const std::string& name : byName.keys()) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string message = "no robot named \"" + name + "\"";
+        if (const std::optional<std::string> near = nearestWord(name, names))
+          message += " (did you mean \"" + *near + "\"?)";
+        byName.keyField(name).fail(message);
+      }
+      e.robots.push_back(readRobotExpect(*byName.find(name), name));
+    }
+  }
+  return e;
+}
+
 WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
   const FieldNode top(root, path, "", root.Mark());
   if (!root.IsMap())
     top.fail("expected a map of world settings at the top level, found " + top.describe());
-  const MapReader m(top, {"name", "grid", "map", "obstacles", "hidden_obstacles", "events",
-                          "terrain", "robots", "weights", "coordination", "sim", "render"});
+  const MapReader m(
+      top, {"name", "grid", "map", "obstacles", "hidden_obstacles", "events", "terrain", "robots",
+            "weights", "coordination", "sim", "render", "expect"});
   WorldSpec spec;
   spec.sourcePath = path;
   spec.name = std::filesystem::path(path).stem().string();
@@ -359,6 +444,8 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
     readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
   if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
+  if (const std::optional<FieldNode> n = m.find("expect"))
+    spec.expect = readExpect(*n, spec.robots);
   return spec;
 }
 

@@ -64,6 +64,17 @@ std::optional<long long> parseIntegerText(std::string_view text) {
   return value;
 }
 
+// the YAML 1.2 core-schema booleans
+std::optional<bool> parseBoolText(std::string_view text) {
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  return std::nullopt;
+}
+
+bool isBoolText(std::string_view text) {
+  return parseBoolText(text).has_value();
+}
+
 bool isQuoted(const YAML::Node& node) {
   return node.Tag() == "!";
 }
@@ -213,7 +224,7 @@ std::string FieldNode::describe() const {
   }
   const std::string& text = node_.Scalar();
   if (isQuoted(node_)) return "the string \"" + text + "\"";
-  if (parseNumberText(text).kind != NumberKind::Invalid) return text;
+  if (parseNumberText(text).kind != NumberKind::Invalid || isBoolText(text)) return text;
   return "\"" + text + "\"";
 }
 
@@ -254,6 +265,12 @@ int FieldNode::asInt(int min, int max) const {
     fail("must be an integer in " + std::to_string(min) + ".." + std::to_string(max) + ", found " +
          node_.Scalar());
   return static_cast<int>(*v);
+}
+
+bool FieldNode::asBool() const {
+  if (node_.IsScalar() && !isQuoted(node_))
+    if (const std::optional<bool> b = parseBoolText(node_.Scalar())) return *b;
+  fail("expected true or false, found " + describe());
 }
 
 std::vector<int> FieldNode::asIntegers(std::initializer_list<std::string_view> names,
@@ -300,20 +317,30 @@ Rgb FieldNode::asColor() const {
 
 MapReader::MapReader(const FieldNode& node, std::initializer_list<std::string_view> allowed)
     : self_(node) {
+  readEntries(&allowed);
+}
+
+MapReader::MapReader(const FieldNode& node) : self_(node) {
+  readEntries(nullptr);
+}
+
+void MapReader::readEntries(const std::initializer_list<std::string_view>* allowed) {
+  const FieldNode& node = self_;
   const YAML::Node& map = node.node();
   if (!map.IsMap()) node.fail("expected a map, found " + node.describe());
   for (auto it = map.begin(); it != map.end(); ++it) {
     const FieldNode key(it->first, node.file(), node.path(), node.mark());
     if (!it->first.IsScalar()) key.fail("expected a key name, found " + key.describe());
     const std::string& name = it->first.Scalar();
-    bool known = false;
-    for (std::string_view a : allowed) known = known || a == name;
+    bool known = allowed == nullptr;
+    if (allowed)
+      for (std::string_view a : *allowed) known = known || a == name;
     if (!known) {
       std::string message = "unknown key \"" + name + "\"";
-      if (const std::optional<std::string> near = nearestWord(name, allowed))
+      if (const std::optional<std::string> near = nearestWord(name, *allowed))
         message += " (did you mean \"" + *near + "\"?)";
       else
-        message += "; valid keys: " + joinKeys(allowed);
+        message += "; valid keys: " + joinKeys(*allowed);
       key.fail(message);
     }
     for (const Entry& e : entries_)
@@ -350,6 +377,24 @@ int MapReader::integer(std::string_view key, int fallback, int min, int max) con
 Rgb MapReader::color(std::string_view key, Rgb fallback) const {
   const std::optional<FieldNode> value = find(key);
   return value ? value->asColor() : fallback;
+}
+
+bool MapReader::boolean(std::string_view key, bool fallback) const {
+  const std::optional<FieldNode> value = find(key);
+  return value ? value->asBool() : fallback;
+}
+
+std::vector<std::string> MapReader::keys() const {
+  std::vector<std::string> out;
+  for (const Entry& e : entries_) out.push_back(e.key);
+  return out;
+}
+
+FieldNode MapReader::keyField(std::string_view key) const {
+  for (const Entry& e : entries_)
+    if (e.key == key)
+      return FieldNode(YAML::Node(), self_.file(), childPath(self_.path(), key), e.keyMark);
+  return FieldNode(YAML::Node(), self_.file(), childPath(self_.path(), key), self_.mark());
 }
 
 }  // namespace fleet

@@ -70,6 +70,8 @@ class FieldNode {
   double asNumber(const NumberRange& range) const;
   /// An integer in [min, max] written without a fraction.
   int asInt(int min, int max) const;
+  /// `true` or `false` (also `True`, `TRUE`, `False`, `FALSE`), unquoted; fails on anything else.
+  bool asBool() const;
   /// A list of exactly names.size() integers, e.g. a rect `[x0, y0, x1, y1]` (`what` names
   /// the expected form in messages; a bad element is reported by its name, at its position).
   std::vector<int> asIntegers(std::initializer_list<std::string_view> names,
@@ -91,6 +93,9 @@ class MapReader {
  public:
   /// Fails unless `node` is a map with keys from `allowed` (unknown keys get a "did you mean").
   MapReader(const FieldNode& node, std::initializer_list<std::string_view> allowed);
+  /// Fails unless `node` is a map with scalar keys, each at most once; any key names allowed
+  /// (for maps keyed by user names, such as `expect.robots`).
+  explicit MapReader(const FieldNode& node);
 
   /// The map itself.
   const FieldNode& self() const { return self_; }
@@ -107,6 +112,13 @@ class MapReader {
   int integer(std::string_view key, int fallback, int min, int max) const;
   /// A colour at `key`, or `fallback` if absent.
   Rgb color(std::string_view key, Rgb fallback) const;
+  /// A boolean at `key`, or `fallback` if absent.
+  bool boolean(std::string_view key, bool fallback) const;
+
+  /// The keys in file order.
+  std::vector<std::string> keys() const;
+  /// The key itself as a node: path `path.key`, positioned at the key (for errors about the key).
+  FieldNode keyField(std::string_view key) const;
 
  private:
   struct Entry {
@@ -114,6 +126,8 @@ class MapReader {
     YAML::Mark keyMark;
     YAML::Node value;
   };
+  void readEntries(const std::initializer_list<std::string_view>* allowed);
+
   FieldNode self_;
   std::vector<Entry> entries_;
 };

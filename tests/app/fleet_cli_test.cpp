@@ -189,5 +189,80 @@ TEST(FleetValidate, OkOrTheErrorWithExitStatus) {
   EXPECT_NE(r.err.find("robots[0].goal"), std::string::npos) << r.err;
 }
 
+std::string readFile(const std::string& path) {
+  std::string text;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+    std::fclose(f);
+  }
+  return text;
+}
+
+TEST(FleetRun, WritesSummaryTraceAndPaths) {
+  const std::string out = ::testing::TempDir() + "fleet_run_single_dynamic";
+  const CliRun r =
+      runFleet(std::string("run ") +
+               FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml --no-frames --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  EXPECT_EQ(summary["world"], "single_dynamic");
+  EXPECT_EQ(summary["status"], "ok");
+  for (const char* key : {"time", "makespan", "robot_robot_contacts", "robot_obstacle_contacts",
+                          "performance_index", "frames_written", "robots"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  const auto& jay = summary["robots"][0];
+  EXPECT_EQ(jay["name"], "Jay");
+  EXPECT_TRUE(jay["reached_goal"].get<bool>());
+  EXPECT_GE(jay["replans"].get<int>(), 1);
+  const auto trace = splitLines(readFile(out + "/trace.csv"));
+  ASSERT_GT(trace.size(), 100u);
+  EXPECT_EQ(trace[0], "t,robot,x,y,vx,vy,mode");
+  EXPECT_EQ(trace[1].rfind("0.0166666", 0), 0u) << trace[1];
+  const auto paths = nlohmann::json::parse(readFile(out + "/paths.json"));
+  EXPECT_GE(paths["robots"][0]["paths"].size(), 2u);
+  EXPECT_EQ(paths["robots"][0]["paths"][0]["reason"], "initial");
+  // a second run gives byte-identical files
+  const std::string again = out + "_again";
+  ASSERT_EQ(runFleet(std::string("run ") +
+                     FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml --no-frames --out " + again)
+                .status,
+            0);
+  for (const char* file : {"/summary.json", "/trace.csv", "/paths.json"})
+    EXPECT_EQ(readFile(out + file), readFile(again + file)) << file;
+}
+
+TEST(FleetRun, CheckFailsWithAReadableListAndJunit) {
+  const std::string dir = ::testing::TempDir();
+  const std::string world = dir + "too_strict.yaml";
+  std::FILE* f = std::fopen(world.c_str(), "w");
+  std::fputs(
+      "name: too_strict\ngrid: {width: 10, height: 3}\nrobots:\n"
+      "  - {name: Ana, start: [0, 1], goal: [9, 1]}\n"
+      "expect: {max_makespan: 5, robots: {Ana: {min_replans: 1}}}\n",
+      f);
+  std::fclose(f);
+  const std::string junit = dir + "too_strict_junit.xml";
+  const CliRun r =
+      runFleet("run " + world + " --no-frames --check --out " + dir + "ts --junit " + junit);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("makespan: expected <= 5, got 9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robots.Ana.replans: expected >= 1, got 0"), std::string::npos) << r.out;
+  const std::string xml = readFile(junit);
+  EXPECT_NE(xml.find("<failure"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("too_strict"), std::string::npos);
+}
+
+TEST(FleetRun, BadWorldIsRejectedBeforeAnythingRuns) {
+  const std::string out = ::testing::TempDir() + "fleet_run_never";
+  const CliRun r =
+      runFleet(std::string("run ") +
+               FLEET_SOURCE_DIR "/worlds/showcase.yaml /nonexistent.yaml --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent.yaml: cannot open"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(out + "/showcase/summary.json"), "");
+}
+
 }  // namespace
 }  // namespace fleet

@@ -1,1 +1,1 @@
-# tests for comms/ (being written)
+fleet_test(comms_test SOURCES message_bus_test.cpp DEPS fleet::comms)

@@ -1,1 +1,1 @@
-# tests for control/ (being written)
+fleet_test(control_test SOURCES path_follower_test.cpp DEPS fleet::control)

@@ -1,1 +1,1 @@
-# tests for sensing/ (being written)
+fleet_test(sensing_test SOURCES sensor_test.cpp DEPS fleet::sensing)

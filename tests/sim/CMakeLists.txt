@@ -1,1 +1,2 @@
-# tests for sim/ (being written)
+fleet_test(expectations_test SOURCES expectations_test.cpp DEPS fleet::sim)
+fleet_test(simulation_test SOURCES simulation_test.cpp DEPS fleet::sim fleet::world)

@@ -116,7 +116,7 @@ TEST(WorldErrors, UnknownRobotKeySuggestsNearest) {
 
 TEST(WorldErrors, UnknownKeyWithoutNearMatchListsValidKeys) {
   EXPECT_EQ(errorOf(withRobot(kJay, "sim: {dt: 0.1, wobble: 3}\n")),
-            "inline.yaml:4:16: sim: unknown key \"wobble\"; valid keys: dt, max_time");
+            "inline.yaml:4:16: sim: unknown key \"wobble\"; valid keys: dt, max_time, sensor_rate");
 }
 
 TEST(WorldErrors, UnknownNestedKeys) {

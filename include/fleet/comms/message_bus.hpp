@@ -30,10 +30,10 @@ using MessageBody = std::variant<PathMessage>;
 
 /// A message with its sender and the time it was sent.
 struct Envelope {
-  int sender = 0;       ///< robot id
-  double sentAt = 0.0;  ///< simulated seconds
+  int sender = 0;              ///< robot id
+  double sentAt = 0.0;         ///< simulated seconds
   std::uint64_t sequence = 0;  ///< global send order (ties broken deterministically)
-  MessageBody body;     ///< the payload
+  MessageBody body;            ///< the payload
 };
 
 /// A reliable broadcast bus: every message reaches every other agent, in send order, at the
@@ -54,8 +54,8 @@ class MessageBus {
  private:
   int agents_;
   std::uint64_t sequence_ = 0;
-  std::vector<Envelope> pending_;                 // broadcast, not yet flushed
-  std::vector<std::vector<Envelope>> inboxes_;    // per receiver, delivered
+  std::vector<Envelope> pending_;               // broadcast, not yet flushed
+  std::vector<std::vector<Envelope>> inboxes_;  // per receiver, delivered
 };
 
 }  // namespace fleet

@@ -20,7 +20,8 @@ class PathFollower {
   /// The velocity (cells/s) to command for the next step of dt seconds from `position`:
   /// zero when halted or done; otherwise the one that lands exactly on the path point
   /// `progress() + speed * dt` along it (never past the last waypoint, so no overshoot).
-  /// Advances progress() unless halted.
+  /// Advances progress() unless halted. Small drift is corrected within the step; a robot
+  /// pushed more than 0.05 cells off its path point returns to it at the fixed speed first.
   Vec2 command(const Vec2& position, double dt, bool halted);
 
   /// Distance walked along the current path (cells).

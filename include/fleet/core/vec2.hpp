@@ -11,7 +11,9 @@ namespace fleet {
 using Vec2 = Eigen::Vector2d;
 
 /// The centre of a cell.
-inline Vec2 centreOf(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
+inline Vec2 centreOf(Cell c) {
+  return {static_cast<double>(c.x), static_cast<double>(c.y)};
+}
 
 /// The cell containing a position (ties at cell borders go up/right).
 Cell cellContaining(const Vec2& p);

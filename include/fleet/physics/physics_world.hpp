@@ -15,9 +15,9 @@ namespace fleet {
 
 /// A static obstacle body: an inclusive rectangle of blocked cells.
 struct ObstacleBlock {
-  Cell lo;            ///< lower-left cell
-  Cell hi;            ///< upper-right cell (inclusive)
-  int source = 0;     ///< 0 = prior map / `obstacles`, 1 = `hidden_obstacles`, 2 = a drop
+  Cell lo;              ///< lower-left cell
+  Cell hi;              ///< upper-right cell (inclusive)
+  int source = 0;       ///< 0 = prior map / `obstacles`, 1 = `hidden_obstacles`, 2 = a drop
   int eventIndex = -1;  ///< index into WorldSpec::events for drops, else -1
 };
 
@@ -25,10 +25,10 @@ struct ObstacleBlock {
 struct ContactEvent {
   /// Kinds of contact.
   enum class Kind : std::uint8_t { RobotRobot, RobotObstacle };
-  double time = 0.0;   ///< simulated seconds
+  double time = 0.0;  ///< simulated seconds
   Kind kind = Kind::RobotRobot;
-  int robot = 0;       ///< robot id (index in WorldSpec::robots); the lower id for RobotRobot
-  int other = 0;       ///< the other robot's id, or the obstacle block's index
+  int robot = 0;  ///< robot id (index in WorldSpec::robots); the lower id for RobotRobot
+  int other = 0;  ///< the other robot's id, or the obstacle block's index
 };
 
 /// Box2D world: robots are dynamic bodies with square fixtures (side = robot size, cells),

@@ -33,8 +33,8 @@ struct Discrepancies {
 
 /// Sensor settings of one robot.
 struct SensorSpec {
-  double range = 3.0;        ///< cells: a cell is in range if its centre is within this distance
-  bool lineOfSight = true;   ///< cells hidden behind obstacles are not seen
+  double range = 3.0;       ///< cells: a cell is in range if its centre is within this distance
+  bool lineOfSight = true;  ///< cells hidden behind obstacles are not seen
 };
 
 /// Senses the cells in range of `position`, compares them with `belief` (1 = blocked),

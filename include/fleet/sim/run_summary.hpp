@@ -15,13 +15,13 @@ struct HaltInterval {
 
 /// One robot's outcome.
 struct RobotSummary {
-  std::string name;            ///< robot name
-  bool reachedGoal = false;    ///< true if it arrived
-  bool unreachable = false;    ///< true if its goal became unreachable (it halted)
-  double arrivalTime = 0.0;    ///< seconds; the end time if it never arrived
-  double pathLength = 0.0;     ///< cells actually travelled
-  double idleTime = 0.0;       ///< seconds halted before arriving
-  int replans = 0;             ///< D* repairs after sensed changes
+  std::string name;                 ///< robot name
+  bool reachedGoal = false;         ///< true if it arrived
+  bool unreachable = false;         ///< true if its goal became unreachable (it halted)
+  double arrivalTime = 0.0;         ///< seconds; the end time if it never arrived
+  double pathLength = 0.0;          ///< cells actually travelled
+  double idleTime = 0.0;            ///< seconds halted before arriving
+  int replans = 0;                  ///< D* repairs after sensed changes
   std::vector<HaltInterval> halts;  ///< when it halted
 };
 

@@ -31,30 +31,30 @@ struct CoordinationSpec {
 
 /// Fixed-step simulation settings.
 struct SimSpec {
-  double dt = 1.0 / 60.0;  ///< seconds per physics step
-  double maxTime = 300.0;  ///< seconds of simulated time before status `timeout`
+  double dt = 1.0 / 60.0;    ///< seconds per physics step
+  double maxTime = 300.0;    ///< seconds of simulated time before status `timeout`
   double sensorRate = 10.0;  ///< sensing passes per simulated second (and at every drop)
 };
 
 /// Expectations about one robot's run (`expect.robots.NAME`); unset fields are not checked.
 struct RobotExpectSpec {
-  std::string name;                       ///< robot name (must exist)
-  std::optional<bool> reachesGoal;        ///< `reaches_goal`
-  std::optional<double> maxArrivalTime;   ///< `max_arrival_time`, seconds
-  std::optional<double> maxIdleTime;      ///< `max_idle_time`, seconds
-  std::optional<int> minReplans;          ///< `min_replans`
-  std::optional<int> maxReplans;          ///< `max_replans`
+  std::string name;                      ///< robot name (must exist)
+  std::optional<bool> reachesGoal;       ///< `reaches_goal`
+  std::optional<double> maxArrivalTime;  ///< `max_arrival_time`, seconds
+  std::optional<double> maxIdleTime;     ///< `max_idle_time`, seconds
+  std::optional<int> minReplans;         ///< `min_replans`
+  std::optional<int> maxReplans;         ///< `max_replans`
 };
 
 /// A world's regression expectations (`expect:`), checked by `fleet run --check`.
 struct ExpectSpec {
-  bool present = false;                       ///< true when the world has an `expect:` block
-  std::optional<std::string> status;          ///< `status`: ok|timeout|unreachable|deadlock
-  std::optional<bool> allArrive;              ///< `all_arrive`
-  std::optional<double> maxMakespan;          ///< `max_makespan`, seconds
-  std::optional<int> maxRobotRobotContacts;   ///< `robot_robot_contacts` (at most)
+  bool present = false;                         ///< true when the world has an `expect:` block
+  std::optional<std::string> status;            ///< `status`: ok|timeout|unreachable|deadlock
+  std::optional<bool> allArrive;                ///< `all_arrive`
+  std::optional<double> maxMakespan;            ///< `max_makespan`, seconds
+  std::optional<int> maxRobotRobotContacts;     ///< `robot_robot_contacts` (at most)
   std::optional<int> maxRobotObstacleContacts;  ///< `robot_obstacle_contacts` (at most)
-  std::vector<RobotExpectSpec> robots;        ///< per-robot expectations, in file order
+  std::vector<RobotExpectSpec> robots;          ///< per-robot expectations, in file order
 };
 
 /// Frame output settings.

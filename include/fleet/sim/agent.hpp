@@ -1,0 +1,91 @@
+#pragma once
+
+// One agent per robot: its own belief map, its own D*, its own velocity layer, and what it
+// heard from the others. Agents share nothing but messages on the bus.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fleet/comms/message_bus.hpp"
+#include "fleet/control/path_follower.hpp"
+#include "fleet/core/grid.hpp"
+#include "fleet/core/vec2.hpp"
+#include "fleet/planning/grid_planner.hpp"
+#include "fleet/sensing/sensor.hpp"
+#include "fleet/world/world_spec.hpp"
+
+namespace fleet {
+
+/// What a robot is doing.
+enum class RobotMode : std::uint8_t {
+  Moving,       ///< following its path at its fixed speed
+  Halted,       ///< stopped before its goal (waiting)
+  Arrived,      ///< at its goal
+  Unreachable,  ///< its goal cannot be reached on what it knows: halted for good
+};
+
+/// Lower-case name of a mode as written in trace.csv (`moving`, `halted`, ...).
+const char* toString(RobotMode mode);
+
+/// A path an agent adopted, and why.
+struct PathRecord {
+  double time = 0.0;             ///< simulated seconds when it was made
+  std::string reason;            ///< `initial` or `sensed`
+  std::vector<Cell> cells;       ///< from the cell it planned from to the goal
+  double cost = 0.0;             ///< D* cost of the path
+  std::uint64_t expansions = 0;  ///< D* expansions spent making it
+};
+
+/// One robot's planner, belief and velocity layer.
+class RobotAgent {
+ public:
+  /// The agent of robot `id` of `world`, believing the prior map.
+  RobotAgent(int id, const WorldSpec& world);
+
+  /// Robot id (index in WorldSpec::robots).
+  int id() const { return id_; }
+  /// Plans from the start cell and broadcasts the timed path (seed steps 1-2).
+  void planInitial(double time, MessageBus& bus);
+  /// Senses at `position` and, if the world differs from its belief, calls MODIFY-COST on
+  /// the changed cells, repairs its plan from where it is and broadcasts the new path.
+  /// Returns true when it repaired.
+  bool senseAndRepair(const WorldProbe& world, const Vec2& position, double time, MessageBus& bus);
+  /// Takes the messages delivered to it (other robots' paths).
+  void receive(MessageBus& bus);
+  /// The velocity for the next step (cells/s); marks arrival when the path is done.
+  Vec2 command(const Vec2& position, double dt);
+
+  /// Current mode.
+  RobotMode mode() const { return mode_; }
+  /// Every path it adopted, oldest first.
+  const std::vector<PathRecord>& paths() const { return paths_; }
+  /// Its belief map (1 = blocked).
+  const Grid<std::uint8_t>& belief() const { return belief_; }
+  /// The latest path each other robot broadcast, by sender id.
+  const std::map<int, PathMessage>& othersPaths() const { return othersPaths_; }
+  /// Repairs made after sensed changes.
+  int replans() const { return replans_; }
+  /// The velocity layer (its progress along the current path).
+  const PathFollower& follower() const { return follower_; }
+
+ private:
+  // adopts a planned path: follower from `position`, record, broadcast
+  void adopt(const GridPlan& plan, const Vec2& position, double time, const char* reason,
+             MessageBus& bus);
+
+  int id_;
+  RobotSpec spec_;
+  SensorSpec sensor_;
+  Grid<std::uint8_t> belief_;
+  std::unique_ptr<GridPlanner> planner_;
+  PathFollower follower_;
+  RobotMode mode_ = RobotMode::Moving;
+  std::vector<PathRecord> paths_;
+  std::map<int, PathMessage> othersPaths_;
+  int replans_ = 0;
+};
+
+}  // namespace fleet

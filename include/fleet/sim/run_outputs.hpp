@@ -1,0 +1,27 @@
+#pragma once
+
+// Writing a run's outputs: summary.json, trace.csv, paths.json. Each file is written to a
+// temporary name in the same directory and renamed, so a reader never sees half a file.
+
+#include <string>
+
+#include "fleet/sim/run_summary.hpp"
+#include "fleet/sim/simulation.hpp"
+
+namespace fleet {
+
+/// summary.json text (keys in the documented order, numbers shortest round-trip).
+std::string summaryJson(const RunSummary& summary);
+/// trace.csv text: `t,robot,x,y,vx,vy,mode`, one row per robot per step.
+std::string traceCsv(const Simulation& sim);
+/// paths.json text: each robot's first path and every repaired path, with when it was made.
+std::string pathsJson(const Simulation& sim);
+
+/// Writes `text` to `path` atomically (temporary file + rename); throws std::runtime_error
+/// naming the path and the OS error on failure.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+/// Creates `dir` (and parents) and writes summary.json, trace.csv and paths.json into it.
+void writeRunOutputs(const Simulation& sim, const std::string& dir);
+
+}  // namespace fleet

@@ -1,0 +1,85 @@
+#pragma once
+
+// The fixed-step loop that ties the agents, the Box2D world, sensing, drops and the bus
+// together. Simulated time only: nothing here reads the wall clock.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fleet/comms/message_bus.hpp"
+#include "fleet/physics/physics_world.hpp"
+#include "fleet/sim/agent.hpp"
+#include "fleet/sim/run_summary.hpp"
+#include "fleet/world/world_spec.hpp"
+
+namespace fleet {
+
+/// One row of trace.csv: a robot's state at the end of a step.
+struct TraceRow {
+  double time = 0.0;                   ///< simulated seconds
+  int robot = 0;                       ///< robot id
+  Vec2 position;                       ///< cells
+  Vec2 velocity;                       ///< cells/s (the command of the step that ended)
+  RobotMode mode = RobotMode::Moving;  ///< mode after the step
+};
+
+/// A run of one world: construct, then step() until finished() (or call run()).
+class Simulation {
+ public:
+  /// Builds the true world and one agent per robot; every agent plans and broadcasts.
+  explicit Simulation(const WorldSpec& world);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// One fixed step: drops due, message delivery, sensing and repair, velocity commands,
+  /// the physics step, arrivals. Does nothing once finished().
+  void step();
+  /// Steps until finished(); returns the summary.
+  const RunSummary& run();
+  /// True when every robot arrived or is unreachable, or sim.max_time was reached.
+  bool finished() const { return finished_; }
+
+  /// Simulated seconds (step count x dt).
+  double time() const;
+  /// Steps taken.
+  std::uint64_t steps() const { return steps_; }
+  /// The world being run.
+  const WorldSpec& world() const { return world_; }
+  /// The true world.
+  const PhysicsWorld& physics() const { return *physics_; }
+  /// The agents, by robot id.
+  const std::vector<std::unique_ptr<RobotAgent>>& agents() const { return agents_; }
+  /// Drops that have happened (indices into WorldSpec::events), in order.
+  const std::vector<int>& dropsDone() const { return dropsDone_; }
+  /// The trace so far (one row per robot per step).
+  const std::vector<TraceRow>& trace() const { return trace_; }
+  /// The summary (complete once finished()).
+  const RunSummary& summary() const { return summary_; }
+  /// Keep a trace row per robot per step (default on).
+  void setRecordTrace(bool on) { recordTrace_ = on; }
+
+ private:
+  void sense(bool force);
+  void finish(const std::string& status);
+
+  const WorldSpec& world_;
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::unique_ptr<WorldProbe> probe_;
+  MessageBus bus_;
+  std::vector<std::unique_ptr<RobotAgent>> agents_;
+  std::uint64_t steps_ = 0;
+  std::uint64_t maxSteps_ = 0;
+  std::uint64_t senseEvery_ = 1;
+  std::size_t nextEvent_ = 0;
+  std::vector<int> dropsDone_;
+  std::vector<TraceRow> trace_;
+  bool recordTrace_ = true;
+  bool finished_ = false;
+  RunSummary summary_;
+  std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
+};
+
+}  // namespace fleet

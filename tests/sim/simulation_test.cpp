@@ -1,0 +1,156 @@
+#include "fleet/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fleet/sim/run_outputs.hpp"
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+namespace {
+
+WorldSpec scenario(const std::string& name) {
+  return loadWorld(std::string(FLEET_SOURCE_DIR "/worlds/") + name + ".yaml");
+}
+
+TEST(Simulation, ReportScenariosArriveWithoutContacts) {
+  for (const char* name : {"showcase", "single_static", "single_dynamic"}) {
+    SCOPED_TRACE(name);
+    const WorldSpec world = scenario(name);
+    Simulation sim(world);
+    const RunSummary& s = sim.run();
+    EXPECT_EQ(s.status, "ok");
+    EXPECT_EQ(s.robotRobotContacts, 0);
+    EXPECT_EQ(s.robotObstacleContacts, 0);
+    for (const RobotSummary& r : s.robots) {
+      EXPECT_TRUE(r.reachedGoal) << r.name;
+      EXPECT_GT(r.arrivalTime, 0.0);
+      EXPECT_LE(r.arrivalTime, s.makespan);
+    }
+  }
+}
+
+TEST(Simulation, SingleDynamicSensesTheDropAndReplansAroundIt) {
+  const WorldSpec world = scenario("single_dynamic");
+  ASSERT_EQ(world.events.size(), 1u);
+  Simulation sim(world);
+  sim.run();
+  const RobotAgent& jay = *sim.agents()[0];
+  ASSERT_GE(jay.paths().size(), 2u);
+  EXPECT_GE(jay.replans(), 1);
+  // the first path crosses the dropped cells, the last one does not
+  auto crossesDrop = [&](const std::vector<Cell>& cells) {
+    for (Cell c : cells)
+      for (Cell d : world.events[0].obstacle.cells)
+        if (c == d) return true;
+    return false;
+  };
+  EXPECT_TRUE(crossesDrop(jay.paths().front().cells));
+  EXPECT_FALSE(crossesDrop(jay.paths().back().cells));
+  EXPECT_GE(jay.paths()[1].time, world.events[0].at);
+  EXPECT_EQ(sim.summary().robots[0].replans, jay.replans());
+  // the robot's own belief now holds the drop; the prior map did not
+  for (Cell d : world.events[0].obstacle.cells) EXPECT_FALSE(world.blocked[d]);
+}
+
+TEST(Simulation, SameInputsGiveByteIdenticalOutputs) {
+  const WorldSpec world = scenario("single_dynamic");
+  Simulation a(world);
+  Simulation b(world);
+  a.run();
+  b.run();
+  EXPECT_EQ(summaryJson(a.summary()), summaryJson(b.summary()));
+  EXPECT_EQ(traceCsv(a), traceCsv(b));
+  EXPECT_EQ(pathsJson(a), pathsJson(b));
+  EXPECT_EQ(a.physics().stateHash(), b.physics().stateHash());
+}
+
+TEST(Simulation, GoalSealedByADropEndsUnreachableNotInAHang) {
+  const WorldSpec world = parseWorld(R"(
+name: sealed
+grid: {width: 12, height: 5}
+events:
+  - {at: 1.0, drop: {cells: [[10, 1], [10, 2], [10, 3], [11, 1], [11, 3]]}}
+robots:
+  - {name: Ana, start: [0, 2], goal: [11, 2], sensor_range: 4}
+sim: {max_time: 100}
+)",
+                                     "sealed.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "unreachable");
+  EXPECT_LT(s.time, 20.0);
+  ASSERT_EQ(s.robots.size(), 1u);
+  EXPECT_TRUE(s.robots[0].unreachable);
+  EXPECT_FALSE(s.robots[0].reachedGoal);
+  ASSERT_FALSE(s.robots[0].halts.empty());
+  EXPECT_DOUBLE_EQ(s.robots[0].halts.back().to, s.time);
+  EXPECT_EQ(s.robotObstacleContacts, 0);
+}
+
+TEST(Simulation, MaxTimeEndsTheRunWithTimeout) {
+  const WorldSpec world = parseWorld(R"(
+name: long
+grid: {width: 30, height: 3}
+robots:
+  - {name: Ana, start: [0, 1], goal: [29, 1]}
+sim: {max_time: 5}
+)",
+                                     "long.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "timeout");
+  EXPECT_NEAR(s.time, 5.0, 1e-9);
+  EXPECT_FALSE(s.robots[0].reachedGoal);
+  EXPECT_NEAR(s.robots[0].pathLength, 5.0, 1e-6);  // 1 cell/s for 5 s
+}
+
+TEST(Simulation, HiddenObstacleOnThePathIsSensedAndAvoided) {
+  const WorldSpec world = parseWorld(R"(
+name: hidden
+grid: {width: 15, height: 7}
+hidden_obstacles:
+  - {rect: [7, 1, 7, 5]}
+robots:
+  - {name: Ana, start: [0, 3], goal: [14, 3]}
+)",
+                                     "hidden.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_GE(s.robots[0].replans, 1);
+  EXPECT_EQ(s.robotObstacleContacts, 0);
+  EXPECT_GT(s.robots[0].pathLength, 14.0 + 1.0);  // it went round
+}
+
+TEST(Simulation, RobotsDrivenIntoEachOtherAreCounted) {
+  // no coordination yet: two robots swapping along one row meet head on
+  const WorldSpec world = parseWorld(R"(
+name: headon
+grid: {width: 9, height: 1}
+robots:
+  - {name: Ana, start: [0, 0], goal: [8, 0]}
+  - {name: Ben, start: [8, 0], goal: [0, 0]}
+sim: {max_time: 20}
+)",
+                                     "headon.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_GE(s.robotRobotContacts, 1);
+}
+
+TEST(Simulation, AgentsHearEachOthersPaths) {
+  const WorldSpec world = scenario("crossing");
+  Simulation sim(world);
+  sim.step();
+  const auto& heard = sim.agents()[0]->othersPaths();
+  ASSERT_EQ(heard.count(1), 1u);
+  EXPECT_EQ(sim.agents()[1]->othersPaths().count(0), 1u);
+  const PathMessage& stella = heard.at(1);
+  EXPECT_DOUBLE_EQ(stella.path.front().time, 0.0);
+  EXPECT_NEAR(stella.path.back().time, 20.0, 1e-9);  // 20 diagonal steps at sqrt(2) cells/s
+}
+
+}  // namespace
+}  // namespace fleet
