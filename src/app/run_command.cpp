@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -60,9 +61,16 @@ int runWorlds(const RunOptions& o) {
     if (o.check) {
       CheckedRun run{world.name, o.worlds[i], sim.summary(), {}, world.expect.present};
       if (world.expect.present) run.failures = checkExpectations(world.expect, sim.summary());
-      // formatFailures ends each line with a newline
-      std::printf("  check: %s", world.expect.present ? formatFailures(run.failures).c_str()
-                                                      : "no expect: block in the world\n");
+      if (!world.expect.present) {
+        std::printf("  check: no expect: block in the world\n");
+      } else if (run.failures.empty()) {
+        std::printf("  check: all expectations hold\n");
+      } else {
+        // formatFailures gives one "  field: expected ..., got ..." line per failure
+        std::printf("  check: %zu failed\n", run.failures.size());
+        std::istringstream lines(formatFailures(run.failures));
+        for (std::string line; std::getline(lines, line);) std::printf("  %s\n", line.c_str());
+      }
       allHold = allHold && run.failures.empty();
       checked.push_back(std::move(run));
     }

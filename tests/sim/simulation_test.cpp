@@ -66,6 +66,17 @@ TEST(Simulation, SameInputsGiveByteIdenticalOutputs) {
   EXPECT_EQ(a.physics().stateHash(), b.physics().stateHash());
 }
 
+TEST(Simulation, SingleDynamicFinalPosesMatchTheGoldenHash) {
+  // FNV-1a over the final robot positions and velocities (PhysicsWorld::stateHash) after
+  // the whole single_dynamic run: any change to planning, sensing, control or physics that
+  // moves Jay by one bit shows up here. Debian 12 x86-64, Box2D 2.4.1; update deliberately.
+  const WorldSpec world = scenario("single_dynamic");
+  Simulation sim(world);
+  sim.run();
+  EXPECT_EQ(sim.steps(), 2233u);
+  EXPECT_EQ(sim.physics().stateHash(), 0x46a23dd7b6a40f75ull);
+}
+
 TEST(Simulation, GoalSealedByADropEndsUnreachableNotInAHang) {
   const WorldSpec world = parseWorld(R"(
 name: sealed
