@@ -22,6 +22,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 fleet_module(core
   SOURCES src/core/diagnostic.cpp src/core/vec2.cpp
@@ -52,11 +57,18 @@ fleet_module(sim
           src/sim/expectations.cpp
   DEPS fleet::planning fleet::comms fleet::sensing fleet::physics fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
+fleet_module(render
+  SOURCES src/render/image.cpp src/render/scene.cpp src/render/renderer.cpp
+          src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
+          src/render/frame_recorder.cpp
+  DEPS fleet::core fleet::sim Threads::Threads)
+# only render/ sees GL, OSMesa, libpng and FreeType
+target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
                      src/app/validate_command.cpp src/app/run_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fleet PRIVATE fleet::sim fleet::planning fleet::world CLI11::CLI11
+target_link_libraries(fleet PRIVATE fleet::render fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 fleet_warnings(fleet)
 

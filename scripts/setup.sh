@@ -5,7 +5,8 @@
 # may be set in the environment.
 
 FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
-                libbenchmark-dev libeigen3-dev libbox2d-dev)
+                libbenchmark-dev libeigen3-dev libbox2d-dev libosmesa6-dev libpng-dev
+                libfreetype-dev fonts-dejavu-core pkg-config)
 
 fleet_install_packages() {
   local missing=()

@@ -1,15 +1,23 @@
 // `fleet run`: simulate worlds headless and write their outputs; optionally check each
 // world's `expect:` block (exit 1 on any failure) and write a JUnit report.
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
@@ -24,7 +32,66 @@ struct RunOptions {
   bool noFrames = false;
   bool check = false;
   std::string junit;
+  std::string size;  // WxH, default the world's render size
+  std::string view;  // perspective | top, default the world's
+  bool video = false;
 };
+
+// "WxH" -> (w, h); throws an InputError naming --size
+std::pair<int, int> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos)
+    argumentError("--size", "expected WxH, e.g. 800x800, got \"" + text + "\"");
+  const auto w = parseIntegers(text.substr(0, x), 1, "--size", "WxH");
+  const auto h = parseIntegers(text.substr(x + 1), 1, "--size", "WxH");
+  if (w[0] < 16 || h[0] < 16 || w[0] > 8192 || h[0] > 8192)
+    argumentError("--size", "each side must be 16..8192 pixels, got " + text);
+  return {w[0], h[0]};
+}
+
+// simulates, rendering frames if asked; prints a progress line on a terminal
+void simulate(Simulation& sim, FrameRecorder* frames) {
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const auto began = std::chrono::steady_clock::now();
+  auto lastReport = began;
+  bool reported = false;
+  if (frames != nullptr) frames->capture();
+  while (!sim.finished()) {
+    sim.step();
+    if (frames != nullptr) frames->capture(sim.finished());
+    if (!tty || (sim.steps() & 63) != 0) continue;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - began < std::chrono::seconds(1) || now - lastReport < std::chrono::milliseconds(250))
+      continue;
+    lastReport = now;
+    reported = true;
+    std::fprintf(stderr, "\r%s: t = %.1f s simulated, %d frames", sim.world().name.c_str(),
+                 sim.time(), frames != nullptr ? frames->framesRendered() : 0);
+  }
+  if (reported) std::fprintf(stderr, "\n");
+}
+
+// frames -> run.mp4 through ffmpeg, if it is installed
+void writeVideo(const std::string& dir, double fps) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    std::printf("  video: ffmpeg is not installed (apt-get install ffmpeg); no run.mp4\n");
+    return;
+  }
+  const std::string rate = std::to_string(fps);
+  const std::string pattern = dir + "/frames/frame_%06d.png";
+  const std::string output = dir + "/run.mp4";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execlp("ffmpeg", "ffmpeg", "-y", "-loglevel", "error", "-framerate", rate.c_str(), "-i",
+           pattern.c_str(), "-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf",
+           "pad=ceil(iw/2)*2:ceil(ih/2)*2", output.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(output + ": ffmpeg failed");
+  std::printf("  video: %s\n", output.c_str());
+}
 
 void printSummary(const RunSummary& s, double wallSeconds, const std::string& dir) {
   std::printf(
@@ -53,11 +120,28 @@ int runWorlds(const RunOptions& o) {
     if (worlds.size() > 1 && !o.out.empty()) dir = o.out + "/" + world.name;
     const auto began = std::chrono::steady_clock::now();
     Simulation sim(world);
-    sim.run();
+    std::unique_ptr<FrameRecorder> frames;
+    FrameOptions frameOptions;
+    if (!o.noFrames) {
+      frameOptions.width = world.render.width;
+      frameOptions.height = world.render.height;
+      if (!o.size.empty()) std::tie(frameOptions.width, frameOptions.height) = parseSize(o.size);
+      const std::string view = o.view.empty() ? world.render.view : o.view;
+      frameOptions.view = view == "top" ? SceneCamera::Kind::Top : SceneCamera::Kind::Perspective;
+      frameOptions.fps = world.render.fps;
+      frameOptions.dir = dir + "/frames";
+      frames = std::make_unique<FrameRecorder>(sim, frameOptions);
+    }
+    simulate(sim, frames.get());
+    RunSummary summary = sim.summary();
+    if (frames) summary.framesWritten = frames->finish();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    writeRunOutputs(sim, dir);
-    printSummary(sim.summary(), wall, dir);
+    writeRunOutputs(sim, summary, dir);
+    printSummary(summary, wall, dir);
+    if (frames)
+      std::printf("  frames: %d in %s\n", summary.framesWritten, frameOptions.dir.c_str());
+    if (o.video && frames) writeVideo(dir, frameOptions.fps);
     if (o.check) {
       CheckedRun run{world.name, o.worlds[i], sim.summary(), {}, world.expect.present};
       if (world.expect.present) run.failures = checkExpectations(world.expect, sim.summary());
@@ -94,8 +178,14 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_flag("--check", o->check,
                 "Check each world's expect: block; exit 1 with a list of what failed");
   cmd->add_option("--junit", o->junit, "Write a JUnit XML report of the checks to FILE");
+  cmd->add_option("--size", o->size, "Frame size WxH (default the world's render size, 800x800)");
+  cmd->add_option("--view", o->view, "Camera: perspective (3/4, default) or top")
+      ->check(CLI::IsMember({"perspective", "top"}));
+  cmd->add_flag("--video", o->video, "Also write run.mp4 with ffmpeg (if installed)");
   return {cmd, [o] {
             if (!o->junit.empty()) o->check = true;
+            if (o->noFrames && o->video)
+              argumentError("--video", "needs frames (drop --no-frames)");
             return runWorlds(*o);
           }};
 }

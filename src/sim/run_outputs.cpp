@@ -99,13 +99,13 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-void writeRunOutputs(const Simulation& sim, const std::string& dir) {
+void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
   writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
   writeFileAtomically(dir + "/paths.json", pathsJson(sim));
-  writeFileAtomically(dir + "/summary.json", summaryJson(sim.summary()));
+  writeFileAtomically(dir + "/summary.json", summaryJson(summary));
 }
 
 }  // namespace fleet

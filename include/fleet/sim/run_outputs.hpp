@@ -21,7 +21,8 @@ std::string pathsJson(const Simulation& sim);
 /// naming the path and the OS error on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-/// Creates `dir` (and parents) and writes summary.json, trace.csv and paths.json into it.
-void writeRunOutputs(const Simulation& sim, const std::string& dir);
+/// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's trace.csv and
+/// paths.json into it.
+void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir);
 
 }  // namespace fleet

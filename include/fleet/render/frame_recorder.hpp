@@ -1,0 +1,75 @@
+#pragma once
+
+// Frames of a run: render on the calling thread (one GL context), encode and write the PNGs
+// on worker threads, so drawing and compression overlap.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fleet/render/image.hpp"
+#include "fleet/render/renderer.hpp"
+#include "fleet/render/scene_builder.hpp"
+#include "fleet/render/text.hpp"
+
+namespace fleet {
+
+/// How frames are made.
+struct FrameOptions {
+  int width = 800;                                          ///< pixels
+  int height = 800;                                         ///< pixels
+  double fps = 10.0;                                        ///< frames per simulated second
+  SceneCamera::Kind view = SceneCamera::Kind::Perspective;  ///< camera
+  std::string dir;                                          ///< frames go to dir/frame_NNNNNN.png
+  int encodeThreads = 2;                                    ///< PNG workers
+};
+
+/// Captures frames of a simulation at a fixed simulated frame rate.
+class FrameRecorder {
+ public:
+  /// A recorder for `sim`; creates options.dir. Throws std::runtime_error if it cannot.
+  FrameRecorder(const Simulation& sim, const FrameOptions& options);
+  ~FrameRecorder();
+  FrameRecorder(const FrameRecorder&) = delete;
+  FrameRecorder& operator=(const FrameRecorder&) = delete;
+
+  /// Renders every frame due by the simulation's current time (frame k at k / fps); with
+  /// `last`, also the final state if no frame shows it yet. Call after each step.
+  void capture(bool last = false);
+  /// Waits until every queued PNG is written; returns the number of frames. Rethrows the
+  /// first write error.
+  int finish();
+  /// Frames rendered so far.
+  int framesRendered() const { return nextFrame_; }
+
+ private:
+  void renderFrame();
+  void work();
+
+  const Simulation& sim_;
+  FrameOptions options_;
+  SceneBuilder builder_;
+  Renderer renderer_;
+  TextPainter text_;
+  int nextFrame_ = 0;
+  double lastFrameTime_ = -1.0;
+
+  struct Job {
+    int index;
+    Image image;
+  };
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;
+  bool stopping_ = false;
+  std::string error_;
+  int written_ = 0;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace fleet

@@ -1,0 +1,46 @@
+#pragma once
+
+// An RGBA8 image in memory and its PNG form (libpng, only in src/render/).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fleet {
+
+/// 8-bit RGBA pixels, rows top-down (row 0 is the top of the picture).
+struct Image {
+  int width = 0;                   ///< pixels
+  int height = 0;                  ///< pixels
+  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
+
+  /// A width x height image filled with one colour.
+  static Image filled(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                      std::uint8_t a = 255);
+  /// Pointer to the pixel at column x, row y (top-down).
+  std::uint8_t* at(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
+  /// Pointer to the pixel at column x, row y (top-down).
+  const std::uint8_t* at(int x, int y) const {
+    return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
+  }
+};
+
+/// Encodes an image as an RGB PNG (alpha dropped) with zlib level 1 and the "up" filter
+/// (fast; the default filter search costs ~3x more for frames like ours).
+std::vector<std::uint8_t> encodePng(const Image& image);
+/// Writes encodePng(image) to `path` through a temporary file and a rename; throws
+/// std::runtime_error naming the path and the OS error.
+void writePng(const Image& image, const std::string& path);
+
+/// What readPng found in a PNG file.
+struct PngInfo {
+  int width = 0;      ///< pixels
+  int height = 0;     ///< pixels
+  int colorType = 0;  ///< libpng colour type (PNG_COLOR_TYPE_RGB = 2)
+  int bitDepth = 0;   ///< bits per channel
+  Image image;        ///< the pixels as RGBA (alpha 255 when the file has none)
+};
+/// Reads a PNG back with libpng (for tests and tools); throws std::runtime_error on error.
+PngInfo readPng(const std::string& path);
+
+}  // namespace fleet

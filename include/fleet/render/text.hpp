@@ -1,0 +1,43 @@
+#pragma once
+
+// Text on images with FreeType and DejaVu Sans (fonts-dejavu-core).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fleet/render/image.hpp"
+#include "fleet/render/scene.hpp"
+
+namespace fleet {
+
+/// Renders UTF-8 text onto images; loads the font once. Not thread-safe; one per thread.
+class TextPainter {
+ public:
+  /// Loads DejaVu Sans (or `fontPath` if given); throws std::runtime_error naming the file
+  /// if it cannot.
+  explicit TextPainter(const std::string& fontPath = "");
+  ~TextPainter();
+  TextPainter(const TextPainter&) = delete;
+  TextPainter& operator=(const TextPainter&) = delete;
+
+  /// Draws `text` with its baseline starting at (x, y) pixels (y from the top), `pixelSize`
+  /// high, blended over the image with the glyphs' coverage (anti-aliased).
+  void draw(Image& image, const std::string& text, int x, int baseline, int pixelSize,
+            const Rgba& color) const;
+  /// Width in pixels `text` takes at `pixelSize`.
+  int measure(const std::string& text, int pixelSize) const;
+
+  /// The default font file (DejaVu Sans), for messages.
+  static std::string defaultFontPath();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Draws the scene's HUD lines in the top-left corner over a translucent dark panel (first
+/// line larger), sized relative to the image height.
+void drawHud(Image& image, const std::vector<std::string>& lines, const TextPainter& text);
+
+}  // namespace fleet

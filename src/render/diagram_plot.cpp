@@ -1,0 +1,376 @@
+#include "fleet/render/diagram_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace fleet {
+
+namespace {
+
+const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};            // text, ticks
+const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};          // plot frame
+const Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};           // grid lines
+const Rgba kCollision{0.851f, 0.325f, 0.310f, 0.55f};  // #d9534f
+const Rgba kCollisionEdge{0.72f, 0.20f, 0.19f, 0.85f};
+const Rgba kSchedule{0.10f, 0.36f, 0.78f, 1.0f};
+const Rgba kLegendBox{1.0f, 1.0f, 1.0f, 0.92f};
+const Rgba kLegendEdge{0.75f, 0.75f, 0.77f, 1.0f};
+
+std::uint8_t toByte(float v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+// Source-over blend of `color` with opacity color.a * coverage onto pixel (x, y), if inside.
+void blend(Image& image, int x, int y, const Rgba& color, float coverage) {
+  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+  const float a = std::clamp(color.a * coverage, 0.0f, 1.0f);
+  if (a <= 0.0f) return;
+  const float keep = 1.0f - a;
+  std::uint8_t* p = image.at(x, y);
+  p[0] = toByte(p[0] / 255.0f * keep + color.r * a);
+  p[1] = toByte(p[1] / 255.0f * keep + color.g * a);
+  p[2] = toByte(p[2] / 255.0f * keep + color.b * a);
+  p[3] = toByte(a + p[3] / 255.0f * keep);
+}
+
+// Overlap of the pixel span [i, i+1) with [a, b).
+double overlap(int i, double a, double b) {
+  return std::max(0.0, std::min(b, i + 1.0) - std::max(a, static_cast<double>(i)));
+}
+
+// Fills the real rectangle [x0, x1) x [y0, y1) with area coverage at its edges.
+void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& color) {
+  const int i0 = std::max(0, static_cast<int>(std::floor(x0)));
+  const int i1 = std::min(image.width, static_cast<int>(std::ceil(x1)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(y0)));
+  const int j1 = std::min(image.height, static_cast<int>(std::ceil(y1)));
+  for (int j = j0; j < j1; ++j) {
+    const double cy = overlap(j, y0, y1);
+    for (int i = i0; i < i1; ++i) {
+      blend(image, i, j, color, static_cast<float>(cy * overlap(i, x0, x1)));
+    }
+  }
+}
+
+// A float coverage layer, blended once so overlapping shapes don't darken each other.
+struct Mask {
+  int width = 0;
+  int height = 0;
+  std::vector<float> value;
+  Mask(int w, int h) : width(w), height(h), value(static_cast<std::size_t>(w) * h, 0.0f) {}
+  float& at(int x, int y) { return value[static_cast<std::size_t>(y) * width + x]; }
+  void apply(Image& image, const Rgba& color) const {
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const float v = value[static_cast<std::size_t>(y) * width + x];
+        if (v > 0.0f) blend(image, x, y, color, std::min(v, 1.0f));
+      }
+    }
+  }
+};
+
+// Thick anti-aliased segment with round caps: coverage from the distance to the segment.
+void strokeSegment(Mask& mask, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   double halfWidth) {
+  const double reach = halfWidth + 1.0;
+  const int i0 = std::max(0, static_cast<int>(std::floor(std::min(a.x(), b.x()) - reach)));
+  const int i1 = std::min(mask.width, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + reach)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - reach)));
+  const int j1 = std::min(mask.height, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + reach)));
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      const Eigen::Vector2d p(i + 0.5, j + 0.5);
+      const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d = (p - (a + t * ab)).norm();
+      const float cov = static_cast<float>(std::clamp(halfWidth + 0.5 - d, 0.0, 1.0));
+      mask.at(i, j) = std::max(mask.at(i, j), cov);
+    }
+  }
+}
+
+// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
+double niceStep(double range, int target) {
+  const double raw = range / std::max(1, target);
+  if (!(raw > 0) || !std::isfinite(raw)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= raw * (1 - 1e-9)) return m * p;
+  }
+  return 10.0 * p;
+}
+
+std::string tickLabel(double value, double step) {
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  std::string s = buf;
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::vector<double> ticks(double maxValue, double step) {
+  std::vector<double> out;
+  for (int k = 0; k * step <= maxValue * (1 + 1e-9); ++k) out.push_back(k * step);
+  return out;
+}
+
+// Writes text rotated 90 degrees counter-clockwise (reading upwards); (x, y) is the top-left
+// of the rotated box, which is ascent+descent wide and the text's width high.
+void drawVertical(Image& image, const std::string& s, int x, int y, int size,
+                  const TextPainter& text, const Rgba& color) {
+  const int w = text.measure(s, size) + 2;
+  const int ascent = static_cast<int>(std::ceil(0.93 * size));
+  const int h = ascent + static_cast<int>(std::ceil(0.24 * size)) + 1;
+  Image tmp = Image::filled(w, h, 0, 0, 0, 0);
+  text.draw(tmp, s, 1, ascent, size, Rgba{color.r, color.g, color.b, 1.0f});
+  // tmp is premultiplied (drawn over transparent black); composite it rotated
+  for (int ty = 0; ty < h; ++ty) {
+    for (int tx = 0; tx < w; ++tx) {
+      const std::uint8_t* s4 = tmp.at(tx, ty);
+      if (s4[3] == 0) continue;
+      const int dx = x + ty;
+      const int dy = y + (w - 1 - tx);
+      if (dx < 0 || dy < 0 || dx >= image.width || dy >= image.height) continue;
+      std::uint8_t* d = image.at(dx, dy);
+      const float a = s4[3] / 255.0f;
+      for (int c = 0; c < 3; ++c) d[c] = toByte(s4[c] / 255.0f + d[c] / 255.0f * (1 - a));
+      d[3] = toByte(a + d[3] / 255.0f * (1 - a));
+    }
+  }
+}
+
+int textAscent(int size) {
+  return static_cast<int>(std::ceil(0.93 * size));
+}
+int textHeight(int size) {
+  return static_cast<int>(std::ceil(1.17 * size));
+}
+
+}  // namespace
+
+Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPainter& text) {
+  Image image = Image::filled(std::max(1, width), std::max(1, height), 255, 255, 255);
+  width = image.width;
+  height = image.height;
+  const int s = std::min(width, height);
+  const int titleSize = std::max(11, s / 30);
+  const int labelSize = std::max(11, s / 42);
+  const int tickSize = std::max(10, s / 50);
+  const int pad = std::max(4, s / 50);
+  const int gap = std::max(3, s / 130);
+  const int tickLen = std::max(3, s / 130);
+  const int frame = std::max(1, s / 400);
+  const double xMax = plot.xMax > 0 ? plot.xMax : 1.0;
+  const double yMax = plot.yMax > 0 ? plot.yMax : 1.0;
+
+  // vertical layout first: the y ticks depend on the plot height, the left margin on them
+  const int top =
+      pad + (plot.title.empty() ? textHeight(tickSize) / 2 : textHeight(titleSize) + gap);
+  const int bottom = tickLen + gap + textHeight(tickSize) +
+                     (plot.xLabel.empty() ? 0 : gap + textHeight(labelSize)) + pad;
+  const int plotH = std::max(1, height - top - bottom);
+  const double yStep = niceStep(yMax, std::clamp(plotH / (tickSize * 3), 2, 10));
+  const std::vector<double> yTicks = ticks(yMax, yStep);
+  int yTickWidth = 0;
+  for (const double v : yTicks)
+    yTickWidth = std::max(yTickWidth, text.measure(tickLabel(v, yStep), tickSize));
+  const int left =
+      pad + (plot.yLabel.empty() ? 0 : textHeight(labelSize) + gap) + yTickWidth + gap + tickLen;
+  const int provisionalW = std::max(1, width - left - pad);
+  const double xStep = niceStep(xMax, std::clamp(provisionalW / (tickSize * 4), 2, 10));
+  const std::vector<double> xTicks = ticks(xMax, xStep);
+  const int lastHalf = text.measure(tickLabel(xTicks.back(), xStep), tickSize) / 2;
+  const int right = std::max(pad, lastHalf + gap);
+  const int plotW = std::max(1, width - left - right);
+
+  auto mapX = [&](double x) { return left + x / xMax * plotW; };
+  auto mapY = [&](double y) { return top + plotH - y / yMax * plotH; };
+
+  // grid under everything, snapped to whole pixels so it stays crisp
+  for (const double v : xTicks) {
+    const int c = static_cast<int>(std::floor(mapX(v)));
+    if (c > left && c < left + plotW) fillRect(image, c, top, c + 1, top + plotH, kGrid);
+  }
+  for (const double v : yTicks) {
+    const int r = static_cast<int>(std::floor(mapY(v)));
+    if (r > top && r < top + plotH) fillRect(image, left, r, left + plotW, r + 1, kGrid);
+  }
+
+  // collision region: area coverage of every raster cell, then one blend
+  const Grid<std::uint8_t>& grid = plot.collision;
+  Mask region(width, height);
+  if (grid.width() > 0 && grid.height() > 0) {
+    const double cw = static_cast<double>(plotW) / grid.width();
+    const double ch = static_cast<double>(plotH) / grid.height();
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i) {
+        if (grid.at(i, j) == 0) continue;
+        const double x0 = left + i * cw, x1 = left + (i + 1) * cw;
+        const double y1 = top + plotH - j * ch, y0 = top + plotH - (j + 1) * ch;
+        for (int py = static_cast<int>(std::floor(y0)); py < std::ceil(y1); ++py) {
+          if (py < 0 || py >= height) continue;
+          const double oy = overlap(py, y0, y1);
+          for (int px = static_cast<int>(std::floor(x0)); px < std::ceil(x1); ++px) {
+            if (px >= 0 && px < width)
+              region.at(px, py) += static_cast<float>(oy * overlap(px, x0, x1));
+          }
+        }
+      }
+    }
+    region.apply(image, kCollision);
+    // a thin darker outline where a collision cell meets a free one
+    const double e = std::max(1.0, s / 500.0);
+    auto blocked = [&](int i, int j) { return grid.contains(i, j) && grid.at(i, j) != 0; };
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i) {
+        if (!blocked(i, j)) continue;
+        const double x0 = left + i * cw, x1 = left + (i + 1) * cw;
+        const double y1 = top + plotH - j * ch, y0 = top + plotH - (j + 1) * ch;
+        if (!blocked(i - 1, j)) fillRect(image, x0, y0, x0 + e, y1, kCollisionEdge);
+        if (!blocked(i + 1, j)) fillRect(image, x1 - e, y0, x1, y1, kCollisionEdge);
+        if (!blocked(i, j - 1)) fillRect(image, x0, y1 - e, x1, y1, kCollisionEdge);
+        if (!blocked(i, j + 1)) fillRect(image, x0, y0, x1, y0 + e, kCollisionEdge);
+      }
+    }
+  }
+
+  // frame just outside the plot area, ticks and their numbers
+  fillRect(image, left - frame, top - frame, left + plotW + frame, top, kFrame);
+  fillRect(image, left - frame, top + plotH, left + plotW + frame, top + plotH + frame, kFrame);
+  fillRect(image, left - frame, top, left, top + plotH, kFrame);
+  fillRect(image, left + plotW, top, left + plotW + frame, top + plotH, kFrame);
+  for (const double v : xTicks) {
+    int c = static_cast<int>(std::floor(mapX(v)));
+    if (c <= left) c = left - frame;  // the 0 tick continues the frame line
+    const int y0 = top + plotH + frame;
+    fillRect(image, c, y0, c + frame, y0 + tickLen, kFrame);
+    const std::string label = tickLabel(v, xStep);
+    text.draw(image, label, c - text.measure(label, tickSize) / 2,
+              y0 + tickLen + gap + textAscent(tickSize), tickSize, kInk);
+  }
+  for (const double v : yTicks) {
+    int r = static_cast<int>(std::floor(mapY(v)));
+    if (r <= top) r = top - frame;  // the top tick continues the frame line
+    const int x1 = left - frame;
+    fillRect(image, x1 - tickLen, r, x1, r + frame, kFrame);
+    const std::string label = tickLabel(v, yStep);
+    text.draw(image, label, x1 - tickLen - gap - text.measure(label, tickSize),
+              r + textAscent(tickSize) / 2, tickSize, kInk);
+  }
+
+  // schedule: thick anti-aliased polyline with dots at both ends
+  const double halfWidth = std::max(1.25, s / 400.0);
+  Mask stroke(width, height);
+  std::vector<Eigen::Vector2d> pts;
+  for (const Eigen::Vector2d& p : plot.schedule) pts.emplace_back(mapX(p.x()), mapY(p.y()));
+  for (std::size_t k = 1; k < pts.size(); ++k) strokeSegment(stroke, pts[k - 1], pts[k], halfWidth);
+  if (!pts.empty()) {
+    const double dot = 2.4 * halfWidth;
+    strokeSegment(stroke, pts.front(), pts.front(), dot);
+    strokeSegment(stroke, pts.back(), pts.back(), dot);
+  }
+  stroke.apply(image, kSchedule);
+
+  // legend in the plot corner that hides the least of the region and the schedule
+  const int legendSize = tickSize;
+  const int lineH = static_cast<int>(std::lround(1.35 * legendSize));
+  const int swatch = static_cast<int>(std::lround(1.6 * legendSize));
+  const int inner = std::max(3, legendSize / 2);
+  const int legendW =
+      inner * 3 + swatch +
+      std::max(text.measure("collision", legendSize), text.measure("schedule", legendSize));
+  const int legendH = inner * 2 + 2 * lineH;
+  const int off = std::max(4, s / 80);
+  const std::array<std::pair<int, int>, 4> corners{{
+      {left + off, top + off},                                      // top-left
+      {left + plotW - off - legendW, top + off},                    // top-right
+      {left + plotW - off - legendW, top + plotH - off - legendH},  // bottom-right
+      {left + off, top + plotH - off - legendH},                    // bottom-left
+  }};
+  int lx = corners[0].first, ly = corners[0].second;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [cx, cy] : corners) {
+    double cost = 0;
+    for (int y = std::max(0, cy); y < std::min(height, cy + legendH); ++y) {
+      for (int x = std::max(0, cx); x < std::min(width, cx + legendW); ++x) {
+        cost += std::min(1.0f, region.at(x, y)) + 50.0 * stroke.at(x, y);
+      }
+    }
+    if (cost < best) best = cost, lx = cx, ly = cy;
+  }
+  if (legendW < plotW && legendH < plotH) {
+    fillRect(image, lx, ly, lx + legendW, ly + legendH, kLegendBox);
+    fillRect(image, lx, ly, lx + legendW, ly + 1, kLegendEdge);
+    fillRect(image, lx, ly + legendH - 1, lx + legendW, ly + legendH, kLegendEdge);
+    fillRect(image, lx, ly, lx + 1, ly + legendH, kLegendEdge);
+    fillRect(image, lx + legendW - 1, ly, lx + legendW, ly + legendH, kLegendEdge);
+    const int sx = lx + inner;
+    const int tx = sx + swatch + inner;
+    const int row0 = ly + inner;
+    const int row1 = row0 + lineH;
+    const int boxH = std::max(4, legendSize * 2 / 3);
+    fillRect(image, sx, row0 + (lineH - boxH) / 2.0, sx + swatch, row0 + (lineH + boxH) / 2.0,
+             kCollision);
+    Mask sample(width, height);
+    strokeSegment(sample, {sx + halfWidth, row1 + lineH / 2.0},
+                  {sx + swatch - halfWidth, row1 + lineH / 2.0}, halfWidth);
+    sample.apply(image, kSchedule);
+    const int base = (lineH + textAscent(legendSize)) / 2 - 1;
+    text.draw(image, "collision", tx, row0 + base, legendSize, kInk);
+    text.draw(image, "schedule", tx, row1 + base, legendSize, kInk);
+  }
+
+  // title, axis labels
+  if (!plot.title.empty()) {
+    const int tw = text.measure(plot.title, titleSize);
+    text.draw(image, plot.title, left + (plotW - tw) / 2, pad + textAscent(titleSize), titleSize,
+              kInk);
+  }
+  if (!plot.xLabel.empty()) {
+    const int tw = text.measure(plot.xLabel, labelSize);
+    const int base =
+        top + plotH + frame + tickLen + gap + textHeight(tickSize) + gap + textAscent(labelSize);
+    text.draw(image, plot.xLabel, left + (plotW - tw) / 2, base, labelSize, kInk);
+  }
+  if (!plot.yLabel.empty()) {
+    const int tw = text.measure(plot.yLabel, labelSize) + 2;
+    drawVertical(image, plot.yLabel, pad, top + (plotH - tw) / 2, labelSize, text, kInk);
+  }
+  return image;
+}
+
+Image plotDiagrams(const std::vector<DiagramPlot>& plots, int tileSize, const TextPainter& text) {
+  tileSize = std::max(1, tileSize);
+  if (plots.empty()) {
+    Image image = Image::filled(tileSize, tileSize, 255, 255, 255);
+    const int size = std::max(11, tileSize / 40);
+    const std::string msg = "no coordination diagram";
+    text.draw(image, msg, (tileSize - text.measure(msg, size)) / 2, tileSize / 2, size,
+              Rgba{0.45f, 0.45f, 0.48f, 1.0f});
+    return image;
+  }
+  // as square as possible: ceil(sqrt(n)) columns, each tile tileSize square; tiles carry their
+  // own white margins, which form the gutters
+  const int n = static_cast<int>(plots.size());
+  int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  while (cols * cols < n) ++cols;
+  const int rows = (n + cols - 1) / cols;
+  Image image = Image::filled(cols * tileSize, rows * tileSize, 255, 255, 255);
+  for (int k = 0; k < n; ++k) {
+    const Image tile = plotDiagram(plots[static_cast<std::size_t>(k)], tileSize, tileSize, text);
+    const int ox = (k % cols) * tileSize;
+    const int oy = (k / cols) * tileSize;
+    for (int y = 0; y < tileSize; ++y) {
+      std::copy(tile.at(0, y), tile.at(0, y) + static_cast<std::size_t>(tileSize) * 4,
+                image.at(ox, oy + y));
+    }
+  }
+  return image;
+}
+
+}  // namespace fleet

@@ -1,0 +1,89 @@
+#include "fleet/render/frame_recorder.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace fleet {
+namespace {
+
+constexpr std::size_t kMaxQueuedFrames = 8;  // bounds memory when encoding lags
+
+}  // namespace
+
+FrameRecorder::FrameRecorder(const Simulation& sim, const FrameOptions& options)
+    : sim_(sim),
+      options_(options),
+      builder_(sim, options.view),
+      renderer_(options.width, options.height) {
+  std::error_code ec;
+  std::filesystem::create_directories(options_.dir, ec);
+  if (ec) throw std::runtime_error(options_.dir + ": cannot create directory: " + ec.message());
+  for (int i = 0; i < std::max(1, options_.encodeThreads); ++i)
+    workers_.emplace_back([this] { work(); });
+}
+
+FrameRecorder::~FrameRecorder() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& t : workers_)
+    if (t.joinable()) t.join();
+}
+
+void FrameRecorder::capture(bool last) {
+  const double now = sim_.time();
+  // frame k is due at k / fps (with a little slack for the fixed step's rounding)
+  while (static_cast<double>(nextFrame_) <= now * options_.fps + 1e-6) renderFrame();
+  if (last && lastFrameTime_ < now) renderFrame();
+}
+
+void FrameRecorder::renderFrame() {
+  const Scene scene = builder_.build();
+  Image image = renderer_.render(scene);
+  drawHud(image, scene.hud, text_);
+  lastFrameTime_ = sim_.time();
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || !error_.empty(); });
+  if (!error_.empty()) throw std::runtime_error(error_);
+  queue_.push_back({nextFrame_++, std::move(image)});
+  changed_.notify_all();
+}
+
+void FrameRecorder::work() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return !queue_.empty() || stopping_; });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
+    try {
+      writePng(job.image, options_.dir + name);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(mutex_);
+      if (error_.empty()) error_ = e.what();
+    }
+    {
+      std::lock_guard lock(mutex_);
+      ++written_;
+    }
+    changed_.notify_all();
+  }
+}
+
+int FrameRecorder::finish() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return written_ == nextFrame_ || !error_.empty(); });
+  if (!error_.empty()) throw std::runtime_error(error_);
+  return written_;
+}
+
+}  // namespace fleet

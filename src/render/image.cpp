@@ -1,0 +1,204 @@
+#include "fleet/render/image.hpp"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace fleet {
+
+namespace {
+
+// libpng reports errors through this callback, which longjmps back to the setjmp in the
+// function that made the libpng call. Only plain data lives in those frames, so nothing
+// with a destructor is skipped; the C++ exception is thrown after libpng is torn down.
+struct PngErrorState {
+  char message[256] = "unknown libpng error";
+};
+
+void pngError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<PngErrorState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", message ? message : "?");
+  png_longjmp(png, 1);
+}
+
+void pngWarning(png_structp, png_const_charp) {}
+
+struct MemoryWriter {
+  std::vector<std::uint8_t>* out;
+};
+
+void writeToMemory(png_structp png, png_bytep data, png_size_t length) {
+  auto* writer = static_cast<MemoryWriter*>(png_get_io_ptr(png));
+  try {
+    writer->out->insert(writer->out->end(), data, data + length);
+  } catch (...) {
+    png_error(png, "out of memory");  // no exceptions through libpng's frames
+  }
+}
+
+void flushMemory(png_structp) {}
+
+// The setjmp frame for encoding: returns false after a libpng error.
+bool encodeRows(png_structp png, png_infop info, const Image& image,
+                std::vector<std::uint8_t>* out) {
+  MemoryWriter writer{out};
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, &writer, writeToMemory, flushMemory);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, 0, PNG_FILTER_UP);
+  png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA: libpng drops the 4th byte
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, image.at(0, y));
+  }
+  png_write_end(png, nullptr);
+  return true;
+}
+
+// The setjmp frame for decoding into RGBA8: returns false after a libpng error.
+bool decodeRows(png_structp png, png_infop info, std::FILE* file, PngInfo* result,
+                std::vector<png_bytep>* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  result->width = static_cast<int>(png_get_image_width(png, info));
+  result->height = static_cast<int>(png_get_image_height(png, info));
+  result->colorType = png_get_color_type(png, info);
+  result->bitDepth = png_get_bit_depth(png, info);
+  const int colorType = result->colorType;
+  if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (colorType == PNG_COLOR_TYPE_GRAY && result->bitDepth < 8) {
+    png_set_expand_gray_1_2_4_to_8(png);
+  }
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (result->bitDepth == 16) png_set_strip_16(png);
+  if (colorType == PNG_COLOR_TYPE_GRAY || colorType == PNG_COLOR_TYPE_GRAY_ALPHA) {
+    png_set_gray_to_rgb(png);
+  }
+  if (!(colorType & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS)) {
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+  }
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != static_cast<png_size_t>(result->width) * 4) {
+    png_error(png, "unexpected row size after conversion to RGBA");
+  }
+  // Sized before any libpng call that can fail below.
+  result->image.width = result->width;
+  result->image.height = result->height;
+  result->image.rgba.assign(static_cast<std::size_t>(result->width) * result->height * 4, 0);
+  rows->resize(static_cast<std::size_t>(result->height));
+  for (int y = 0; y < result->height; ++y) {
+    (*rows)[static_cast<std::size_t>(y)] = result->image.at(0, y);
+  }
+  png_read_image(png, rows->data());
+  png_read_end(png, nullptr);
+  return true;
+}
+
+std::string osError(const std::string& what, const std::string& path, int error) {
+  return what + " " + path + ": " + std::strerror(error);
+}
+
+}  // namespace
+
+Image Image::filled(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                    std::uint8_t a) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    image.rgba[i] = r;
+    image.rgba[i + 1] = g;
+    image.rgba[i + 2] = b;
+    image.rgba[i + 3] = a;
+  }
+  return image;
+}
+
+std::vector<std::uint8_t> encodePng(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw std::runtime_error("encodePng: image size does not match its pixels");
+  }
+  PngErrorState errorState;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &errorState, pngError, pngWarning);
+  if (!png) throw std::runtime_error("encodePng: png_create_write_struct failed");
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("encodePng: png_create_info_struct failed");
+  }
+  std::vector<std::uint8_t> out;
+  // Level 1 with the up filter: roughly a third of an 800x800 frame's RGB size.
+  out.reserve(static_cast<std::size_t>(image.width) * image.height);
+  const bool ok = encodeRows(png, info, image, &out);
+  png_destroy_write_struct(&png, &info);
+  if (!ok) throw std::runtime_error(std::string("encodePng: ") + errorState.message);
+  return out;
+}
+
+void writePng(const Image& image, const std::string& path) {
+  const std::vector<std::uint8_t> bytes = encodePng(image);
+  // A unique temporary next to the target, renamed over it when complete.
+  static std::atomic<unsigned> counter{0};
+  const std::string temp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  std::FILE* file = std::fopen(temp.c_str(), "wb");
+  if (!file) throw std::runtime_error(osError("cannot create PNG", path, errno));
+  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), file);
+  const int writeError = written == bytes.size() ? 0 : errno;
+  const int closeResult = std::fclose(file);
+  const int closeError = closeResult == 0 ? 0 : errno;
+  if (writeError != 0 || closeError != 0) {
+    std::remove(temp.c_str());
+    throw std::runtime_error(
+        osError("cannot write PNG", path, writeError != 0 ? writeError : closeError));
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::remove(temp.c_str());
+    throw std::runtime_error(osError("cannot rename PNG into place", path, error));
+  }
+}
+
+PngInfo readPng(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw std::runtime_error(osError("cannot open PNG", path, errno));
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, sizeof signature, file) != sizeof signature ||
+      png_sig_cmp(signature, 0, sizeof signature) != 0) {
+    std::fclose(file);
+    throw std::runtime_error("not a PNG file: " + path);
+  }
+  PngErrorState errorState;
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &errorState, pngError, pngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    if (png) png_destroy_read_struct(&png, nullptr, nullptr);
+    std::fclose(file);
+    throw std::runtime_error("readPng: cannot create libpng structures for " + path);
+  }
+  PngInfo result;
+  std::vector<png_bytep> rows;
+  const bool ok = decodeRows(png, info, file, &result, &rows);
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(file);
+  if (!ok) throw std::runtime_error("cannot read PNG " + path + ": " + errorState.message);
+  return result;
+}
+
+}  // namespace fleet

@@ -1,0 +1,503 @@
+#include "fleet/render/renderer.hpp"
+
+// GL 3.0 entry points (framebuffer objects, blit) are exported by libOSMesa itself, so the
+// prototypes from <GL/glext.h> link directly; no OSMesaGetProcAddress needed.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+namespace fleet {
+
+namespace {
+
+constexpr int kSamples = 4;               // MSAA samples per pixel
+constexpr double kReferenceHeight = 800;  // line widths are given for 800-pixel-high images
+constexpr double kEdgeLift = 0.02;        // outlines move this far toward the eye (cells)
+
+// One vertex in clip coordinates (transformed on the CPU) with its colour.
+struct Vertex {
+  float x, y, z, w;
+  float r, g, b, a;
+};
+
+// Everything needed to turn world points into clip coordinates and pixel offsets.
+struct View {
+  Eigen::Matrix4d matrix;
+  SceneCamera camera;
+  int width = 0;
+  int height = 0;
+
+  Eigen::Vector4d clip(const Eigen::Vector3d& p) const { return matrix * p.homogeneous(); }
+  // Unit vector from p toward the camera (straight up for the top-down view).
+  Eigen::Vector3d toEye(const Eigen::Vector3d& p) const {
+    if (camera.kind == SceneCamera::Kind::Top) return Eigen::Vector3d(0, 0, 1);
+    return (camera.eye - p).normalized();
+  }
+  // Distance used to sort translucent boxes back to front (top-down: lower is farther).
+  double distance(const Eigen::Vector3d& p) const {
+    if (camera.kind == SceneCamera::Kind::Top) return -p.z();
+    return (camera.eye - p).norm();
+  }
+};
+
+Rgba scaled(const Rgba& c, double factor) {
+  const auto f = static_cast<float>(factor);
+  return Rgba{c.r * f, c.g * f, c.b * f, c.a};
+}
+
+void push(std::vector<Vertex>& out, const Eigen::Vector4d& p, const Rgba& c) {
+  out.push_back(Vertex{static_cast<float>(p.x()), static_cast<float>(p.y()),
+                       static_cast<float>(p.z()), static_cast<float>(p.w()), c.r, c.g, c.b, c.a});
+}
+
+void pushQuad(std::vector<Vertex>& out, const std::array<Eigen::Vector4d, 4>& q, const Rgba& c) {
+  for (int i : {0, 1, 2, 0, 2, 3}) push(out, q[static_cast<std::size_t>(i)], c);
+}
+
+// Box faces, counter-clockwise seen from outside; corner bits: 1 = max x, 2 = max y, 4 = max z.
+struct Face {
+  Eigen::Vector3d normal;
+  std::array<int, 4> corners;
+  double shade;  // fixed directional light, computed once here (deterministic)
+};
+const std::array<Face, 6> kFaces = {{
+    {{0, 0, 1}, {4, 5, 7, 6}, 1.0},    // top
+    {{0, -1, 0}, {0, 1, 5, 4}, 0.8},   // south (toward -y)
+    {{-1, 0, 0}, {2, 0, 4, 6}, 0.65},  // west (toward -x)
+    {{1, 0, 0}, {1, 3, 7, 5}, 0.6},    // east
+    {{0, 1, 0}, {3, 2, 6, 7}, 0.55},   // north
+    {{0, 0, -1}, {0, 2, 3, 1}, 0.45},  // bottom
+}};
+// Edges as corner pairs, with the two faces (indices into kFaces) that meet there.
+struct Edge {
+  int a, b, faceA, faceB;
+};
+const std::array<Edge, 12> kEdges = {{
+    {4, 5, 0, 1},
+    {5, 7, 0, 3},
+    {7, 6, 0, 4},
+    {6, 4, 0, 2},  // top ring
+    {0, 1, 5, 1},
+    {1, 3, 5, 3},
+    {3, 2, 5, 4},
+    {2, 0, 5, 2},  // bottom ring
+    {0, 4, 1, 2},
+    {1, 5, 1, 3},
+    {3, 7, 3, 4},
+    {2, 6, 4, 2},  // verticals
+}};
+
+std::array<Eigen::Vector3d, 8> boxCorners(const SceneBox& box) {
+  std::array<Eigen::Vector3d, 8> corners;
+  const Eigen::Vector3d half = box.size / 2.0;
+  for (int i = 0; i < 8; ++i) {
+    corners[static_cast<std::size_t>(i)] =
+        box.centre + Eigen::Vector3d((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                     (i & 4) ? half.z() : -half.z());
+  }
+  return corners;
+}
+
+void addBoxFaces(const View& view, const SceneBox& box, std::vector<Vertex>& out) {
+  const auto corners = boxCorners(box);
+  for (const Face& face : kFaces) {
+    std::array<Eigen::Vector4d, 4> q;
+    for (std::size_t i = 0; i < 4; ++i) {
+      q[i] = view.clip(corners[static_cast<std::size_t>(face.corners[i])]);
+    }
+    pushQuad(out, q, scaled(box.color, face.shade));
+  }
+}
+
+// A thick polyline in screen space: one quad per segment plus a disc at every point (round
+// joins and caps), so widths are in pixels whatever the depth. Points are clipped against
+// the near plane first; GL clips the rest.
+void addRibbon(const View& view, const std::vector<Eigen::Vector3d>& points, double widthPx,
+               double lift, const Rgba& color, std::vector<Vertex>& out) {
+  if (points.empty()) return;
+  const double half = widthPx / 2.0;
+  const double sx = 2.0 / view.width;  // pixels -> NDC
+  const double sy = 2.0 / view.height;
+  auto clipOf = [&](const Eigen::Vector3d& p) {
+    return view.clip(lift != 0.0 ? Eigen::Vector3d(p + view.toEye(p) * lift) : p);
+  };
+  auto offset = [&](const Eigen::Vector4d& c, double px, double py) {
+    return Eigen::Vector4d(c.x() + px * sx * c.w(), c.y() + py * sy * c.w(), c.z(), c.w());
+  };
+  const int discSegments = std::clamp(static_cast<int>(half * 6.0), 8, 32);
+  auto disc = [&](const Eigen::Vector4d& c) {
+    for (int i = 0; i < discSegments; ++i) {
+      const double t0 = 2.0 * std::numbers::pi * i / discSegments;
+      const double t1 = 2.0 * std::numbers::pi * (i + 1) / discSegments;
+      push(out, c, color);
+      push(out, offset(c, half * std::cos(t0), half * std::sin(t0)), color);
+      push(out, offset(c, half * std::cos(t1), half * std::sin(t1)), color);
+    }
+  };
+  auto inFront = [](const Eigen::Vector4d& c) { return c.z() + c.w() >= 0.0 && c.w() > 0.0; };
+
+  Eigen::Vector4d previous = clipOf(points[0]);
+  if (inFront(previous)) disc(previous);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Eigen::Vector4d current = clipOf(points[i]);
+    Eigen::Vector4d a = previous;
+    Eigen::Vector4d b = current;
+    previous = current;
+    // Near plane: z_clip >= -w_clip.
+    const double da = a.z() + a.w();
+    const double db = b.z() + b.w();
+    if (da < 0.0 && db < 0.0) continue;
+    if (da < 0.0) a = a + (b - a) * (da / (da - db));
+    if (db < 0.0) b = b + (a - b) * (db / (db - da));
+    if (a.w() <= 0.0 || b.w() <= 0.0) continue;
+    if (inFront(current)) disc(b);
+    const double dx = (b.x() / b.w() - a.x() / a.w()) / sx;  // pixels
+    const double dy = (b.y() / b.w() - a.y() / a.w()) / sy;
+    const double length = std::hypot(dx, dy);
+    if (length < 1e-9) continue;
+    const double nx = -dy / length * half;
+    const double ny = dx / length * half;
+    pushQuad(out, {offset(a, nx, ny), offset(b, nx, ny), offset(b, -nx, -ny), offset(a, -nx, -ny)},
+             color);
+  }
+}
+
+// Dark edges of a box where at least one adjacent face looks toward the camera.
+void addBoxOutline(const View& view, const SceneBox& box, double widthPx,
+                   std::vector<Vertex>& out) {
+  const auto corners = boxCorners(box);
+  std::array<bool, 6> front{};
+  for (std::size_t f = 0; f < kFaces.size(); ++f) {
+    const Eigen::Vector3d& p = corners[static_cast<std::size_t>(kFaces[f].corners[0])];
+    front[f] = view.toEye(p).dot(kFaces[f].normal) > 1e-9;
+  }
+  const Rgba dark = scaled(box.color, 0.3);
+  for (const Edge& e : kEdges) {
+    if (!front[static_cast<std::size_t>(e.faceA)] && !front[static_cast<std::size_t>(e.faceB)]) {
+      continue;
+    }
+    addRibbon(view,
+              {corners[static_cast<std::size_t>(e.a)], corners[static_cast<std::size_t>(e.b)]},
+              widthPx, kEdgeLift, dark, out);
+  }
+}
+
+void setBlend(bool on) {
+  if (on) {
+    glEnable(GL_BLEND);
+  } else {
+    glDisable(GL_BLEND);
+  }
+}
+
+void draw(const std::vector<Vertex>& vertices) {
+  if (vertices.empty()) return;
+  glVertexPointer(4, GL_FLOAT, sizeof(Vertex), &vertices[0].x);
+  glColorPointer(4, GL_FLOAT, sizeof(Vertex), &vertices[0].r);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  int width = 0;
+  int height = 0;
+  OSMesaContext context = nullptr;
+  std::vector<std::uint8_t> defaultBuffer;  // OSMesa needs one; we draw into FBOs
+  GLuint msFbo = 0, msColor = 0, msDepth = 0;
+  GLuint resolveFbo = 0, resolveColor = 0;
+  int samples = kSamples;
+  bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
+  unsigned stencilRef = 0;
+  std::vector<Vertex> vertices;
+
+  // Makes the context current for one call and releases it afterwards, so a Renderer can
+  // move between threads (one at a time).
+  struct Current {
+    explicit Current(Impl& impl) {
+      if (!OSMesaMakeCurrent(impl.context, impl.defaultBuffer.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+        throw std::runtime_error("Renderer: OSMesaMakeCurrent failed");
+      }
+    }
+    ~Current() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+    Current(const Current&) = delete;
+    Current& operator=(const Current&) = delete;
+  };
+
+  void createFramebuffers() {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    samples = std::min(kSamples, static_cast<int>(maxSamples));
+    glGenRenderbuffers(1, &msColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, msColor);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &msDepth);
+    glBindRenderbuffer(GL_RENDERBUFFER, msDepth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    glGenFramebuffers(1, &msFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              msDepth);
+    checkComplete("multisample");
+    glGenRenderbuffers(1, &resolveColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolveColor);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glGenFramebuffers(1, &resolveFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor);
+    checkComplete("resolve");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
+  static void checkComplete(const char* which) {
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      char message[96];
+      std::snprintf(message, sizeof message, "Renderer: %s framebuffer incomplete (0x%x)", which,
+                    static_cast<unsigned>(status));
+      throw std::runtime_error(message);
+    }
+  }
+
+  void destroyFramebuffers() {
+    glDeleteFramebuffers(1, &msFbo);
+    glDeleteFramebuffers(1, &resolveFbo);
+    glDeleteRenderbuffers(1, &msColor);
+    glDeleteRenderbuffers(1, &msDepth);
+    glDeleteRenderbuffers(1, &resolveColor);
+  }
+
+  ~Impl() {
+    if (!context) return;
+    if (OSMesaMakeCurrent(context, defaultBuffer.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      destroyFramebuffers();
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    }
+    OSMesaDestroyContext(context);
+  }
+
+  // Translucent geometry is drawn where this draw call has not drawn yet, so overlapping
+  // pieces of one line (joins, crossings) blend once.
+  void beginOnceOnly() {
+    if (++stencilRef > 255) {
+      glClear(GL_STENCIL_BUFFER_BIT);
+      stencilRef = 1;
+    }
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NOTEQUAL, static_cast<GLint>(stencilRef), 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  }
+
+  void drawRibbons(bool translucent) {
+    if (translucent) beginOnceOnly();
+    draw(vertices);
+    glDisable(GL_STENCIL_TEST);
+    vertices.clear();
+  }
+
+  Image render(const Scene& scene);
+};
+
+Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
+  if (width <= 0 || height <= 0) throw std::runtime_error("Renderer: size must be positive");
+  impl_->width = width;
+  impl_->height = height;
+  impl_->defaultBuffer.assign(4, 0);
+  // A compatibility profile (fixed-function arrays) of at least GL 3.0 (FBOs, blit); depth
+  // and stencil live in the multisample FBO, so the default framebuffer has none.
+  // clang-format off
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS, 0,
+                            OSMESA_STENCIL_BITS, 0,
+                            OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                            OSMESA_CONTEXT_MINOR_VERSION, 0,
+                            0};
+  // clang-format on
+  impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!impl_->context) impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  if (!impl_->context) throw std::runtime_error("Renderer: cannot create an OSMesa context");
+  Impl::Current current(*impl_);
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (width > maxSize || height > maxSize) {
+    throw std::runtime_error("Renderer: image larger than GL_MAX_RENDERBUFFER_SIZE (" +
+                             std::to_string(maxSize) + ")");
+  }
+  const auto* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  impl_->packInvert = extensions && std::strstr(extensions, "GL_MESA_pack_invert");
+  impl_->createFramebuffers();
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::width() const {
+  return impl_->width;
+}
+int Renderer::height() const {
+  return impl_->height;
+}
+
+Image Renderer::render(const Scene& scene) {
+  return impl_->render(scene);
+}
+
+Image Renderer::Impl::render(const Scene& scene) {
+  Current current(*this);
+  View view;
+  view.camera = scene.camera;
+  view.width = width;
+  view.height = height;
+  view.matrix = viewProjection(scene.camera, static_cast<double>(width) / height);
+  const double pixelScale = height / kReferenceHeight;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
+  glViewport(0, 0, width, height);
+  // Vertices arrive in clip coordinates: both matrices stay identity.
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DITHER);
+  glEnable(GL_MULTISAMPLE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_BLEND);
+  // Destination alpha stays 1 (opaque frames).
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  stencilRef = 0;
+  vertices.clear();
+
+  // Floor, pushed back a little so grid lines and paths on it win the depth test.
+  if (scene.gridWidth > 0 && scene.gridHeight > 0) {
+    const double x0 = -0.5, y0 = -0.5;
+    const double x1 = scene.gridWidth - 0.5, y1 = scene.gridHeight - 0.5;
+    pushQuad(vertices,
+             {view.clip({x0, y0, 0}), view.clip({x1, y0, 0}), view.clip({x1, y1, 0}),
+              view.clip({x0, y1, 0})},
+             Rgba{scene.floor.r, scene.floor.g, scene.floor.b, 1.0f});
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    glDisable(GL_BLEND);  // opaque passes skip blending: ~1 ms less per 800x800 frame
+    draw(vertices);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    vertices.clear();
+
+    const double gridWidth = std::max(0.5, 1.0 * pixelScale);
+    for (int x = 1; x < scene.gridWidth; ++x) {
+      addRibbon(view, {{x - 0.5, y0, 0.001}, {x - 0.5, y1, 0.001}}, gridWidth, 0.0, scene.gridLine,
+                vertices);
+    }
+    for (int y = 1; y < scene.gridHeight; ++y) {
+      addRibbon(view, {{x0, y - 0.5, 0.001}, {x1, y - 0.5, 0.001}}, gridWidth, 0.0, scene.gridLine,
+                vertices);
+    }
+    setBlend(scene.gridLine.a < 1.0f);
+    drawRibbons(scene.gridLine.a < 1.0f);
+  }
+
+  const double outlineWidth = std::max(1.0, 2.0 * pixelScale);
+  // Opaque boxes, back faces culled, then their outlines.
+  std::vector<const SceneBox*> translucent;
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (const SceneBox& box : scene.boxes) {
+    if (box.color.a < 1.0f) {
+      translucent.push_back(&box);
+    } else {
+      addBoxFaces(view, box, vertices);
+    }
+  }
+  glDisable(GL_BLEND);
+  draw(vertices);
+  vertices.clear();
+  glDisable(GL_CULL_FACE);
+  for (const SceneBox& box : scene.boxes) {
+    if (box.color.a >= 1.0f && box.outlined) addBoxOutline(view, box, outlineWidth, vertices);
+  }
+  drawRibbons(false);
+
+  // Lines (paths), blended by their alpha, depth-tested and writing depth.
+  for (const SceneLine& line : scene.lines) {
+    addRibbon(view, line.points, std::max(1.0, line.width * pixelScale), 0.0, line.color, vertices);
+    setBlend(line.color.a < 1.0f);
+    drawRibbons(line.color.a < 1.0f);
+  }
+
+  // Translucent boxes back to front (ties keep scene order), without depth writes.
+  std::stable_sort(translucent.begin(), translucent.end(),
+                   [&](const SceneBox* a, const SceneBox* b) {
+                     return view.distance(a->centre) > view.distance(b->centre);
+                   });
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  for (const SceneBox* box : translucent) {
+    glEnable(GL_CULL_FACE);  // a convex box's front faces cover each pixel once
+    addBoxFaces(view, *box, vertices);
+    draw(vertices);
+    vertices.clear();
+    glDisable(GL_CULL_FACE);
+    if (box->outlined) {
+      addBoxOutline(view, *box, outlineWidth, vertices);
+      drawRibbons(true);
+    }
+  }
+  glDepthMask(GL_TRUE);
+
+  // Resolve the samples, then read back. glReadPixels returns rows bottom-up (GL's origin is
+  // the lower-left corner): with GL_MESA_pack_invert (llvmpipe has it) Mesa writes them
+  // top-down while copying (0.4 ms less at 800x800), else the rows are flipped below.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (packInvert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glFinish();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    char message[64];
+    std::snprintf(message, sizeof message, "Renderer: OpenGL error 0x%x",
+                  static_cast<unsigned>(error));
+    throw std::runtime_error(message);
+  }
+  if (packInvert) return image;
+  const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height / 2; ++y) {
+    auto top = image.rgba.begin() + static_cast<std::ptrdiff_t>(y * rowBytes);
+    auto bottom = image.rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * rowBytes);
+    std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(rowBytes), bottom);
+  }
+  return image;
+}
+
+}  // namespace fleet

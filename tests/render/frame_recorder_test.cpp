@@ -1,0 +1,104 @@
+// Frames of real runs, checked by pixels that need no golden file.
+
+#include "fleet/render/frame_recorder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+namespace {
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string frameName(const std::string& dir, int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%06d.png", k);
+  return dir + name;
+}
+
+// runs a world with frames into a fresh directory; returns the frame count
+int recordRun(const WorldSpec& world, const std::string& dir, int size,
+              SceneCamera::Kind view = SceneCamera::Kind::Top) {
+  std::filesystem::remove_all(dir);
+  Simulation sim(world);
+  FrameOptions options;
+  options.width = options.height = size;
+  options.view = view;
+  options.fps = world.render.fps;
+  options.dir = dir;
+  FrameRecorder frames(sim, options);
+  frames.capture();
+  while (!sim.finished()) {
+    sim.step();
+    frames.capture(sim.finished());
+  }
+  return frames.finish();
+}
+
+// is the pixel close to the colour (0..255)?
+bool near(const std::uint8_t* px, Rgb c, int tolerance) {
+  return std::abs(px[0] - c.r) <= tolerance && std::abs(px[1] - c.g) <= tolerance &&
+         std::abs(px[2] - c.b) <= tolerance;
+}
+
+TEST(FrameRecorder, FramesAtTheWorldsRateShowTheRobotAndTheDrop) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml");
+  const std::string dir = ::testing::TempDir() + "frames_single_dynamic";
+  const int count = recordRun(world, dir, 200);
+  // 10 frames per simulated second over a 37.2 s run, plus the last state
+  EXPECT_GE(count, 372);
+  EXPECT_LE(count, 374);
+  const PngInfo first = readPng(frameName(dir, 0));
+  EXPECT_EQ(first.width, 200);
+  EXPECT_EQ(first.height, 200);
+  // the robot's colour at its projected position in the first frame
+  const SceneCamera top = defaultCamera(world.width(), world.height(), SceneCamera::Kind::Top);
+  const Eigen::Vector3d jay = projectToPixel(top, 200, 200, {0.0, 0.0, 0.4});
+  EXPECT_TRUE(near(first.image.at(int(jay.x()), int(jay.y())), world.robots[0].color, 40));
+  // the drop's colour: absent before t = 4 s, present after, at the drop's centre
+  const Cell d = world.events[0].obstacle.cells[world.events[0].obstacle.cells.size() / 2];
+  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {double(d.x), double(d.y), 0.9});
+  const Rgb purple = world.events[0].obstacle.color;
+  const PngInfo before = readPng(frameName(dir, 39));  // t = 3.9 s
+  const PngInfo after = readPng(frameName(dir, 41));   // t = 4.1 s
+  EXPECT_FALSE(near(before.image.at(int(at.x()), int(at.y())), purple, 30));
+  EXPECT_TRUE(near(after.image.at(int(at.x()), int(at.y())), purple, 40));
+  // consecutive frames differ while the robot moves
+  EXPECT_NE(readBytes(frameName(dir, 10)), readBytes(frameName(dir, 11)));
+}
+
+TEST(FrameRecorder, TwoRunsGiveByteIdenticalFrames) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/showcase.yaml");
+  const std::string a = ::testing::TempDir() + "frames_a";
+  const std::string b = ::testing::TempDir() + "frames_b";
+  const int n = recordRun(world, a, 128, SceneCamera::Kind::Perspective);
+  ASSERT_EQ(recordRun(world, b, 128, SceneCamera::Kind::Perspective), n);
+  for (int k = 0; k < n; k += 37) EXPECT_EQ(readBytes(frameName(a, k)), readBytes(frameName(b, k)));
+}
+
+TEST(FrameRecorder, UnwritableDirectoryIsReportedWithThePath) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/showcase.yaml");
+  Simulation sim(world);
+  FrameOptions options;
+  options.width = options.height = 64;
+  options.dir = "/proc/fleet_cannot_be_here";
+  try {
+    FrameRecorder frames(sim, options);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/proc/fleet_cannot_be_here"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace fleet
