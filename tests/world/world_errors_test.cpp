@@ -8,23 +8,14 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
 const std::string kGrid = "grid: {width: 21, height: 21}\n";
 
-// the formatted error of parsing `yaml` as "inline.yaml", or a marker if nothing was thrown
-std::string errorOf(const std::string& yaml) {
-  try {
-    parseWorld(yaml, "inline.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("unexpected exception: ") + e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
 
 // a world with one robot line (after `robots:`) and anything else appended
 std::string withRobot(const std::string& robot, const std::string& more = "") {

@@ -7,27 +7,14 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
-const std::string kTwoRobots =
-    "grid: {width: 21, height: 21}\n"
-    "robots:\n"
-    "  - {name: Jay, start: [0, 0], goal: [20, 20]}\n"
-    "  - {name: Stella, start: [20, 0], goal: [0, 20]}\n";
+using testing::kTwoRobots;
 
-// the formatted error of parsing `yaml` as "inline.yaml", or a marker if nothing was thrown
-std::string errorOf(const std::string& yaml) {
-  try {
-    parseWorld(yaml, "inline.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("unexpected exception: ") + e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
 
 // ---- defaults -------------------------------------------------------------------------------
 

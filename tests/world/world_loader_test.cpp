@@ -10,15 +10,12 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
-const std::string kTwoRobots =
-    "grid: {width: 21, height: 21}\n"
-    "robots:\n"
-    "  - {name: Jay, start: [0, 0], goal: [20, 20]}\n"
-    "  - {name: Stella, start: [20, 0], goal: [0, 20]}\n";
+using testing::kTwoRobots;
 
 // a scratch directory named after the running test, removed at the end
 class TempDir {

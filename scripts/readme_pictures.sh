@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Regenerates the small pictures the README shows (renders/readme/*.png): runs each of the
+# report's scenarios at 400x400 and keeps one frame of each.
+# Usage: scripts/readme_pictures.sh   (after ./run.sh or ./test.sh has built build/fleet)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fleet="${FLEET:-build/fleet}"
+out=renders/readme
+mkdir -p "$out"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+# world  frame-to-keep (10 frames per simulated second)
+while read -r world frame; do
+  "$fleet" run "worlds/$world.yaml" --size 400x400 --out "$work/$world" >/dev/null
+  cp "$work/$world/frames/frame_$(printf %06d "$frame").png" "$out/$world.png"
+  echo "$out/$world.png (t = $((frame / 10)).$((frame % 10)) s)"
+done <<'LIST'
+showcase 0
+single_static 150
+single_dynamic 150
+crossing 90
+crossing_obstacles 90
+three_robots 90
+LIST
