@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -22,9 +23,10 @@ struct CliRun {
   std::string err;  // stderr
 };
 
-CliRun runFleet(const std::string& args) {
+// runs `fleet ARGS` (after an optional command prefix such as `env X=1 `)
+CliRun runFleet(const std::string& args, const std::string& prefix = "") {
   const std::string errFile = ::testing::TempDir() + "fleet_cli_stderr.txt";
-  const std::string command = std::string(FLEET_BINARY) + " " + args + " 2>" + errFile;
+  const std::string command = prefix + std::string(FLEET_BINARY) + " " + args + " 2>" + errFile;
   CliRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -252,6 +254,64 @@ TEST(FleetRun, CheckFailsWithAReadableListAndJunit) {
   const std::string xml = readFile(junit);
   EXPECT_NE(xml.find("<failure"), std::string::npos) << xml;
   EXPECT_NE(xml.find("too_strict"), std::string::npos);
+}
+
+TEST(FleetRun, FramesAtTheRequestedSizeAndViewAreCounted) {
+  const std::string out = ::testing::TempDir() + "fleet_run_frames";
+  const CliRun r =
+      runFleet(std::string("run ") +
+               FLEET_SOURCE_DIR "/worlds/single_static.yaml --size 96x64 --view top --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  const int frames = summary["frames_written"].get<int>();
+  EXPECT_GE(frames, 307);  // 10 per simulated second over 30.63 s, plus the final state
+  const std::string last = out + "/frames/frame_" +
+                           std::string(6 - std::to_string(frames - 1).size(), '0') +
+                           std::to_string(frames - 1) + ".png";
+  const std::string png = readFile(last);
+  ASSERT_GT(png.size(), 24u) << last;
+  // PNG IHDR: width and height, big-endian, at bytes 16..23
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 96);
+  EXPECT_EQ(be32(20), 64);
+  EXPECT_NE(r.out.find("frames: " + std::to_string(frames)), std::string::npos) << r.out;
+}
+
+TEST(FleetRun, VideoSaysPlainlyWhenFfmpegIsMissing) {
+  const std::string out = ::testing::TempDir() + "fleet_run_novideo";
+  const CliRun r =
+      runFleet(std::string("run ") +
+                   FLEET_SOURCE_DIR "/worlds/single_static.yaml --size 32x32 --video --out " + out,
+               "env PATH=/nonexistent ");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ffmpeg is not installed"), std::string::npos) << r.out;
+  EXPECT_EQ(readFile(out + "/run.mp4"), "");
+}
+
+TEST(FleetRun, VideoIsAnMp4WhereFfmpegExists) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg here";
+  const std::string out = ::testing::TempDir() + "fleet_run_video";
+  const CliRun r =
+      runFleet(std::string("run ") +
+               FLEET_SOURCE_DIR "/worlds/single_static.yaml --size 64x64 --video --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string mp4 = readFile(out + "/run.mp4");
+  ASSERT_GT(mp4.size(), 1000u);
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an ISO media file
+}
+
+TEST(FleetRun, BadSizeOrViewExitsWith2) {
+  const std::string world = std::string(FLEET_SOURCE_DIR) + "/worlds/single_static.yaml";
+  const CliRun size = runFleet("run " + world + " --size 800by600 --out /tmp/never");
+  EXPECT_EQ(size.status, 2);
+  EXPECT_NE(size.err.find("--size"), std::string::npos) << size.err;
+  const CliRun view = runFleet("run " + world + " --view sideways --out /tmp/never");
+  EXPECT_EQ(view.status, 2);
+  EXPECT_NE(view.err.find("--view"), std::string::npos) << view.err;
 }
 
 TEST(FleetRun, BadWorldIsRejectedBeforeAnythingRuns) {
