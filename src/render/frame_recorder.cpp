@@ -43,7 +43,15 @@ void FrameRecorder::capture(bool last) {
 
 void FrameRecorder::renderFrame() {
   const Scene scene = builder_.build();
-  Image image = renderer_.render(scene);
+  Image image;
+  {
+    std::lock_guard lock(mutex_);
+    if (!spareImages_.empty()) {
+      image = std::move(spareImages_.back());
+      spareImages_.pop_back();
+    }
+  }
+  renderer_.render(scene, image);
   drawHud(image, scene.hud, text_);
   lastFrameTime_ = sim_.time();
   std::unique_lock lock(mutex_);
@@ -74,6 +82,7 @@ void FrameRecorder::work() {
     {
       std::lock_guard lock(mutex_);
       ++written_;
+      spareImages_.push_back(std::move(job.image));  // its storage serves a later frame
     }
     changed_.notify_all();
   }

@@ -208,6 +208,35 @@ void draw(const std::vector<Vertex>& vertices) {
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
 }
 
+bool same(const Rgba& a, const Rgba& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+}
+
+bool same(const SceneBox& a, const SceneBox& b) {
+  return a.centre == b.centre && a.size == b.size && same(a.color, b.color) &&
+         a.outlined == b.outlined;
+}
+
+bool same(const SceneCamera& a, const SceneCamera& b) {
+  return a.kind == b.kind && a.eye == b.eye && a.target == b.target && a.up == b.up &&
+         a.fovYDegrees == b.fovYDegrees && a.halfHeight == b.halfHeight &&
+         a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+}
+
+// Does `scene` (with its first `staticCount` boxes static) have the static content `key`?
+bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
+  if (key.gridWidth != scene.gridWidth || key.gridHeight != scene.gridHeight ||
+      !same(key.background, scene.background) || !same(key.floor, scene.floor) ||
+      !same(key.gridLine, scene.gridLine) || !same(key.camera, scene.camera) ||
+      key.boxes.size() != staticCount) {
+    return false;
+  }
+  for (std::size_t i = 0; i < staticCount; ++i) {
+    if (!same(key.boxes[i], scene.boxes[i])) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -217,6 +246,13 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> defaultBuffer;  // OSMesa needs one; we draw into FBOs
   GLuint msFbo = 0, msColor = 0, msDepth = 0;
   GLuint resolveFbo = 0, resolveColor = 0;
+  // The static part of the last scene (clear, floor, grid lines, opaque static boxes), drawn
+  // once and copied sample by sample (colour, depth, stencil) into msFbo for every frame.
+  GLuint staticFbo = 0, staticColor = 0, staticDepth = 0;
+  bool staticCacheEnabled = true;
+  bool staticValid = false;
+  unsigned staticStencilRef = 0;
+  Scene staticKey;  // what the cache shows: everything but boxes past the static ones
   int samples = kSamples;
   bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
   unsigned stencilRef = 0;
@@ -251,6 +287,18 @@ struct Renderer::Impl {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               msDepth);
     checkComplete("multisample");
+    glGenRenderbuffers(1, &staticColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, staticColor);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &staticDepth);
+    glBindRenderbuffer(GL_RENDERBUFFER, staticDepth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    glGenFramebuffers(1, &staticFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, staticColor);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              staticDepth);
+    checkComplete("static");
     glGenRenderbuffers(1, &resolveColor);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
@@ -274,6 +322,9 @@ struct Renderer::Impl {
   void destroyFramebuffers() {
     glDeleteFramebuffers(1, &msFbo);
     glDeleteFramebuffers(1, &resolveFbo);
+    glDeleteFramebuffers(1, &staticFbo);
+    glDeleteRenderbuffers(1, &staticColor);
+    glDeleteRenderbuffers(1, &staticDepth);
     glDeleteRenderbuffers(1, &msColor);
     glDeleteRenderbuffers(1, &msDepth);
     glDeleteRenderbuffers(1, &resolveColor);
@@ -307,7 +358,8 @@ struct Renderer::Impl {
     vertices.clear();
   }
 
-  Image render(const Scene& scene);
+  void render(const Scene& scene, Image& out);
+  void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
 };
 
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -351,36 +403,24 @@ int Renderer::height() const {
 }
 
 Image Renderer::render(const Scene& scene) {
-  return impl_->render(scene);
+  Image image;
+  impl_->render(scene, image);
+  return image;
 }
 
-Image Renderer::Impl::render(const Scene& scene) {
-  Current current(*this);
-  View view;
-  view.camera = scene.camera;
-  view.width = width;
-  view.height = height;
-  view.matrix = viewProjection(scene.camera, static_cast<double>(width) / height);
-  const double pixelScale = height / kReferenceHeight;
+void Renderer::render(const Scene& scene, Image& out) {
+  impl_->render(scene, out);
+}
 
-  glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
-  glViewport(0, 0, width, height);
-  // Vertices arrive in clip coordinates: both matrices stay identity.
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_LIGHTING);
-  glDisable(GL_DITHER);
-  glEnable(GL_MULTISAMPLE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_TRUE);
-  glEnable(GL_BLEND);
-  // Destination alpha stays 1 (opaque frames).
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+void Renderer::setStaticCache(bool enabled) {
+  impl_->staticCacheEnabled = enabled;
+  impl_->staticValid = false;
+}
+
+// Clears the bound framebuffer and draws what does not change between frames: floor, grid
+// lines and the opaque boxes among the first `staticCount` (drawn in scene order).
+void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_t staticCount) {
+  const double pixelScale = height / kReferenceHeight;
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClearDepth(1.0);
   glClearStencil(0);
@@ -416,15 +456,86 @@ Image Renderer::Impl::render(const Scene& scene) {
     drawRibbons(scene.gridLine.a < 1.0f);
   }
 
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (std::size_t i = 0; i < staticCount; ++i) {
+    if (scene.boxes[i].color.a >= 1.0f) addBoxFaces(view, scene.boxes[i], vertices);
+  }
+  glDisable(GL_BLEND);
+  draw(vertices);
+  vertices.clear();
+  glDisable(GL_CULL_FACE);
+}
+
+void Renderer::Impl::render(const Scene& scene, Image& image) {
+  Current current(*this);
+  View view;
+  view.camera = scene.camera;
+  view.width = width;
+  view.height = height;
+  view.matrix = viewProjection(scene.camera, static_cast<double>(width) / height);
+  const double pixelScale = height / kReferenceHeight;
+  const std::size_t staticCount = std::min(scene.staticBoxCount, scene.boxes.size());
+
+  glViewport(0, 0, width, height);
+  // Vertices arrive in clip coordinates: both matrices stay identity.
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DITHER);
+  glEnable(GL_MULTISAMPLE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_BLEND);
+  // Destination alpha stays 1 (opaque frames).
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  if (staticCacheEnabled) {
+    if (!staticValid || !sameStatic(staticKey, scene, staticCount)) {
+      glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
+      drawStatic(scene, view, staticCount);
+      staticStencilRef = stencilRef;
+      staticKey = Scene{};
+      staticKey.gridWidth = scene.gridWidth;
+      staticKey.gridHeight = scene.gridHeight;
+      staticKey.background = scene.background;
+      staticKey.floor = scene.floor;
+      staticKey.gridLine = scene.gridLine;
+      staticKey.camera = scene.camera;
+      staticKey.boxes.assign(scene.boxes.begin(),
+                             scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));
+      staticKey.staticBoxCount = staticCount;
+      staticValid = true;
+    }
+    // Same size and sample count: a sample-exact copy of colour, depth and stencil.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msFbo);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
+    stencilRef = staticStencilRef;
+    vertices.clear();
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
+    drawStatic(scene, view, staticCount);
+  }
+
   const double outlineWidth = std::max(1.0, 2.0 * pixelScale);
   // Opaque boxes, back faces culled, then their outlines.
   std::vector<const SceneBox*> translucent;
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  for (const SceneBox& box : scene.boxes) {
+  for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
+    const SceneBox& box = scene.boxes[i];
     if (box.color.a < 1.0f) {
       translucent.push_back(&box);
-    } else {
+    } else if (i >= staticCount) {
       addBoxFaces(view, box, vertices);
     }
   }
@@ -474,9 +585,9 @@ Image Renderer::Impl::render(const Scene& scene) {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (packInvert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
-  Image image;
   image.width = width;
   image.height = height;
+  // Reuses the caller's storage when it already has the size (no fresh pages to fault in).
   image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   glFinish();
@@ -490,14 +601,13 @@ Image Renderer::Impl::render(const Scene& scene) {
                   static_cast<unsigned>(error));
     throw std::runtime_error(message);
   }
-  if (packInvert) return image;
+  if (packInvert) return;
   const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
   for (int y = 0; y < height / 2; ++y) {
     auto top = image.rgba.begin() + static_cast<std::ptrdiff_t>(y * rowBytes);
     auto bottom = image.rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * rowBytes);
     std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(rowBytes), bottom);
   }
-  return image;
 }
 
 }  // namespace fleet

@@ -70,6 +70,7 @@ Scene SceneBuilder::build() const {
   scene.gridHeight = w.height();
   scene.camera = camera_;
   scene.boxes = staticBoxes_;
+  scene.staticBoxCount = staticBoxes_.size();
   // hidden obstacles: translucent until some robot's belief holds the cell
   for (const ObstacleSpec& o : w.hiddenObstacles) {
     std::vector<Cell> sensed;
@@ -89,9 +90,9 @@ Scene SceneBuilder::build() const {
   for (const auto& agent : sim_.agents()) {
     const RobotSpec& r = w.robots[agent->id()];
     SceneBox goal;
-    goal.centre = {double(r.goal.x), double(r.goal.y), 0.55};
-    goal.size = {1.0, 1.0, 1.1};
-    goal.color = toRgba(r.color, 0.3f);
+    goal.centre = {double(r.goal.x), double(r.goal.y), 0.65};
+    goal.size = {1.3, 1.3, 1.3};
+    goal.color = toRgba(r.color, 0.5f);
     scene.boxes.push_back(goal);
 
     const Vec2 p = sim_.physics().position(agent->id());

@@ -18,6 +18,7 @@
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "fleet/render/image.hpp"
 #include "fleet/render/scene.hpp"
@@ -285,6 +286,71 @@ TEST(Renderer, WorksFromAnotherThreadAndAlongsideAnotherRenderer) {
   std::thread([&] { fromThread = a.render(scene); }).join();
   EXPECT_EQ(fromThread.rgba, reference.rgba);
   EXPECT_EQ(a.render(scene).rgba, reference.rgba);
+}
+
+TEST(Renderer, RenderIntoAnImageReusesItAndGivesTheSamePixels) {
+  const Scene scene = fixedScene();
+  Renderer renderer(160, 120);
+  const Image reference = renderer.render(scene);
+  Image reused = Image::filled(160, 120, 1, 2, 3);
+  const std::uint8_t* storage = reused.rgba.data();
+  renderer.render(scene, reused);
+  EXPECT_EQ(reused.rgba.data(), storage);
+  EXPECT_EQ(reused.rgba, reference.rgba);
+  Image wrongSize = Image::filled(7, 5, 0, 0, 0);
+  renderer.render(scene, wrongSize);
+  EXPECT_EQ(wrongSize.width, 160);
+  EXPECT_EQ(wrongSize.height, 120);
+  EXPECT_EQ(wrongSize.rgba, reference.rgba);
+}
+
+// A run-like scene: static obstacles first (one translucent), then moving boxes and a path.
+Scene sceneWithStaticBoxes(double robotX) {
+  Scene scene = emptyScene(Kind::Perspective);
+  SceneBox wall;
+  wall.centre = {8, 12, 0.45};
+  wall.size = {5, 1, 0.9};
+  wall.color = kBlue;
+  scene.boxes.push_back(wall);
+  wall.centre = {14, 6, 0.45};
+  wall.size = {1, 4, 0.9};
+  wall.color = Rgba{0.4f, 0.4f, 0.45f, 1};
+  scene.boxes.push_back(wall);
+  wall.centre = {4, 16, 0.45};
+  wall.size = {2, 2, 0.9};
+  wall.color = Rgba{0.6f, 0.2f, 0.7f, 0.4f};
+  scene.boxes.push_back(wall);
+  scene.staticBoxCount = scene.boxes.size();
+  scene.boxes.push_back(robotAt(robotX, 12, kRed));  // at x = 5.5 it overlaps the wall
+  scene.boxes.back().outlined = true;
+  SceneBox goal = robotAt(18, 18, Rgba{0.9f, 0.1f, 0.1f, 0.35f});
+  goal.size = {1.2, 1.2, 1.2};
+  scene.boxes.push_back(goal);
+  scene.lines.push_back({{{2, 2, 0.03}, {10, 2, 0.03}, {10, 14, 0.03}}, kRed, 3.5f});
+  scene.lines.push_back({{{3, 3, 0.03}, {3, 18, 0.03}}, Rgba{0.5f, 0.9f, 0.5f, 0.55f}, 2.5f});
+  return scene;
+}
+
+TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
+  Renderer cached(200, 160);
+  Renderer uncached(200, 160);
+  uncached.setStaticCache(false);
+  std::vector<Scene> scenes;
+  for (double x : {2.0, 3.5, 5.5, 5.5}) scenes.push_back(sceneWithStaticBoxes(x));
+  scenes.push_back(sceneWithStaticBoxes(4.0));
+  scenes.back().boxes[0].centre.x() += 1.0;  // the static content changes: redrawn
+  scenes.push_back(scenes.back());
+  scenes.back().gridLine.a = 0.5f;  // translucent grid lines use the stencil
+  scenes.push_back(scenes.back());
+  scenes.back().camera = defaultCamera(21, 21, Kind::Top);
+  scenes.push_back(fixedScene());  // no static boxes: only floor and grid cached
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const Image a = cached.render(scenes[i]);
+    const Image b = uncached.render(scenes[i]);
+    EXPECT_EQ(a.rgba, b.rgba) << "scene " << i;
+  }
+  // frames differ where the robot moved, so the copy is not stale
+  EXPECT_NE(cached.render(scenes[0]).rgba, cached.render(scenes[1]).rgba);
 }
 
 // Child mode for the LP_NUM_THREADS check: renders fixedScene() to $FLEET_RENDER_CHILD_OUT.

@@ -26,7 +26,7 @@ struct FrameOptions {
   double fps = 10.0;                                        ///< frames per simulated second
   SceneCamera::Kind view = SceneCamera::Kind::Perspective;  ///< camera
   std::string dir;                                          ///< frames go to dir/frame_NNNNNN.png
-  int encodeThreads = 2;                                    ///< PNG workers
+  int encodeThreads = 1;  ///< PNG workers (1 beats 2 on 2 cores: llvmpipe needs the other)
 };
 
 /// Captures frames of a simulation at a fixed simulated frame rate.
@@ -66,6 +66,7 @@ class FrameRecorder {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
+  std::vector<Image> spareImages_;  // written frames' buffers, reused (no page faults)
   bool stopping_ = false;
   std::string error_;
   int written_ = 0;

@@ -11,7 +11,8 @@
 namespace fleet {
 
 /// An offscreen OpenGL renderer: one OSMesa context, a 4x multisample framebuffer blitted to
-/// a single-sample one, read back after glFinish. Not thread-safe; one per thread.
+/// a single-sample one, read back after glFinish; the static part of the scene is cached
+/// in a second multisample framebuffer (see setStaticCache). Not thread-safe; one per thread.
 class Renderer {
  public:
   /// A renderer for width x height images; throws std::runtime_error if OSMesa fails.
@@ -23,6 +24,14 @@ class Renderer {
   /// Draws the scene (floor, grid lines, boxes shaded by face, lines; not the HUD text,
   /// see drawHud) and returns the picture, rows top-down.
   Image render(const Scene& scene);
+  /// Like render(scene), into `out`, reusing its pixel storage when it already has the size
+  /// (no fresh allocation per frame). Same pixels as render(scene).
+  void render(const Scene& scene, Image& out);
+  /// With the cache on (the default), the static part of a scene (background, floor, grid
+  /// lines, opaque boxes among the first scene.staticBoxCount) is drawn once and copied
+  /// sample-exactly into each frame while it stays the same; frames are byte-identical to
+  /// those drawn with it off. For tests and measurements.
+  void setStaticCache(bool enabled);
 
   /// Image width in pixels.
   int width() const;

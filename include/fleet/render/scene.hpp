@@ -5,6 +5,7 @@
 // square centred on (x, y) at z = 0.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct Scene {
   Rgba floor{0.86f, 0.87f, 0.88f, 1};       ///< floor cells
   Rgba gridLine{0.62f, 0.64f, 0.67f, 1};    ///< lines between cells
   std::vector<SceneBox> boxes;              ///< drawn opaque first, then translucent
+  std::size_t staticBoxCount = 0;           ///< boxes[0, n) are the same every frame (cached)
   std::vector<SceneLine> lines;             ///< drawn after opaque boxes
   std::vector<std::string> hud;             ///< text lines, top-left, first line larger
   SceneCamera camera;                       ///< the view
