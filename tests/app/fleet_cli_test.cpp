@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,10 @@ struct CliRun {
 
 // runs `fleet ARGS` (after an optional command prefix such as `env X=1 `)
 CliRun runFleet(const std::string& args, const std::string& prefix = "") {
-  const std::string errFile = ::testing::TempDir() + "fleet_cli_stderr.txt";
+  // one file per call and process: ctest runs the tests of this file in parallel
+  static int calls = 0;
+  const std::string errFile = ::testing::TempDir() + "fleet_cli_stderr_" +
+                              std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
   const std::string command = prefix + std::string(FLEET_BINARY) + " " + args + " 2>" + errFile;
   CliRun r;
   FILE* pipe = popen(command.c_str(), "r");
@@ -39,6 +43,7 @@ CliRun runFleet(const std::string& args, const std::string& prefix = "") {
     while ((n = fread(buffer, 1, sizeof buffer, f)) > 0) r.err.append(buffer, n);
     fclose(f);
   }
+  std::remove(errFile.c_str());
   return r;
 }
 
