@@ -167,7 +167,9 @@ TEST(DiagramPlots, TilesInANearSquareGrid) {
   EXPECT_EQ(plotDiagrams({}, 120, text).width, 120);
 }
 
-TEST(DiagramPlot, WritesPngsForEyeballing) {
+// not a check: writes /tmp/fleet_plot_800.png, /tmp/fleet_plots_256.png and
+// /tmp/fleet_hud_{800,256}.png to look at; run with --gtest_also_run_disabled_tests
+TEST(DiagramPlot, DISABLED_WritesPngsForEyeballing) {
   const TextPainter text;
   writePng(plotDiagram(handMade(), 800, 800, text), "/tmp/fleet_plot_800.png");
   DiagramPlot jay = handMade();
@@ -186,7 +188,6 @@ TEST(DiagramPlot, WritesPngsForEyeballing) {
             text);
     writePng(frame, "/tmp/fleet_hud_" + std::to_string(size) + ".png");
   }
-  SUCCEED();
 }
 
 }  // namespace
