@@ -39,6 +39,10 @@ target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning
   SOURCES src/planning/grid_graph.cpp src/planning/grid_planner.cpp
   DEPS fleet::core fleet::world)
+fleet_module(coordination
+  SOURCES src/coordination/track.cpp src/coordination/collision_check.cpp
+          src/coordination/coordination_diagram.cpp src/coordination/velocity_profile.cpp
+  DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms
   SOURCES src/comms/message_bus.cpp
   DEPS fleet::core)

@@ -51,6 +51,11 @@ Vec2 PathFollower::command(const Vec2& position, double dt, bool halted) {
   return offset / dt;
 }
 
+std::size_t PathFollower::nextWaypoint() const {
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), progress_ + 1e-9);
+  return static_cast<std::size_t>(std::distance(cumulative_.begin(), it));
+}
+
 Vec2 PathFollower::pointAt(double s) const {
   if (waypoints_.empty()) return Vec2::Zero();  // no path: the origin, by convention
   if (s <= 0.0) return waypoints_.front();

@@ -110,13 +110,8 @@ Scene SceneBuilder::build() const {
       // the current path from where the robot is now
       SceneLine current{{{p.x(), p.y(), kPathLift * 2}}, toRgba(r.color), 3.5f};
       const PathFollower& f = agent->follower();
-      const auto& wps = f.waypoints();
-      double walked = 0.0;
-      for (std::size_t i = 1; i < wps.size(); ++i) {
-        walked += (wps[i] - wps[i - 1]).norm();
-        if (walked > f.progress())
-          current.points.push_back({wps[i].x(), wps[i].y(), kPathLift * 2});
-      }
+      for (std::size_t i = f.nextWaypoint(); i < f.waypoints().size(); ++i)
+        current.points.push_back({f.waypoints()[i].x(), f.waypoints()[i].y(), kPathLift * 2});
       if (current.points.size() >= 2) scene.lines.push_back(current);
     }
   }

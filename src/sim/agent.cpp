@@ -5,20 +5,6 @@
 #include <iterator>
 
 namespace fleet {
-namespace {
-
-// index of the waypoint the robot is heading for (0 when it has no path)
-std::size_t nextWaypoint(const PathFollower& follower) {
-  const auto& wps = follower.waypoints();
-  double walked = 0.0;
-  for (std::size_t i = 1; i < wps.size(); ++i) {
-    walked += (wps[i] - wps[i - 1]).norm();
-    if (walked > follower.progress() + 1e-9) return i;
-  }
-  return 0;
-}
-
-}  // namespace
 
 const char* toString(RobotMode mode) {
   switch (mode) {
@@ -65,7 +51,7 @@ bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, d
   Cell anchor = cellContaining(position);
   int heading = GridGraph::kNoHeading;
   const auto& wps = follower_.waypoints();
-  const std::size_t next = nextWaypoint(follower_);
+  const std::size_t next = follower_.nextWaypoint();
   if (next > 0 && next < wps.size()) {
     const Cell ahead = cellContaining(wps[next]);
     const Cell behind = cellContaining(wps[next - 1]);

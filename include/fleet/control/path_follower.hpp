@@ -34,6 +34,8 @@ class PathFollower {
   Vec2 pointAt(double s) const;
   /// The waypoints of the current path.
   const std::vector<Vec2>& waypoints() const { return waypoints_; }
+  /// Index of the first waypoint not yet reached (waypoints().size() when done or empty).
+  std::size_t nextWaypoint() const;
   /// Speed in cells/s.
   double speed() const { return speed_; }
 

@@ -1,0 +1,95 @@
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "fleet/coordination/coordination_diagram.hpp"
+#include "fleet/planning/dstar.hpp"
+
+namespace fleet {
+
+namespace {
+
+using State = CoordinationDiagram::State;
+
+// the robots whose index grows from x to y
+unsigned movedMask(const CoordinationDiagram& diagram, State x, State y) {
+  const std::vector<int> a = diagram.decode(x);
+  const std::vector<int> b = diagram.decode(y);
+  unsigned mask = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (b[i] != a[i]) mask |= 1u << i;
+  }
+  return mask;
+}
+
+}  // namespace
+
+VelocityProfile planVelocityProfile(const CoordinationDiagram& diagram, State from) {
+  VelocityProfile profile;
+  const int n = diagram.dimensions();
+  profile.haltedSteps.assign(static_cast<std::size_t>(n), {});
+  DStar<CoordinationDiagram, HashStore<State>> dstar(diagram, 0);
+  const State goals[] = {diagram.goal()};
+  dstar.reset(goals);
+  if (dstar.computePath(from) != PlanStatus::Found) return profile;
+  std::size_t maxSteps = 1;
+  for (int i = 0; i < n; ++i) maxSteps += static_cast<std::size_t>(diagram.axisEnd(i));
+  if (dstar.extractPath(from, maxSteps).empty()) return profile;
+  // Among equally cheap moves (ties are common: halting at the start or just before the
+  // conflict costs the same) prefer the one that keeps the most robots moving, then the one
+  // that halts the highest ids: robots halt as late as possible, as in the report. Only
+  // CLOSED successors are trusted (their h is final); otherwise the backpointer is taken.
+  State x = from;
+  profile.states.push_back(x);
+  while (x != diagram.goal() && profile.states.size() <= maxSteps) {
+    const double hx = dstar.h(x);
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(hx));
+    State next = dstar.back(x);
+    int bestMoved = -1;
+    unsigned bestMask = 0;
+    diagram.forEachSuccessor(x, [&](State y, double c) {
+      if (dstar.tag(y) != DStarTag::Closed || !(dstar.h(y) + c <= hx + tolerance)) return;
+      const unsigned mask = movedMask(diagram, x, y);
+      const int count = std::popcount(mask);
+      if (count > bestMoved || (count == bestMoved && mask < bestMask)) {
+        bestMoved = count;
+        bestMask = mask;
+        next = y;
+      }
+    });
+    if (next == decltype(dstar)::kNone) return profile;
+    x = next;
+    profile.states.push_back(x);
+  }
+  if (x != diagram.goal()) {
+    profile.states.clear();
+    return profile;
+  }
+  // the chosen path's own cost: equal to h(from) up to rounding when a tie was taken
+  profile.performanceIndex = profileCost(diagram, profile.states);
+  profile.found = true;
+  for (std::size_t m = 0; m + 1 < profile.states.size(); ++m) {
+    const std::vector<int> a = diagram.decode(profile.states[m]);
+    const std::vector<int> b = diagram.decode(profile.states[m + 1]);
+    for (int i = 0; i < n; ++i) {
+      if (a[i] == b[i] && a[i] < diagram.axisEnd(i)) {
+        profile.haltedSteps[i].push_back(static_cast<int>(m));
+      }
+    }
+  }
+  return profile;
+}
+
+double profileCost(const CoordinationDiagram& diagram, const std::vector<State>& states) {
+  // summed from the goal end, in the order D* accumulates h, so a D* path's J matches exactly
+  double total = 0.0;
+  for (std::size_t m = states.size(); m-- > 1;) {
+    total = total + diagram.moveCost(states[m - 1], states[m],
+                                     movedMask(diagram, states[m - 1], states[m]));
+  }
+  return total;
+}
+
+}  // namespace fleet
