@@ -59,7 +59,8 @@ fleet_module(control
 fleet_module(sim
   SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
           src/sim/expectations.cpp
-  DEPS fleet::planning fleet::comms fleet::sensing fleet::physics fleet::control)
+  DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
+       fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
 fleet_module(render
   SOURCES src/render/image.cpp src/render/scene.cpp src/render/renderer.cpp

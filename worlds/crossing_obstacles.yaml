@@ -12,3 +12,10 @@ robots:
   - {name: Jay, color: red, start: [0, 0], goal: [20, 20], speed: 1.4142135623730951}
   - {name: Stella, color: green, start: [20, 0], goal: [0, 20], speed: 1.4142135623730951}
 render: {width: 800, height: 800, fps: 10, view: perspective}
+# regression expectations (`fleet run --check`): as crossing, round the obstacles
+expect:
+  status: ok
+  all_arrive: true
+  max_makespan: 21.1
+  robot_robot_contacts: 0
+  robot_obstacle_contacts: 0

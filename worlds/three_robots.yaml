@@ -8,3 +8,10 @@ robots:
   - {name: Stella, color: green, start: [20, 0], goal: [0, 20], speed: 1.4142135623730951}
   - {name: Mira, color: blue, start: [10, 0], goal: [10, 20], speed: 1.0}
 render: {width: 800, height: 800, fps: 10, view: perspective}
+# regression expectations (`fleet run --check`): a 3-D diagram; the waits add up to 3 s
+expect:
+  status: ok
+  all_arrive: true
+  max_makespan: 22.1
+  robot_robot_contacts: 0
+  robot_obstacle_contacts: 0

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <iterator>
 
+#include "fleet/coordination/collision_check.hpp"
+#include "fleet/coordination/coordination_diagram.hpp"
+
 namespace fleet {
 
 const char* toString(RobotMode mode) {
@@ -104,12 +107,130 @@ void RobotAgent::adopt(const GridPlan& plan, const Vec2& position, double time, 
 }
 
 void RobotAgent::receive(MessageBus& bus) {
-  for (Envelope& e : bus.receive(id_))
-    if (auto* path = std::get_if<PathMessage>(&e.body)) othersPaths_[e.sender] = std::move(*path);
+  for (Envelope& e : bus.receive(id_)) {
+    if (auto* path = std::get_if<PathMessage>(&e.body)) {
+      othersPaths_[e.sender] = std::move(*path);
+    } else if (auto* proposal = std::get_if<ProposalMessage>(&e.body)) {
+      proposals_[e.sender] = std::move(*proposal);
+    }
+  }
 }
 
-Vec2 RobotAgent::command(const Vec2& position, double dt) {
-  if (mode_ != RobotMode::Moving) return Vec2::Zero();
+namespace {
+
+// the path still ahead of a follower, starting where the robot stands
+std::vector<Vec2> remainingPath(const PathFollower& f, const Vec2& position) {
+  std::vector<Vec2> points{position};
+  for (std::size_t i = f.nextWaypoint(); i < f.waypoints().size(); ++i)
+    points.push_back(f.waypoints()[i]);
+  return points;
+}
+
+}  // namespace
+
+void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, MessageBus& bus) {
+  PathMessage message;
+  message.speed = spec_.speed;
+  message.size = spec_.size;
+  message.priority = spec_.priority;
+  message.replanned = paths_.size() > 1;
+  const bool moving = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
+  const std::vector<Vec2> points =
+      moving ? remainingPath(follower_, position) : std::vector<Vec2>{position};
+  double distance = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) distance += (points[i] - points[i - 1]).norm();
+    message.path.push_back({points[i], time + distance / spec_.speed});
+  }
+  bus.broadcast(id_, time, std::move(message));
+}
+
+void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights,
+                         MessageBus& bus) {
+  proposals_.clear();
+  // every robot's remaining path as a track: its own from memory, the others' from messages
+  const bool moving = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
+  std::vector<RobotTrack> tracks;
+  const int robots = static_cast<int>(othersPaths_.size()) + 1;
+  for (int r = 0; r < robots; ++r) {
+    if (r == id_) {
+      tracks.push_back(
+          makeTrack(id_, moving ? remainingPath(follower_, position) : std::vector<Vec2>{position},
+                    spec_.speed, spec_.size, spec_.priority));
+      continue;
+    }
+    const auto it = othersPaths_.find(r);
+    if (it == othersPaths_.end()) continue;
+    std::vector<Vec2> points;
+    for (const TimedWaypoint& w : it->second.path) points.push_back(w.position);
+    tracks.push_back(makeTrack(r, points, it->second.speed, it->second.size, it->second.priority));
+  }
+  const auto findings = findCollisions(tracks, weights.safetyMargin);
+  std::vector<int> group{id_};
+  for (const auto& g : conflictGroups(robots, findings))
+    if (std::find(g.begin(), g.end(), id_) != g.end()) group = g;
+  ProposalMessage proposal;
+  proposal.group = group;
+  proposal.startTime = time;
+  if (group.size() > 1) {
+    std::vector<RobotTrack> members;
+    double step = 1e9;
+    for (int r : group)
+      for (const RobotTrack& t : tracks)
+        if (t.robot == r) {
+          members.push_back(t);
+          for (std::size_t i = 1; i < t.points.size(); ++i)
+            step = std::min(step, (t.cumulative[i] - t.cumulative[i - 1]) / t.speed);
+        }
+    if (!(step < 1e9)) step = 1.0;
+    const CoordinationDiagram diagram(members, weights, step);
+    const VelocityProfile profile = planVelocityProfile(diagram);
+    proposal.found = profile.found;
+    proposal.performanceIndex = profile.performanceIndex;
+    proposal.stepSeconds = step;
+    proposal.haltedSteps = profile.haltedSteps;
+  } else {
+    proposal.found = true;
+  }
+  ownProposal_ = proposal;
+  proposals_[id_] = proposal;
+  bus.broadcast(id_, time, std::move(proposal));
+}
+
+double RobotAgent::adopt(double time) {
+  // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
+  const ProposalMessage* best = nullptr;
+  for (const auto& [sender, p] : proposals_) {
+    if (p.group != ownProposal_.group || !p.found) continue;
+    if (best == nullptr || p.performanceIndex < best->performanceIndex) best = &p;
+  }
+  plannedHalts_.clear();
+  adopted_ = best != nullptr ? *best : ownProposal_;
+  const auto me = std::find(adopted_.group.begin(), adopted_.group.end(), id_);
+  if (best != nullptr && adopted_.group.size() > 1 && me != adopted_.group.end()) {
+    const auto& steps = adopted_.haltedSteps[static_cast<std::size_t>(me - adopted_.group.begin())];
+    for (int m : steps) {
+      const double from = adopted_.startTime + m * adopted_.stepSeconds;
+      const double to = from + adopted_.stepSeconds;
+      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < 1e-9)
+        plannedHalts_.back().second = to;  // consecutive halted moves form one halt
+      else
+        plannedHalts_.push_back({from, to});
+    }
+  }
+  (void)time;
+  return adopted_.group.size() > 1 && adopted_.group.front() == id_ ? adopted_.performanceIndex
+                                                                    : 0.0;
+}
+
+Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
+  if (mode_ != RobotMode::Moving && mode_ != RobotMode::Halted) return Vec2::Zero();
+  for (const auto& [from, to] : plannedHalts_)
+    if (time + 1e-9 >= from && time + 1e-9 < to) {
+      mode_ = RobotMode::Halted;
+      return Vec2::Zero();
+    }
+  mode_ = RobotMode::Moving;
   const Vec2 v = follower_.command(position, dt, false);
   if (follower_.done()) mode_ = RobotMode::Arrived;  // lands on the goal during this step
   return v;

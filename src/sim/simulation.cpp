@@ -44,9 +44,11 @@ Simulation::Simulation(const WorldSpec& world)
     r.name = world_.robots[i].name;
     summary_.robots.push_back(r);
   }
-  // seed step 1-2: everyone senses where it stands, plans and broadcasts its path
+  // seed steps 1-6 at t = 0: everyone plans, senses where it stands, and the team
+  // coordinates over the bus (messages are delivered between the rounds)
   for (auto& agent : agents_) agent->planInitial(0.0, bus_);
   sense(true);
+  coordinate();
   for (std::size_t i = 0; i < agents_.size(); ++i)
     if (stopped(agents_[i]->mode())) haltStart_[i] = 0.0;
 }
@@ -57,10 +59,31 @@ double Simulation::time() const {
   return static_cast<double>(steps_) * world_.sim.dt;
 }
 
-void Simulation::sense(bool force) {
-  if (!force && steps_ % senseEvery_ != 0) return;
+bool Simulation::sense(bool force) {
+  if (!force && steps_ % senseEvery_ != 0) return false;
+  bool repaired = false;
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(), bus_);
+    repaired = agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(),
+                                          bus_) ||
+               repaired;
+  return repaired;
+}
+
+void Simulation::coordinate() {
+  const double now = time();
+  auto position = [&](std::size_t i) { return physics_->position(static_cast<int>(i)); };
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    agents_[i]->broadcastRemainingPath(position(i), now, bus_);
+  bus_.flush();
+  for (auto& agent : agents_) agent->receive(bus_);
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    agents_[i]->propose(position(i), now, world_.coordination, bus_);
+  bus_.flush();
+  for (auto& agent : agents_) agent->receive(bus_);
+  double total = 0.0;
+  for (auto& agent : agents_) total += agent->adopt(now);
+  summary_.performanceIndex = total;
+  ++coordinationRounds_;
 }
 
 void Simulation::step() {
@@ -77,14 +100,15 @@ void Simulation::step() {
   }
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
-  sense(dropped);
+  // a repaired path is re-broadcast and its group re-coordinates from where everyone stands
+  if (sense(dropped) && agents_.size() > 1) coordinate();
   // velocity layer, then physics
   std::vector<Vec2> commands(agents_.size());
   std::vector<Vec2> before(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const int id = static_cast<int>(i);
     before[i] = physics_->position(id);
-    commands[i] = agents_[i]->command(before[i], dt);
+    commands[i] = agents_[i]->command(before[i], now, dt);
     physics_->setVelocity(id, commands[i]);
   }
   physics_->step(dt);

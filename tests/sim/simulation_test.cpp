@@ -151,6 +151,48 @@ sim: {max_time: 20}
   EXPECT_GE(s.robotRobotContacts, 1);
 }
 
+TEST(Simulation, CrossingMakesExactlyOneRobotWaitOneTimeUnitAtNine) {
+  // the report's figures 4-6: equal priorities, unit idle cost
+  const WorldSpec world = scenario("crossing");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  int halted = 0;
+  for (const RobotSummary& r : s.robots) {
+    EXPECT_TRUE(r.reachedGoal) << r.name;
+    if (r.halts.empty()) continue;
+    ++halted;
+    ASSERT_EQ(r.halts.size(), 1u) << r.name;
+    EXPECT_NEAR(r.halts[0].from, 9.0, 0.5) << r.name;
+    EXPECT_NEAR(r.halts[0].to - r.halts[0].from, 1.0, 0.05) << r.name;
+    EXPECT_NEAR(r.idleTime, 1.0, 0.05);
+  }
+  EXPECT_EQ(halted, 1);
+  EXPECT_GT(s.performanceIndex, 0.0);
+}
+
+TEST(Simulation, EveryAgentAdoptsTheSameProposal) {
+  for (const char* name : {"crossing", "three_robots", "crossing_obstacles"}) {
+    SCOPED_TRACE(name);
+    const WorldSpec world = scenario(name);
+    Simulation sim(world);
+    const ProposalMessage& first = sim.agents()[0]->adopted();
+    ASSERT_GE(first.group.size(), 2u);
+    for (const auto& agent : sim.agents()) {
+      const ProposalMessage& p = agent->adopted();
+      EXPECT_EQ(p.group, first.group);
+      EXPECT_EQ(p.performanceIndex, first.performanceIndex);
+      EXPECT_EQ(p.haltedSteps, first.haltedSteps);
+      // each agent computed its own proposal from messages and it is no better than the one
+      // adopted (minimum J)
+      EXPECT_LE(p.performanceIndex, agent->ownProposal().performanceIndex);
+    }
+    const RunSummary& s = sim.run();
+    EXPECT_EQ(s.robotRobotContacts, 0);
+  }
+}
+
 TEST(Simulation, AgentsHearEachOthersPaths) {
   const WorldSpec world = scenario("crossing");
   Simulation sim(world);

@@ -22,11 +22,22 @@ struct PathMessage {
   std::vector<TimedWaypoint> path;  ///< from the sender's current position to its goal
   double speed = 0.0;               ///< cells/s
   double size = 0.0;                ///< footprint side, cells
+  double priority = 1.0;            ///< importance (give-way weight)
   bool replanned = false;           ///< true when it repairs an earlier path
 };
 
-/// Any message on the bus (later issues add velocity-profile proposals).
-using MessageBody = std::variant<PathMessage>;
+/// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.
+struct ProposalMessage {
+  std::vector<int> group;                     ///< robot ids of the group, ascending
+  bool found = false;                         ///< false when no collision-free profile exists
+  double performanceIndex = 0.0;              ///< J of the profile
+  double startTime = 0.0;                     ///< when step 0 of the profile begins (s)
+  double stepSeconds = 0.0;                   ///< duration of one diagram move (s)
+  std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
+};
+
+/// Any message on the bus.
+using MessageBody = std::variant<PathMessage, ProposalMessage>;
 
 /// A message with its sender and the time it was sent.
 struct Envelope {

@@ -18,13 +18,13 @@ struct CollisionFinding {
     Swap,       ///< the two exchange cells (head-on along the same edge)
     Footprint,  ///< footprints overlap between neighbouring cells
   };
-  int robotA = 0;         ///< lower robot id
-  int robotB = 0;         ///< higher robot id
+  int robotA = 0;               ///< lower robot id
+  int robotB = 0;               ///< higher robot id
   Kind kind = Kind::Footprint;  ///< classification
-  double start = 0.0;     ///< first time the footprints overlap (s)
-  double end = 0.0;       ///< last time they overlap (s); +infinity if they still overlap
-                          ///< once both have arrived
-  Vec2 place;             ///< midpoint of the two robots at `start` (cells)
+  double start = 0.0;           ///< first time the footprints overlap (s)
+  double end = 0.0;             ///< last time they overlap (s); +infinity if they still overlap
+                                ///< once both have arrived
+  Vec2 place;                   ///< midpoint of the two robots at `start` (cells)
 };
 
 /// Every pair of tracks whose footprints overlap at some time when both move at their speed

@@ -53,10 +53,26 @@ class RobotAgent {
   /// the changed cells, repairs its plan from where it is and broadcasts the new path.
   /// Returns true when it repaired.
   bool senseAndRepair(const WorldProbe& world, const Vec2& position, double time, MessageBus& bus);
-  /// Takes the messages delivered to it (other robots' paths).
+  /// Takes the messages delivered to it (other robots' paths and proposals).
   void receive(MessageBus& bus);
-  /// The velocity for the next step (cells/s); marks arrival when the path is done.
-  Vec2 command(const Vec2& position, double dt);
+  /// Coordination round 1: broadcasts its remaining path from `position` at `time`.
+  void broadcastRemainingPath(const Vec2& position, double time, MessageBus& bus);
+  /// Coordination round 2 (seed steps 2-5): from the paths it heard, finds collisions, builds
+  /// its group's coordination diagram, searches it with D* and broadcasts the proposal.
+  void propose(const Vec2& position, double time, const CoordinationSpec& weights, MessageBus& bus);
+  /// Coordination round 3 (seed step 6): adopts the minimum-J proposal for its group (ties:
+  /// lowest proposer id) and turns its halts into time intervals. Returns the adopted J
+  /// (0 when alone).
+  double adopt(double time);
+  /// The velocity for the step from `time` to `time + dt` (cells/s): zero while a halt of the
+  /// adopted profile covers `time`; marks arrival when the path is done.
+  Vec2 command(const Vec2& position, double time, double dt);
+  /// Halt intervals (absolute seconds) of the adopted profile.
+  const std::vector<std::pair<double, double>>& plannedHalts() const { return plannedHalts_; }
+  /// The proposal it adopted last (empty group when it had nobody to coordinate with).
+  const ProposalMessage& adopted() const { return adopted_; }
+  /// Its own last proposal and the diagram it searched (for coordination.png/json).
+  const ProposalMessage& ownProposal() const { return ownProposal_; }
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
@@ -85,6 +101,10 @@ class RobotAgent {
   RobotMode mode_ = RobotMode::Moving;
   std::vector<PathRecord> paths_;
   std::map<int, PathMessage> othersPaths_;
+  std::map<int, ProposalMessage> proposals_;  // by proposer, from the current round
+  ProposalMessage ownProposal_;
+  ProposalMessage adopted_;
+  std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
 };
 

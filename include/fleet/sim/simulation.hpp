@@ -58,11 +58,14 @@ class Simulation {
   const std::vector<TraceRow>& trace() const { return trace_; }
   /// The summary (complete once finished()).
   const RunSummary& summary() const { return summary_; }
+  /// Coordination rounds run so far (one at t = 0, one after each repair).
+  int coordinationRounds() const { return coordinationRounds_; }
   /// Keep a trace row per robot per step (default on).
   void setRecordTrace(bool on) { recordTrace_ = on; }
 
  private:
-  void sense(bool force);
+  bool sense(bool force);
+  void coordinate();
   void finish(const std::string& status);
 
   const WorldSpec& world_;
@@ -78,6 +81,7 @@ class Simulation {
   std::vector<TraceRow> trace_;
   bool recordTrace_ = true;
   bool finished_ = false;
+  int coordinationRounds_ = 0;
   RunSummary summary_;
   std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
 };
