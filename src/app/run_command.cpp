@@ -17,6 +17,7 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "fleet/render/coordination_image.hpp"
 #include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
@@ -141,6 +142,8 @@ int runWorlds(const RunOptions& o) {
     printSummary(summary, wall, dir);
     if (frames)
       std::printf("  frames: %d in %s\n", summary.framesWritten, frameOptions.dir.c_str());
+    if (!o.noFrames && writeCoordinationPng(sim, dir + "/coordination.png"))
+      std::printf("  coordination diagram: %s/coordination.png\n", dir.c_str());
     if (o.video && frames) writeVideo(dir, frameOptions.fps);
     if (o.check) {
       CheckedRun run{world.name, o.worlds[i], sim.summary(), {}, world.expect.present};

@@ -171,6 +171,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
     if (std::find(g.begin(), g.end(), id_) != g.end()) group = g;
   ProposalMessage proposal;
   proposal.group = group;
+  groupTracks_.clear();
   proposal.startTime = time;
   if (group.size() > 1) {
     std::vector<RobotTrack> members;
@@ -183,6 +184,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
             step = std::min(step, (t.cumulative[i] - t.cumulative[i - 1]) / t.speed);
         }
     if (!(step < 1e9)) step = 1.0;
+    groupTracks_ = members;
     const CoordinationDiagram diagram(members, weights, step);
     const VelocityProfile profile = planVelocityProfile(diagram);
     proposal.found = profile.found;

@@ -11,6 +11,7 @@
 
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/control/path_follower.hpp"
+#include "fleet/coordination/track.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"
@@ -71,8 +72,10 @@ class RobotAgent {
   const std::vector<std::pair<double, double>>& plannedHalts() const { return plannedHalts_; }
   /// The proposal it adopted last (empty group when it had nobody to coordinate with).
   const ProposalMessage& adopted() const { return adopted_; }
-  /// Its own last proposal and the diagram it searched (for coordination.png/json).
+  /// Its own last proposal (for coordination.png/json).
   const ProposalMessage& ownProposal() const { return ownProposal_; }
+  /// The tracks of its group in the last round, in group order (what the diagram was built of).
+  const std::vector<RobotTrack>& groupTracks() const { return groupTracks_; }
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
@@ -103,6 +106,7 @@ class RobotAgent {
   std::map<int, PathMessage> othersPaths_;
   std::map<int, ProposalMessage> proposals_;  // by proposer, from the current round
   ProposalMessage ownProposal_;
+  std::vector<RobotTrack> groupTracks_;
   ProposalMessage adopted_;
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
