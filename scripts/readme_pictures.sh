@@ -14,11 +14,15 @@ while read -r world frame; do
   "$fleet" run "worlds/$world.yaml" --size 400x400 --out "$work/$world" >/dev/null
   cp "$work/$world/frames/frame_$(printf %06d "$frame").png" "$out/$world.png"
   echo "$out/$world.png (t = $((frame / 10)).$((frame % 10)) s)"
+  if [ "$world" = crossing ]; then
+    cp "$work/$world/coordination.png" "$out/crossing_coordination.png"
+    echo "$out/crossing_coordination.png"
+  fi
 done <<'LIST'
 showcase 0
 single_static 150
 single_dynamic 150
-crossing 90
-crossing_obstacles 90
-three_robots 90
+crossing 95
+crossing_obstacles 95
+three_robots 95
 LIST
