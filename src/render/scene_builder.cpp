@@ -115,6 +115,20 @@ Scene SceneBuilder::build() const {
       if (current.points.size() >= 2) scene.lines.push_back(current);
     }
   }
+  // predicted collisions of the uncoordinated paths (the report's figure 4: a short cube in
+  // the colour of the second robot), shown until the time they would have happened
+  if (!sim_.agents().empty()) {
+    const RobotAgent& first = *sim_.agents().front();
+    const double since = first.adopted().startTime;
+    for (const CollisionFinding& c : first.predictedCollisions()) {
+      if (sim_.time() > since + c.start) continue;
+      SceneBox marker;
+      marker.centre = {c.place.x(), c.place.y(), 0.12};
+      marker.size = {0.7, 0.7, 0.24};
+      marker.color = toRgba(w.robots[c.robotB].color, 0.85f);
+      scene.boxes.push_back(marker);
+    }
+  }
   // HUD: world, time, each robot's state
   char line[160];
   scene.hud.push_back(w.name);

@@ -166,6 +166,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
     tracks.push_back(makeTrack(r, points, it->second.speed, it->second.size, it->second.priority));
   }
   const auto findings = findCollisions(tracks, weights.safetyMargin);
+  predicted_ = findings;
   std::vector<int> group{id_};
   for (const auto& g : conflictGroups(robots, findings))
     if (std::find(g.begin(), g.end(), id_) != g.end()) group = g;

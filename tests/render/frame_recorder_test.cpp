@@ -77,6 +77,21 @@ TEST(FrameRecorder, FramesAtTheWorldsRateShowTheRobotAndTheDrop) {
   EXPECT_NE(readBytes(frameName(dir, 10)), readBytes(frameName(dir, 11)));
 }
 
+TEST(FrameRecorder, PredictedCollisionIsMarkedUntilItsTime) {
+  // the report's figure 4: a short cube where the uncoordinated paths would collide
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/crossing.yaml");
+  const std::string dir = ::testing::TempDir() + "frames_crossing_marker";
+  recordRun(world, dir, 200);
+  const SceneCamera top = defaultCamera(world.width(), world.height(), SceneCamera::Kind::Top);
+  // the marker sits near (10, 9.55); sample just below the centre, off both paths' lines
+  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {10.0, 9.4, 0.24});
+  const Rgb stella = world.robots[1].color;
+  const PngInfo early = readPng(frameName(dir, 40));   // t = 4 s: still ahead
+  const PngInfo later = readPng(frameName(dir, 150));  // t = 15 s: past
+  EXPECT_TRUE(near(early.image.at(int(at.x()), int(at.y())), stella, 60));
+  EXPECT_FALSE(near(later.image.at(int(at.x()), int(at.y())), stella, 60));
+}
+
 TEST(FrameRecorder, TwoRunsGiveByteIdenticalFrames) {
   const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/showcase.yaml");
   const std::string a = ::testing::TempDir() + "frames_a";

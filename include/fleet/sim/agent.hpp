@@ -11,6 +11,7 @@
 
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/control/path_follower.hpp"
+#include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/core/vec2.hpp"
@@ -74,6 +75,8 @@ class RobotAgent {
   const ProposalMessage& adopted() const { return adopted_; }
   /// Its own last proposal (for coordination.png/json).
   const ProposalMessage& ownProposal() const { return ownProposal_; }
+  /// Collisions its last round predicted if nobody waited (times from that round's start).
+  const std::vector<CollisionFinding>& predictedCollisions() const { return predicted_; }
   /// The tracks of its group in the last round, in group order (what the diagram was built of).
   const std::vector<RobotTrack>& groupTracks() const { return groupTracks_; }
 
@@ -107,6 +110,7 @@ class RobotAgent {
   std::map<int, ProposalMessage> proposals_;  // by proposer, from the current round
   ProposalMessage ownProposal_;
   std::vector<RobotTrack> groupTracks_;
+  std::vector<CollisionFinding> predicted_;
   ProposalMessage adopted_;
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
