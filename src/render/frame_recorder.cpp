@@ -21,7 +21,9 @@ FrameRecorder::FrameRecorder(const Simulation& sim, const FrameOptions& options)
   std::filesystem::create_directories(options_.dir, ec);
   if (ec) throw std::runtime_error(options_.dir + ": cannot create directory: " + ec.message());
   for (int i = 0; i < std::max(1, options_.encodeThreads); ++i)
-    workers_.emplace_back([this] { work(); });
+    painters_.push_back(std::make_unique<TextPainter>());  // throws here if the font is missing
+  for (auto& painter : painters_)
+    workers_.emplace_back([this, text = painter.get()] { work(*text); });
 }
 
 FrameRecorder::~FrameRecorder() {
@@ -52,16 +54,15 @@ void FrameRecorder::renderFrame() {
     }
   }
   renderer_.render(scene, image);
-  drawHud(image, scene.hud, text_);
   lastFrameTime_ = sim_.time();
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || !error_.empty(); });
   if (!error_.empty()) throw std::runtime_error(error_);
-  queue_.push_back({nextFrame_++, std::move(image)});
+  queue_.push_back({nextFrame_++, std::move(image), scene.hud});
   changed_.notify_all();
 }
 
-void FrameRecorder::work() {
+void FrameRecorder::work(const TextPainter& text) {
   for (;;) {
     Job job;
     {
@@ -74,6 +75,7 @@ void FrameRecorder::work() {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
     try {
+      drawHud(job.image, job.hud, text);  // off the rendering thread
       writePng(job.image, options_.dir + name);
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex_);

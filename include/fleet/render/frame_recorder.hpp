@@ -49,19 +49,19 @@ class FrameRecorder {
 
  private:
   void renderFrame();
-  void work();
+  void work(const TextPainter& text);
 
   const Simulation& sim_;
   FrameOptions options_;
   SceneBuilder builder_;
   Renderer renderer_;
-  TextPainter text_;
   int nextFrame_ = 0;
   double lastFrameTime_ = -1.0;
 
   struct Job {
     int index;
     Image image;
+    std::vector<std::string> hud;
   };
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -70,6 +70,7 @@ class FrameRecorder {
   bool stopping_ = false;
   std::string error_;
   int written_ = 0;
+  std::vector<std::unique_ptr<TextPainter>> painters_;  // one per worker (FreeType per thread)
   std::vector<std::thread> workers_;
 };
 
