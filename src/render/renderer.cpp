@@ -271,34 +271,27 @@ struct Renderer::Impl {
     Current& operator=(const Current&) = delete;
   };
 
+  // a 4x multisample framebuffer with RGBA8 colour and depth/stencil renderbuffers
+  void makeMultisampleTarget(GLuint& fbo, GLuint& color, GLuint& depth, const char* name) {
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    checkComplete(name);
+  }
+
   void createFramebuffers() {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     samples = std::min(kSamples, static_cast<int>(maxSamples));
-    glGenRenderbuffers(1, &msColor);
-    glBindRenderbuffer(GL_RENDERBUFFER, msColor);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glGenRenderbuffers(1, &msDepth);
-    glBindRenderbuffer(GL_RENDERBUFFER, msDepth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glGenFramebuffers(1, &msFbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              msDepth);
-    checkComplete("multisample");
-    glGenRenderbuffers(1, &staticColor);
-    glBindRenderbuffer(GL_RENDERBUFFER, staticColor);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glGenRenderbuffers(1, &staticDepth);
-    glBindRenderbuffer(GL_RENDERBUFFER, staticDepth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glGenFramebuffers(1, &staticFbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, staticColor);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              staticDepth);
-    checkComplete("static");
+    makeMultisampleTarget(msFbo, msColor, msDepth, "multisample");
+    makeMultisampleTarget(staticFbo, staticColor, staticDepth, "static");
     glGenRenderbuffers(1, &resolveColor);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
