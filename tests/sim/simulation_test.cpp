@@ -193,6 +193,30 @@ TEST(Simulation, EveryAgentAdoptsTheSameProposal) {
   }
 }
 
+TEST(Simulation, ARepairMakesTheGroupReCoordinateFromWhereEveryoneStands) {
+  // the crossing, plus a block dropped onto Jay's diagonal at t = 3: he repairs, broadcasts,
+  // and the two coordinate again from their current positions
+  const WorldSpec world = parseWorld(R"(
+name: crossing_drop
+grid: {width: 21, height: 21}
+events:
+  - {at: 3.0, drop: {rect: [6, 6, 7, 7], color: purple}}
+robots:
+  - {name: Jay, color: red, start: [0, 0], goal: [20, 20], speed: 1.4142135623730951}
+  - {name: Stella, color: green, start: [20, 0], goal: [0, 20], speed: 1.4142135623730951}
+)",
+                                     "crossing_drop.yaml");
+  Simulation sim(world);
+  EXPECT_EQ(sim.coordinationRounds(), 1);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_GE(s.robots[0].replans, 1);
+  EXPECT_GE(sim.coordinationRounds(), 2);
+  EXPECT_GT(sim.agents()[1]->adopted().startTime, 2.9);  // the latest round began after the drop
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  EXPECT_EQ(s.robotObstacleContacts, 0);
+}
+
 TEST(Simulation, AgentsHearEachOthersPaths) {
   const WorldSpec world = scenario("crossing");
   Simulation sim(world);
