@@ -106,7 +106,8 @@ void printSummary(const RunSummary& s, double wallSeconds, const std::string& di
                 r.name.c_str(), state, r.arrivalTime, r.pathLength, r.idleTime, r.replans,
                 r.replans == 1 ? "" : "s");
   }
-  std::printf("  outputs: %s/summary.json, trace.csv, paths.json\n", dir.c_str());
+  std::printf("  outputs: %s/summary.json, trace.csv, paths.json, coordination.json\n",
+              dir.c_str());
 }
 
 int runWorlds(const RunOptions& o) {

@@ -1,6 +1,7 @@
 #include "fleet/sim/run_outputs.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -80,6 +81,49 @@ std::string pathsJson(const Simulation& sim) {
   return out.dump(2) + "\n";
 }
 
+std::string coordinationJson(const Simulation& sim) {
+  const auto& robots = sim.world().robots;
+  Json collisions = Json::array();
+  Json groups = Json::array();
+  if (!sim.agents().empty()) {
+    for (const CollisionFinding& c : sim.agents().front()->predictedCollisions()) {
+      collisions.push_back({{"robots", {robots[c.robotA].name, robots[c.robotB].name}},
+                            {"kind", toString(c.kind)},
+                            {"start", c.start},
+                            {"end", std::isfinite(c.end) ? Json(c.end) : Json(nullptr)},
+                            {"place", {c.place.x(), c.place.y()}}});
+    }
+  }
+  for (const auto& agent : sim.agents()) {
+    const ProposalMessage& p = agent->adopted();
+    if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
+    Json names = Json::array();
+    Json axisSteps = Json::array();
+    Json halts = Json::object();
+    for (std::size_t i = 0; i < p.group.size(); ++i) {
+      const std::string& name = robots[p.group[i]].name;
+      names.push_back(name);
+      halts[name] = i < p.haltedSteps.size() ? Json(p.haltedSteps[i]) : Json::array();
+    }
+    for (const RobotTrack& t : agent->groupTracks())
+      axisSteps.push_back(
+          static_cast<long long>(std::ceil(t.length() / (t.speed * p.stepSeconds) - 1e-9)));
+    groups.push_back({{"robots", names},
+                      {"method", "exact"},
+                      {"found", p.found},
+                      {"start_time", p.startTime},
+                      {"step_seconds", p.stepSeconds},
+                      {"diagram", {{"dimensions", p.group.size()}, {"axis_steps", axisSteps}}},
+                      {"performance_index", p.performanceIndex},
+                      {"halted_steps", halts}});
+  }
+  const Json out = {{"world", sim.world().name},
+                    {"rounds", sim.coordinationRounds()},
+                    {"collisions_if_nobody_waits", collisions},
+                    {"groups", groups}};
+  return out.dump(2) + "\n";
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
   std::FILE* f = std::fopen(temporary.c_str(), "wb");
@@ -105,6 +149,7 @@ void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
   writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
   writeFileAtomically(dir + "/paths.json", pathsJson(sim));
+  writeFileAtomically(dir + "/coordination.json", coordinationJson(sim));
   writeFileAtomically(dir + "/summary.json", summaryJson(summary));
 }
 

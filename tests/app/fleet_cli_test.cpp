@@ -240,6 +240,26 @@ TEST(FleetRun, WritesSummaryTraceAndPaths) {
     EXPECT_EQ(readFile(out + file), readFile(again + file)) << file;
 }
 
+TEST(FleetRun, CoordinationJsonRecordsTheCollisionAndTheWait) {
+  const std::string out = ::testing::TempDir() + "fleet_run_crossing";
+  const CliRun r = runFleet(std::string("run ") +
+                            FLEET_SOURCE_DIR "/worlds/crossing.yaml --no-frames --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(readFile(out + "/coordination.json"));
+  ASSERT_EQ(j["collisions_if_nobody_waits"].size(), 1u);
+  EXPECT_EQ(j["collisions_if_nobody_waits"][0]["kind"], "vertex");
+  EXPECT_NEAR(j["collisions_if_nobody_waits"][0]["place"][0].get<double>(), 10.0, 0.5);
+  ASSERT_EQ(j["groups"].size(), 1u);
+  const auto& g = j["groups"][0];
+  EXPECT_EQ(g["robots"], nlohmann::json::parse(R"(["Jay", "Stella"])"));
+  EXPECT_EQ(g["diagram"]["dimensions"], 2);
+  EXPECT_TRUE(g["halted_steps"]["Jay"].empty());
+  EXPECT_EQ(g["halted_steps"]["Stella"], nlohmann::json::parse("[9]"));
+  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  EXPECT_DOUBLE_EQ(summary["performance_index"].get<double>(),
+                   g["performance_index"].get<double>());
+}
+
 TEST(FleetRun, CheckFailsWithAReadableListAndJunit) {
   const std::string dir = ::testing::TempDir();
   const std::string world = dir + "too_strict.yaml";

@@ -17,12 +17,17 @@ std::string traceCsv(const Simulation& sim);
 /// paths.json text: each robot's first path and every repaired path, with when it was made.
 std::string pathsJson(const Simulation& sim);
 
+/// coordination.json text: the collisions predicted for the uncoordinated paths, and per
+/// coordinated group its robots, method, diagram size, step, J and who halts in which steps
+/// (from the latest coordination round).
+std::string coordinationJson(const Simulation& sim);
+
 /// Writes `text` to `path` atomically (temporary file + rename); throws std::runtime_error
 /// naming the path and the OS error on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-/// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's trace.csv and
-/// paths.json into it.
+/// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's trace.csv,
+/// paths.json and coordination.json into it.
 void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir);
 
 }  // namespace fleet
