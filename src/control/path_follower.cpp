@@ -1,5 +1,7 @@
 #include "fleet/control/path_follower.hpp"
 
+#include "fleet/core/polyline.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <iterator>
@@ -23,14 +25,7 @@ PathFollower::PathFollower(double speed) : speed_(speed) {
 }
 
 void PathFollower::setPath(std::vector<Vec2> waypoints) {
-  waypoints_.clear();
-  cumulative_.clear();
-  for (const Vec2& w : waypoints) {
-    if (!waypoints_.empty() && w == waypoints_.back()) continue;  // zero-length segment
-    cumulative_.push_back(waypoints_.empty() ? 0.0
-                                             : cumulative_.back() + (w - waypoints_.back()).norm());
-    waypoints_.push_back(w);
-  }
+  buildArcLength(waypoints, waypoints_, cumulative_);
   length_ = cumulative_.empty() ? 0.0 : cumulative_.back();
   progress_ = 0.0;
 }
@@ -52,20 +47,18 @@ Vec2 PathFollower::command(const Vec2& position, double dt, bool halted) {
 }
 
 std::size_t PathFollower::nextWaypoint() const {
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), progress_ + 1e-9);
-  return static_cast<std::size_t>(std::distance(cumulative_.begin(), it));
+  return firstPointBeyond(cumulative_, progress_ + 1e-9);
+}
+
+std::vector<Vec2> PathFollower::remainingFrom(const Vec2& position) const {
+  std::vector<Vec2> points{position};
+  points.insert(points.end(), waypoints_.begin() + static_cast<std::ptrdiff_t>(nextWaypoint()),
+                waypoints_.end());
+  return points;
 }
 
 Vec2 PathFollower::pointAt(double s) const {
-  if (waypoints_.empty()) return Vec2::Zero();  // no path: the origin, by convention
-  if (s <= 0.0) return waypoints_.front();
-  if (s >= length_) return waypoints_.back();  // exactly the last waypoint
-  // First waypoint strictly beyond s; s lies on the segment ending there.
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-  const auto i = static_cast<std::size_t>(std::distance(cumulative_.begin(), it));
-  assert(i > 0 && i < waypoints_.size());
-  const double t = (s - cumulative_[i - 1]) / (cumulative_[i] - cumulative_[i - 1]);
-  return waypoints_[i - 1] + t * (waypoints_[i] - waypoints_[i - 1]);
+  return pointAlong(waypoints_, cumulative_, s);
 }
 
 }  // namespace fleet

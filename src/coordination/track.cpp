@@ -1,20 +1,14 @@
 #include "fleet/coordination/track.hpp"
 
+#include "fleet/core/polyline.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace fleet {
 
 Vec2 RobotTrack::at(double s) const {
-  if (points.empty()) return Vec2::Zero();
-  if (points.size() == 1 || !(s > 0.0)) return points.front();  // also catches NaN
-  if (s >= cumulative.back()) return points.back();
-  // first waypoint strictly beyond s; the segment is [i - 1, i]
-  const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), s);
-  const auto i = static_cast<std::size_t>(it - cumulative.begin());
-  const double len = cumulative[i] - cumulative[i - 1];
-  const double f = len > 0.0 ? (s - cumulative[i - 1]) / len : 0.0;
-  return points[i - 1] + f * (points[i] - points[i - 1]);
+  return pointAlong(points, cumulative, s);
 }
 
 RobotTrack makeTrack(int robot, const std::vector<Vec2>& points, double speed, double size,
@@ -24,14 +18,7 @@ RobotTrack makeTrack(int robot, const std::vector<Vec2>& points, double speed, d
   t.speed = speed;
   t.size = size;
   t.priority = priority;
-  t.points.reserve(points.size());
-  t.cumulative.reserve(points.size());
-  for (const Vec2& p : points) {
-    if (!t.points.empty() && p == t.points.back()) continue;  // exact duplicates only
-    t.cumulative.push_back(t.points.empty() ? 0.0
-                                            : t.cumulative.back() + (p - t.points.back()).norm());
-    t.points.push_back(p);
-  }
+  buildArcLength(points, t.points, t.cumulative);
   return t;
 }
 

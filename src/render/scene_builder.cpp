@@ -108,10 +108,9 @@ Scene SceneBuilder::build() const {
       scene.lines.push_back({lifted(paths[i].cells, kPathLift), faded(toRgba(r.color)), 2.5f});
     if (!paths.empty() && agent->mode() != RobotMode::Arrived) {
       // the current path from where the robot is now
-      SceneLine current{{{p.x(), p.y(), kPathLift * 2}}, toRgba(r.color), 3.5f};
-      const PathFollower& f = agent->follower();
-      for (std::size_t i = f.nextWaypoint(); i < f.waypoints().size(); ++i)
-        current.points.push_back({f.waypoints()[i].x(), f.waypoints()[i].y(), kPathLift * 2});
+      SceneLine current{{}, toRgba(r.color), 3.5f};
+      for (const Vec2& q : agent->follower().remainingFrom(p))
+        current.points.push_back({q.x(), q.y(), kPathLift * 2});
       if (current.points.size() >= 2) scene.lines.push_back(current);
     }
   }

@@ -38,7 +38,7 @@ void RobotAgent::planInitial(double time, MessageBus& bus) {
     mode_ = RobotMode::Unreachable;
     return;
   }
-  adopt(plan, centreOf(spec_.start), time, "initial", bus);
+  followPath(plan, centreOf(spec_.start), time, "initial", bus);
 }
 
 bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, double time,
@@ -81,12 +81,12 @@ bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, d
     follower_.setPath({});
     return true;
   }
-  adopt(plan, position, time, "sensed", bus);
+  followPath(plan, position, time, "sensed", bus);
   return true;
 }
 
-void RobotAgent::adopt(const GridPlan& plan, const Vec2& position, double time, const char* reason,
-                       MessageBus& bus) {
+void RobotAgent::followPath(const GridPlan& plan, const Vec2& position, double time,
+                            const char* reason, MessageBus& bus) {
   std::vector<Vec2> waypoints{position};
   for (Cell c : plan.path) waypoints.push_back(centreOf(c));
   follower_.setPath(waypoints);
@@ -116,17 +116,10 @@ void RobotAgent::receive(MessageBus& bus) {
   }
 }
 
-namespace {
-
-// the path still ahead of a follower, starting where the robot stands
-std::vector<Vec2> remainingPath(const PathFollower& f, const Vec2& position) {
-  std::vector<Vec2> points{position};
-  for (std::size_t i = f.nextWaypoint(); i < f.waypoints().size(); ++i)
-    points.push_back(f.waypoints()[i]);
-  return points;
+std::vector<Vec2> RobotAgent::remaining(const Vec2& position) const {
+  const bool underway = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
+  return underway ? follower_.remainingFrom(position) : std::vector<Vec2>{position};
 }
-
-}  // namespace
 
 void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, MessageBus& bus) {
   PathMessage message;
@@ -134,9 +127,7 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
   message.size = spec_.size;
   message.priority = spec_.priority;
   message.replanned = paths_.size() > 1;
-  const bool moving = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
-  const std::vector<Vec2> points =
-      moving ? remainingPath(follower_, position) : std::vector<Vec2>{position};
+  const std::vector<Vec2> points = remaining(position);
   double distance = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) distance += (points[i] - points[i - 1]).norm();
@@ -149,14 +140,12 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
                          MessageBus& bus) {
   proposals_.clear();
   // every robot's remaining path as a track: its own from memory, the others' from messages
-  const bool moving = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
   std::vector<RobotTrack> tracks;
   const int robots = static_cast<int>(othersPaths_.size()) + 1;
   for (int r = 0; r < robots; ++r) {
     if (r == id_) {
       tracks.push_back(
-          makeTrack(id_, moving ? remainingPath(follower_, position) : std::vector<Vec2>{position},
-                    spec_.speed, spec_.size, spec_.priority));
+          makeTrack(id_, remaining(position), spec_.speed, spec_.size, spec_.priority));
       continue;
     }
     const auto it = othersPaths_.find(r);
@@ -200,7 +189,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
   bus.broadcast(id_, time, std::move(proposal));
 }
 
-double RobotAgent::adopt(double time) {
+double RobotAgent::adopt() {
   // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
   const ProposalMessage* best = nullptr;
   for (const auto& [sender, p] : proposals_) {
@@ -221,7 +210,6 @@ double RobotAgent::adopt(double time) {
         plannedHalts_.push_back({from, to});
     }
   }
-  (void)time;
   return adopted_.group.size() > 1 && adopted_.group.front() == id_ ? adopted_.performanceIndex
                                                                     : 0.0;
 }

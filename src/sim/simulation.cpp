@@ -81,7 +81,7 @@ void Simulation::coordinate() {
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
   double total = 0.0;
-  for (auto& agent : agents_) total += agent->adopt(now);
+  for (auto& agent : agents_) total += agent->adopt();
   summary_.performanceIndex = total;
   ++coordinationRounds_;
 }

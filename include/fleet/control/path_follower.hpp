@@ -36,6 +36,8 @@ class PathFollower {
   const std::vector<Vec2>& waypoints() const { return waypoints_; }
   /// Index of the first waypoint not yet reached (waypoints().size() when done or empty).
   std::size_t nextWaypoint() const;
+  /// The path still ahead: `position` followed by the waypoints not yet reached.
+  std::vector<Vec2> remainingFrom(const Vec2& position) const;
   /// Speed in cells/s.
   double speed() const { return speed_; }
 

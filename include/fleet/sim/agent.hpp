@@ -65,7 +65,7 @@ class RobotAgent {
   /// Coordination round 3 (seed step 6): adopts the minimum-J proposal for its group (ties:
   /// lowest proposer id) and turns its halts into time intervals. Returns the adopted J
   /// (0 when alone).
-  double adopt(double time);
+  double adopt();
   /// The velocity for the step from `time` to `time + dt` (cells/s): zero while a halt of the
   /// adopted profile covers `time`; marks arrival when the path is done.
   Vec2 command(const Vec2& position, double time, double dt);
@@ -95,8 +95,10 @@ class RobotAgent {
 
  private:
   // adopts a planned path: follower from `position`, record, broadcast
-  void adopt(const GridPlan& plan, const Vec2& position, double time, const char* reason,
-             MessageBus& bus);
+  // the path still ahead (just `position` once arrived or stuck)
+  std::vector<Vec2> remaining(const Vec2& position) const;
+  void followPath(const GridPlan& plan, const Vec2& position, double time, const char* reason,
+                  MessageBus& bus);
 
   int id_;
   RobotSpec spec_;
