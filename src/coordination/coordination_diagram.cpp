@@ -178,6 +178,32 @@ CoordinationDiagram::State CoordinationDiagram::shifted(State x, unsigned mask,
   return forward ? x + delta : x - delta;
 }
 
+double CoordinationDiagram::focus(State robot, State x) const {
+  const int n = dimensions();
+  int from[kMaxRobots];
+  int to[kMaxRobots];
+  int most = 0;  // moves needed at least: the largest index difference
+  double squared = 0.0;
+  for (int i = 0; i < n; ++i) {
+    from[i] = indexOf(robot, i);
+    to[i] = indexOf(x, i);
+    if (to[i] < from[i]) return kInfinity;  // progress never goes back
+    most = std::max(most, to[i] - from[i]);
+    const double ds = walked_[i][to[i]] - walked_[i][from[i]];
+    squared += ds * ds;
+  }
+  double halted = 0.0;
+  double givewayWeight = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (to[i] == ends_[i]) continue;  // may have arrived early and stopped counting
+    const double forced = static_cast<double>(most - (to[i] - from[i]));
+    halted += forced;
+    givewayWeight += tracks_[i].priority * forced;
+  }
+  return weights_.distance * std::sqrt(squared) + weights_.idle * halted * dt_ +
+         weights_.giveway * givewayWeight * dt_;
+}
+
 double CoordinationDiagram::moveCost(State x, State y, unsigned moved) const {
   if (isCollision(y)) return kInfinity;
   const int n = dimensions();

@@ -250,6 +250,59 @@ TEST(CoordinationDiagram, ExactSearchBeatsSimpleBaselines) {
   EXPECT_GT(compared, 50);
 }
 
+TEST(CoordinationDiagram, FocusIsAConsistentLowerBound) {
+  std::mt19937 rng(77);
+  int arcs = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int dims = 2 + trial % 2;
+    std::vector<RobotTrack> tracks;
+    for (int i = 0; i < dims; ++i)
+      tracks.push_back(makeTrack(i, randomCrossingPath(rng, Vec2(4, 4)), 1.0, 0.8, 1.0 + i));
+    const CoordinationDiagram d(tracks, weights(0.5, 1.0, 1.0, 0.25), 1.0);
+    const State robot = static_cast<State>(rng() % stateCount(d));
+    EXPECT_EQ(d.focus(robot, robot), 0.0);
+    for (State x = 0; x < stateCount(d); ++x) {
+      const std::vector<int> a = d.decode(robot);
+      const std::vector<int> b = d.decode(x);
+      bool ahead = true;
+      for (int i = 0; i < dims; ++i) ahead = ahead && b[i] >= a[i];
+      EXPECT_EQ(std::isinf(d.focus(robot, x)), !ahead);
+      // consistency on every finite arc x -> y (with focus(robot, robot) = 0 it implies a
+      // lower bound on the cost of every path from the robot)
+      d.forEachSuccessor(x, [&](State y, double c) {
+        if (std::isinf(c) || !ahead) return;
+        EXPECT_LE(d.focus(robot, y), d.focus(robot, x) + c + 1e-12);
+        ++arcs;
+      });
+    }
+    // and the focussed search from that state still finds the brute-force optimum
+    const VelocityProfile p = planVelocityProfile(d, robot);
+    const double optimum = bruteForceOptimum(d, robot);
+    ASSERT_EQ(p.found, !std::isinf(optimum)) << "trial " << trial;
+    if (p.found) EXPECT_NEAR(p.performanceIndex, optimum, 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(arcs, 1000);
+}
+
+TEST(CoordinationDiagram, FourRobotSearchTouchesASmallPartOfTheProduct) {
+  // four 30-cell tracks through one centre: ~920,000 states in the product
+  std::vector<RobotTrack> tracks;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 dir(std::cos(pi * i / 4), std::sin(pi * i / 4));
+    std::vector<Vec2> pts;
+    for (int k = 0; k <= 30; ++k) pts.push_back(dir * (k - 15.0));
+    tracks.push_back(makeTrack(i, pts, 1.0, 0.8));
+  }
+  const CoordinationDiagram d(tracks, weights(0, 1, 1, 0), 1.0);
+  DStar<CoordinationDiagram, HashStore<State>> dstar(d, 0);
+  const State goals[] = {d.goal()};
+  dstar.reset(goals);
+  ASSERT_EQ(dstar.computePath(0), PlanStatus::Found);
+  EXPECT_LT(dstar.store().touched(), stateCount(d) / 10);
+  EXPECT_TRUE(planVelocityProfile(d).found);
+}
+
 TEST(CoordinationDiagram, HeadOnInACorridorHasNoProfile) {
   const CoordinationDiagram d(
       {makeTrack(0, line(0, 0, 4, 0), 1.0, 0.8), makeTrack(1, line(4, 0, 0, 0), 1.0, 0.8)},
@@ -297,7 +350,7 @@ TEST(CoordinationDiagram, DISABLED_Timings) {
     }
     return tracks;
   };
-  for (int robots = 2; robots <= 4; ++robots) {
+  for (int robots = 2; robots <= 5; ++robots) {
     const CoordinationDiagram d(star(robots, 30), weights(0, 1, 1, 0), 1.0);
     const auto t0 = std::chrono::steady_clock::now();
     const VelocityProfile p = planVelocityProfile(d);

@@ -110,6 +110,78 @@ TEST(DStar, DirectedGraphsWithHashStore) {
   checkRandomDirectedGraphs<HashStore<std::uint32_t>>();
 }
 
+// An arc-list graph whose states sit at points of the plane, every arc costing at least the
+// distance it spans: the straight distance is a consistent focussing heuristic.
+struct PlanarGraph : ArcListGraph {
+  std::vector<std::pair<double, double>> points;
+  double focus(State robot, State x) const {
+    return std::hypot(points[robot].first - points[x].first,
+                      points[robot].second - points[x].second);
+  }
+};
+
+PlanarGraph randomPlanarGraph(std::mt19937& rng, std::size_t n) {
+  PlanarGraph g;
+  g.count = n;
+  for (std::size_t a = 0; a < n; ++a) g.points.emplace_back(rng() % 20, rng() % 20);
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t b = rng() % n;
+      if (b != a) g.arcs.push_back({a, b, g.focus(a, b) * (1.0 + (rng() % 4) / 2.0)});
+    }
+  return g;
+}
+
+TEST(DStar, FocussedSearchAgreesWithBellmanFordThroughRepairsAndRobotMoves) {
+  static_assert(FocussedGraph<PlanarGraph>);
+  static_assert(!FocussedGraph<ArcListGraph>);
+  int compared = 0;
+  for (std::uint32_t seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed);
+    PlanarGraph g = randomPlanarGraph(rng, 60);
+    const std::uint32_t goal = 0;
+    DStar<PlanarGraph, HashStore<std::uint32_t>> dstar(g, g.count);
+    dstar.reset(std::vector<std::uint32_t>{goal});
+    std::uint32_t robot = 59;
+    dstar.computePath(robot);
+    EXPECT_EQ(dstar.h(robot), costsToGoal(g, goal)[robot]) << "seed " << seed;
+    for (int round = 0; round < 12; ++round) {
+      auto& arc = g.arcs[rng() % g.arcs.size()];
+      arc.cost = (round % 3 == 0) ? kInf : g.focus(arc.from, arc.to) * (1.0 + (rng() % 4));
+      dstar.modifyCost(arc.to);
+      if (round % 2 == 1) robot = 1 + static_cast<std::uint32_t>(rng() % (g.count - 1));
+      const PlanStatus status = dstar.computePath(robot);
+      const double truth = costsToGoal(g, goal)[robot];
+      if (std::isinf(truth))
+        EXPECT_TRUE(std::isinf(dstar.h(robot))) << "seed " << seed << " round " << round;
+      else
+        EXPECT_NEAR(dstar.h(robot), truth, 1e-9 * std::max(1.0, truth))
+            << "seed " << seed << " round " << round;
+      EXPECT_EQ(status, std::isinf(truth) ? PlanStatus::NoPath : PlanStatus::Found);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 360);
+}
+
+TEST(DStar, FocusExpandsFewerStatesThanThePlainSearch) {
+  std::mt19937 rng(7);
+  PlanarGraph g = randomPlanarGraph(rng, 400);
+  const ArcListGraph& plain = g;  // the same arcs without focus()
+  DStar<PlanarGraph, HashStore<std::uint32_t>> focussed(g, g.count);
+  DStar<ArcListGraph, HashStore<std::uint32_t>> unfocussed(plain, g.count);
+  focussed.reset(std::vector<std::uint32_t>{0});
+  unfocussed.reset(std::vector<std::uint32_t>{0});
+  // the state nearest the goal's point that is not the goal: a short query
+  std::uint32_t robot = 1;
+  for (std::uint32_t x = 1; x < g.count; ++x)
+    if (g.focus(0, x) < g.focus(0, robot) && !std::isinf(costsToGoal(g, 0)[x])) robot = x;
+  ASSERT_EQ(focussed.computePath(robot), PlanStatus::Found);
+  ASSERT_EQ(unfocussed.computePath(robot), PlanStatus::Found);
+  EXPECT_NEAR(focussed.h(robot), unfocussed.h(robot), 1e-9);
+  EXPECT_LT(focussed.expansions(), unfocussed.expansions());
+}
+
 TEST(DStar, RaiseStatesPropagateAnIncreaseAlongTheChain) {
   // 0 <- 1 <- 2 <- 3 (robot), and a long way round 3 -> 0 of cost 10
   ArcListGraph g;

@@ -56,6 +56,11 @@ class CoordinationDiagram {
   /// Calls f(y, cost of y -> x) for every move into x.
   template <class F>
   void forEachPredecessor(State x, F&& f) const;
+  /// Focussed D*'s heuristic: a consistent lower bound on the cost of going from `robot` to
+  /// x — the straight N-dimensional distance, plus the idle and give-way cost of the halts the
+  /// index differences force (a robot k indices behind the one that advanced most halted at
+  /// least k moves, unless it has arrived); +infinity when x is not reachable from `robot`.
+  double focus(State robot, State x) const;
   /// Cost of the move from x to y that advances exactly the robots in `moved` (bit i = robot
   /// i advances): infinity if y is a collision state or two robots meet during the move.
   double moveCost(State x, State y, unsigned moved) const;

@@ -1,7 +1,8 @@
 #pragma once
 
-// Stentz's D* (focussed-less, original form): A. Stentz, "Optimal and Efficient Path Planning
-// for Partially-Known Environments", ICRA 1994, doi:10.1109/ROBOT.1994.351061.
+// Stentz's D*: A. Stentz, "Optimal and Efficient Path Planning for Partially-Known
+// Environments", ICRA 1994, doi:10.1109/ROBOT.1994.351061, with the focussing heuristic of
+// A. Stentz, "The Focussed D* Algorithm for Real-Time Replanning", IJCAI 1995.
 //
 // The engine is generic over a Graph, which must provide
 //   using State = <unsigned integer type>;                 // dense or sparse state id
@@ -10,12 +11,19 @@
 // Costs are in the direction the robot moves; +infinity marks an arc that cannot be taken.
 // The set of arcs is fixed; only their costs change (then call modifyCost()).
 // and over a Store of per-state records (DenseStore: flat arrays; HashStore: lazily created).
+// A Graph may also provide
+//   double focus(State robot, State x) const;  // a consistent lower bound on the cost robot -> x
+// Then OPEN is ordered by f = k + focus(robot, x) as in Focussed D* (ties: larger k, i.e. the
+// state nearer the robot, first) and the search stops once f_min >= h(robot); without it f = k
+// and the engine is the original D*. Focussed D*'s bias term for a moving robot is replaced by
+// re-keying OPEN when computePath() is called for a different robot state.
 //
 // The search grows from the goal: h(X) is the cost from X to the goal, b(X) the next state on
 // the way there. In the paper's notation c(X, Y) is the cost of the arc from Y to X.
 
 #include <algorithm>
 #include <cassert>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -52,6 +60,13 @@ constexpr const char* toString(PlanStatus s) {
   }
   return "unknown";
 }
+
+/// A graph that offers Focussed D*'s heuristic: a consistent lower bound on the cost of the
+/// cheapest path from the robot's state to x (0 for x = robot, +infinity when unreachable).
+template <class G>
+concept FocussedGraph = requires(const G& g, typename G::State s) {
+  { g.focus(s, s) } -> std::convertible_to<double>;
+};
 
 /// Per-state D* record: h (cost to goal), k (OPEN key), backpointer, tag.
 template <class State>
@@ -122,18 +137,21 @@ class DStar {
     store_.clear();
     open_.clear();
     expansions_ = 0;
+    focused_ = false;
     for (State g : goals) insert(g, 0.0);
   }
 
-  /// Processes states until k_min >= h(robot) or OPEN is empty (the paper's replanning
-  /// loop); at most `limit` expansions. Returns Found, NoPath or LimitReached.
+  /// Processes states until f_min >= h(robot) or OPEN is empty (the paper's replanning
+  /// loop; f = k without a focussing heuristic); at most `limit` expansions. Returns Found,
+  /// NoPath or LimitReached.
   PlanStatus computePath(State robot,
                          std::uint64_t limit = std::numeric_limits<std::uint64_t>::max()) {
+    focusOn(robot);
     std::uint64_t budget = limit;
     for (;;) {
-      const double kMin = minKey();
-      if (kMin < 0) break;  // OPEN is empty
-      if (kMin >= h(robot)) break;
+      const double fMin = minKey();
+      if (fMin < 0) break;  // OPEN is empty
+      if (fMin >= h(robot)) break;
       if (budget-- == 0) return PlanStatus::LimitReached;
       processState();
     }
@@ -147,11 +165,23 @@ class DStar {
     if (r.tag == DStarTag::Closed) insert(y, r.h);
   }
 
-  /// PROCESS-STATE (Stentz 1994, figure "PROCESS-STATE"); returns k_min afterwards, -1 when
-  /// OPEN is empty.
+  /// Makes `robot` the state the focussing heuristic measures from (re-keys OPEN when it
+  /// changes; nothing to do for a graph without focus()). computePath() calls it.
+  void focusOn(State robot) {
+    if constexpr (FocussedGraph<Graph>) {
+      if (focused_ && robot == robot_) return;
+      focused_ = true;
+      robot_ = robot;
+      for (Entry& e : open_) e.f = e.k + graph_->focus(robot_, e.x);
+      std::make_heap(open_.begin(), open_.end(), later);
+    }
+  }
+
+  /// PROCESS-STATE (Stentz 1994, figure "PROCESS-STATE") on the state first in OPEN; returns
+  /// the smallest OPEN key (f) afterwards, -1 when OPEN is empty.
   double processState() {
-    const double kOld = minKey();
-    if (kOld < 0) return -1;
+    if (minKey() < 0) return -1;
+    const double kOld = open_.front().k;
     const State x = popMin();
     ++expansions_;
     double hx = store_.at(x).h;
@@ -232,10 +262,11 @@ class DStar {
     return path;
   }
 
-  /// k_min: the smallest key on OPEN, or -1 when OPEN is empty (the paper's GET-KMIN).
+  /// The smallest OPEN key, or -1 when OPEN is empty: k_min (the paper's GET-KMIN) without a
+  /// focussing heuristic, f_min = min(k + focus) with one.
   double minKey() {
     dropStale();
-    return open_.empty() ? -1.0 : open_.front().k;
+    return open_.empty() ? -1.0 : open_.front().f;
   }
   /// PROCESS-STATE calls so far since reset().
   std::uint64_t expansions() const { return expansions_; }
@@ -246,12 +277,15 @@ class DStar {
 
  private:
   struct Entry {
+    double f;  // k + focus(robot, x); equal to k without focus
     double k;
     State x;
   };
-  // min-heap on (k, state id): deterministic ties
+  // min-heap on (f, larger k first, state id): deterministic ties
   static bool later(const Entry& a, const Entry& b) {
-    return a.k > b.k || (a.k == b.k && a.x > b.x);
+    if (a.f != b.f) return a.f > b.f;
+    if (a.k != b.k) return a.k < b.k;
+    return a.x > b.x;
   }
 
   // INSERT(X, h_new) from the paper
@@ -277,7 +311,11 @@ class DStar {
     // after every finite key, when the stop condition already holds, and expanding it would
     // change nothing (its h is infinite); once its key drops it is pushed
     if (!wasOpenWithKey && k < kInfinity) {
-      open_.push_back({k, x});
+      double f = k;
+      if constexpr (FocussedGraph<Graph>) {
+        if (focused_) f = k + graph_->focus(robot_, x);
+      }
+      open_.push_back({f, k, x});
       std::push_heap(open_.begin(), open_.end(), later);
     }
   }
@@ -306,6 +344,8 @@ class DStar {
   Store store_;
   std::vector<Entry> open_;
   std::uint64_t expansions_ = 0;
+  bool focused_ = false;  // robot_ is set (focussed graphs only)
+  State robot_ = 0;       // the state focus() measures from
 };
 
 }  // namespace fleet
