@@ -12,35 +12,6 @@ namespace {
 
 constexpr int kMaxRobots = 8;
 
-// Whether two robots moving along straight chords a0 -> a1 and b0 -> b1 (same start and end
-// times) overlap at some instant: the Chebyshev distance of their relative position is convex
-// and piecewise linear in t, so its minimum lies at an end or where a component or |x| - |y|
-// changes sign; footprintsOverlap is asked at that instant (square footprints overlap by
-// Chebyshev distance, whatever its margin convention).
-bool sweptOverlap(const Vec2& a0, const Vec2& a1, double sizeA, const Vec2& b0, const Vec2& b1,
-                  double sizeB, double margin) {
-  const Vec2 r0 = a0 - b0;
-  const Vec2 dr = (a1 - b1) - r0;
-  const auto chebyshev = [&](double t) { return (r0 + t * dr).cwiseAbs().maxCoeff(); };
-  double bestT = 0.0;
-  double best = chebyshev(0.0);
-  const auto tryT = [&](double num, double den) {
-    if (den == 0.0) return;
-    const double t = std::clamp(num / den, 0.0, 1.0);
-    const double c = chebyshev(t);
-    if (c < best) {
-      best = c;
-      bestT = t;
-    }
-  };
-  tryT(1.0, 1.0);
-  tryT(-r0.x(), dr.x());
-  tryT(-r0.y(), dr.y());
-  tryT(r0.y() - r0.x(), dr.x() - dr.y());
-  tryT(-(r0.x() + r0.y()), dr.x() + dr.y());
-  return footprintsOverlap(a0 + bestT * (a1 - a0), sizeA, b0 + bestT * (b1 - b0), sizeB, margin);
-}
-
 }  // namespace
 
 CoordinationDiagram::CoordinationDiagram(std::vector<RobotTrack> tracks,
@@ -54,12 +25,7 @@ CoordinationDiagram::CoordinationDiagram(std::vector<RobotTrack> tracks,
   constexpr State kLimit = State{1} << 63;
   State place = 1;
   for (const RobotTrack& t : tracks_) {
-    if (!(t.speed > 0.0)) throw std::invalid_argument("coordination diagram: speed must be > 0");
-    const double length = t.length();
-    const double step = t.speed * dt_;
-    if (!(length / step < 1e9)) throw std::invalid_argument("coordination diagram: axis too long");
-    // the small slack keeps L = n * step from getting an extra index through rounding
-    const int end = length > 0.0 ? static_cast<int>(std::ceil(length / step - 1e-9)) : 0;
+    const int end = stepsToArrive(t, dt_);
     ends_.push_back(end);
     radix_.push_back(place);
     const auto size = static_cast<State>(end) + 1;
@@ -69,23 +35,10 @@ CoordinationDiagram::CoordinationDiagram(std::vector<RobotTrack> tracks,
     place *= size;
   }
   // tables of walked distance and position per index (after the size checks)
-  for (int i = 0; i < dimensions(); ++i) {
-    const RobotTrack& t = tracks_[i];
-    const double length = t.length();
-    const double step = t.speed * dt_;
-    const int end = ends_[i];
-    const auto size = static_cast<std::size_t>(end) + 1;
-    std::vector<double> walked;
-    std::vector<Vec2> places;
-    walked.reserve(size);
-    places.reserve(size);
-    for (int k = 0; k <= end; ++k) {
-      const double s = std::min(static_cast<double>(k) * step, length);
-      walked.push_back(s);
-      places.push_back(t.at(s));
-    }
-    walked_.push_back(std::move(walked));
-    places_.push_back(std::move(places));
+  for (const RobotTrack& t : tracks_) {
+    TrackSamples samples = sampleTrack(t, dt_);
+    walked_.push_back(std::move(samples.walked));
+    places_.push_back(std::move(samples.places));
   }
   // pairwise collision tables: static overlap and overlap during each kind of move
   const int n = dimensions();
@@ -104,10 +57,10 @@ CoordinationDiagram::CoordinationDiagram(std::vector<RobotTrack> tracks,
           std::uint8_t bits = footprintsOverlap(a, si, b, sj, m) ? 1 : 0;
           const bool iCan = ki < ends_[i];
           const bool jCan = kj < ends_[j];
-          if (iCan && sweptOverlap(a, places_[i][ki + 1], si, b, b, sj, m)) bits |= 2;
-          if (jCan && sweptOverlap(a, a, si, b, places_[j][kj + 1], sj, m)) bits |= 4;
+          if (iCan && sweptFootprintsOverlap(a, places_[i][ki + 1], si, b, b, sj, m)) bits |= 2;
+          if (jCan && sweptFootprintsOverlap(a, a, si, b, places_[j][kj + 1], sj, m)) bits |= 4;
           if (iCan && jCan &&
-              sweptOverlap(a, places_[i][ki + 1], si, b, places_[j][kj + 1], sj, m)) {
+              sweptFootprintsOverlap(a, places_[i][ki + 1], si, b, places_[j][kj + 1], sj, m)) {
             bits |= 8;
           }
           table[static_cast<std::size_t>(ki) * places_[j].size() + kj] = bits;

@@ -26,20 +26,25 @@ unsigned movedMask(const CoordinationDiagram& diagram, State x, State y) {
 
 }  // namespace
 
-VelocityProfile planVelocityProfile(const CoordinationDiagram& diagram, State from) {
+VelocityProfile planVelocityProfile(const CoordinationDiagram& diagram, State from,
+                                    std::uint64_t limit) {
   VelocityProfile profile;
   const int n = diagram.dimensions();
   profile.haltedSteps.assign(static_cast<std::size_t>(n), {});
   DStar<CoordinationDiagram, HashStore<State>> dstar(diagram, 0);
   const State goals[] = {diagram.goal()};
   dstar.reset(goals);
-  if (dstar.computePath(from) != PlanStatus::Found) return profile;
+  const PlanStatus status = dstar.computePath(from, limit);
+  profile.expansions = dstar.expansions();
+  profile.limitReached = status == PlanStatus::LimitReached;
+  if (status != PlanStatus::Found) return profile;
   // The focussed search stops as soon as h(from) is optimal. Equally cheap profiles are
   // common (halting at the start or just before the conflict costs the same), so the states
   // on every optimal path (f = J) are closed too, for the tie-break below to choose among.
   const double best = dstar.h(from);
   const double plateau = best + 1e-9 * std::max(1.0, std::abs(best));
   for (double f = dstar.minKey(); f >= 0 && f <= plateau; f = dstar.minKey()) dstar.processState();
+  profile.expansions = dstar.expansions();
   std::size_t maxSteps = 1;
   for (int i = 0; i < n; ++i) maxSteps += static_cast<std::size_t>(diagram.axisEnd(i));
   if (dstar.extractPath(from, maxSteps).empty()) return profile;

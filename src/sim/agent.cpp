@@ -5,7 +5,7 @@
 #include <iterator>
 
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/coordination_diagram.hpp"
+#include "fleet/coordination/prioritised.hpp"
 
 namespace fleet {
 
@@ -175,14 +175,16 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
         }
     if (!(step < 1e9)) step = 1.0;
     groupTracks_ = members;
-    const CoordinationDiagram diagram(members, weights, step);
-    const VelocityProfile profile = planVelocityProfile(diagram);
-    proposal.found = profile.found;
-    proposal.performanceIndex = profile.performanceIndex;
+    const GroupProfile chosen = coordinateGroup(members, weights, step);
+    proposal.found = chosen.profile.found;
+    proposal.performanceIndex = chosen.profile.performanceIndex;
     proposal.stepSeconds = step;
-    proposal.haltedSteps = profile.haltedSteps;
+    proposal.haltedSteps = chosen.profile.haltedSteps;
+    proposal.method = toString(chosen.method);
+    proposal.reason = chosen.reason;
   } else {
     proposal.found = true;
+    proposal.method = toString(CoordinationMethod::None);
   }
   ownProposal_ = proposal;
   proposals_[id_] = proposal;

@@ -39,6 +39,14 @@ std::string summaryJson(const RunSummary& s) {
                       {"replans", r.replans},
                       {"halts", halts}});
   }
+  Json groups = Json::array();
+  for (const GroupSummary& g : s.groups) {
+    Json group = {{"robots", g.robots}, {"method", g.method}};
+    if (!g.reason.empty()) group["reason"] = g.reason;
+    group["found"] = g.found;
+    group["performance_index"] = g.performanceIndex;
+    groups.push_back(group);
+  }
   const Json out = {{"world", s.world},
                     {"status", s.status},
                     {"time", s.time},
@@ -47,6 +55,8 @@ std::string summaryJson(const RunSummary& s) {
                     {"robot_obstacle_contacts", s.robotObstacleContacts},
                     {"performance_index", s.performanceIndex},
                     {"frames_written", s.framesWritten},
+                    {"coordination_rounds", s.coordinationRounds},
+                    {"groups", groups},
                     {"robots", robots}};
   return out.dump(2) + "\n";
 }
@@ -106,16 +116,18 @@ std::string coordinationJson(const Simulation& sim) {
       halts[name] = i < p.haltedSteps.size() ? Json(p.haltedSteps[i]) : Json::array();
     }
     for (const RobotTrack& t : agent->groupTracks())
-      axisSteps.push_back(
-          static_cast<long long>(std::ceil(t.length() / (t.speed * p.stepSeconds) - 1e-9)));
-    groups.push_back({{"robots", names},
-                      {"method", "exact"},
-                      {"found", p.found},
+      axisSteps.push_back(stepsToArrive(t, p.stepSeconds));
+    // prioritised: one two-dimensional diagram (own progress x time) per robot
+    const std::size_t dimensions = p.method == "prioritised" ? 2 : p.group.size();
+    Json group = {{"robots", names}, {"method", p.method}};
+    if (!p.reason.empty()) group["reason"] = p.reason;
+    group.update(Json{{"found", p.found},
                       {"start_time", p.startTime},
                       {"step_seconds", p.stepSeconds},
-                      {"diagram", {{"dimensions", p.group.size()}, {"axis_steps", axisSteps}}},
+                      {"diagram", {{"dimensions", dimensions}, {"axis_steps", axisSteps}}},
                       {"performance_index", p.performanceIndex},
                       {"halted_steps", halts}});
+    groups.push_back(group);
   }
   const Json out = {{"world", sim.world().name},
                     {"rounds", sim.coordinationRounds()},

@@ -84,6 +84,20 @@ void Simulation::coordinate() {
   for (auto& agent : agents_) total += agent->adopt();
   summary_.performanceIndex = total;
   ++coordinationRounds_;
+  summary_.coordinationRounds = coordinationRounds_;
+  // each group as its lowest-id member adopted it
+  summary_.groups.clear();
+  for (const auto& agent : agents_) {
+    const ProposalMessage& p = agent->adopted();
+    if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
+    GroupSummary g;
+    for (int r : p.group) g.robots.push_back(world_.robots[r].name);
+    g.method = p.method;
+    g.reason = p.reason;
+    g.found = p.found;
+    g.performanceIndex = p.performanceIndex;
+    summary_.groups.push_back(std::move(g));
+  }
 }
 
 void Simulation::step() {

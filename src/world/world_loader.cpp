@@ -29,6 +29,7 @@ constexpr double kMaxSafetyMargin = 100.0;  // cells
 constexpr std::size_t kMaxNameLength = 64;
 constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
 constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
+constexpr int kMaxExactRobots = 8;         // dimensions of an exact coordination diagram
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
@@ -291,7 +292,8 @@ void readWeights(const FieldNode& node, GridWeights& w) {
 }
 
 void readCoordination(const FieldNode& node, CoordinationSpec& c) {
-  const MapReader m(node, {"obstacle", "distance", "idle", "giveway", "safety_margin"});
+  const MapReader m(node, {"obstacle", "distance", "idle", "giveway", "safety_margin",
+                           "max_exact_robots", "max_expansions"});
   const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
   c.obstacle = m.number("obstacle", c.obstacle, weight);
   c.distance = m.number("distance", c.distance, weight);
@@ -299,6 +301,8 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
   c.giveway = m.number("giveway", c.giveway, weight);
   c.safetyMargin =
       m.number("safety_margin", c.safetyMargin, NumberRange::nonNegative(kMaxSafetyMargin));
+  c.maxExactRobots = m.integer("max_exact_robots", c.maxExactRobots, 1, kMaxExactRobots);
+  c.maxExpansions = m.integer("max_expansions", c.maxExpansions, 1, kMaxCount);
 }
 
 void readSim(const FieldNode& node, SimSpec& sim) {

@@ -11,11 +11,13 @@
 
 #include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/planning/dstar.hpp"
+#include "support/random_tracks.hpp"
 
 namespace fleet {
 namespace {
 
 using State = CoordinationDiagram::State;
+using testing::randomCrossingPath;
 
 CoordinationSpec weights(double obstacle, double distance, double idle, double giveway,
                          double margin = 0.1) {
@@ -54,28 +56,6 @@ double bruteForceOptimum(const CoordinationDiagram& d, State from) {
                        [&](State y, double c) { best[s] = std::min(best[s], best[y] + c); });
   }
   return best[from];
-}
-
-// a random 8-connected walk of `steps` moves from `start`, staying on an 8x8 grid
-std::vector<Vec2> randomWalk(std::mt19937& rng, Vec2 start, int steps) {
-  std::vector<Vec2> pts{start};
-  std::uniform_int_distribution<int> dir(-1, 1);
-  while (static_cast<int>(pts.size()) <= steps) {
-    const Vec2 p = pts.back() + Vec2(dir(rng), dir(rng));
-    if (p == pts.back() || p.x() < 0 || p.y() < 0 || p.x() > 7 || p.y() > 7) continue;
-    pts.push_back(p);
-  }
-  return pts;
-}
-
-// a random path through `centre`: two walks glued at the centre
-std::vector<Vec2> randomCrossingPath(std::mt19937& rng, Vec2 centre) {
-  std::uniform_int_distribution<int> len(2, 4);
-  std::vector<Vec2> head = randomWalk(rng, centre, len(rng));
-  std::vector<Vec2> tail = randomWalk(rng, centre, len(rng));
-  std::reverse(head.begin(), head.end());
-  head.insert(head.end(), tail.begin() + 1, tail.end());
-  return head;
 }
 
 // robot `waiter` waits `k` steps at its start, everyone else goes at once (k = 0: all go)
@@ -279,7 +259,9 @@ TEST(CoordinationDiagram, FocusIsAConsistentLowerBound) {
     const VelocityProfile p = planVelocityProfile(d, robot);
     const double optimum = bruteForceOptimum(d, robot);
     ASSERT_EQ(p.found, !std::isinf(optimum)) << "trial " << trial;
-    if (p.found) EXPECT_NEAR(p.performanceIndex, optimum, 1e-9) << "trial " << trial;
+    if (p.found) {
+      EXPECT_NEAR(p.performanceIndex, optimum, 1e-9) << "trial " << trial;
+    }
   }
   EXPECT_GT(arcs, 1000);
 }

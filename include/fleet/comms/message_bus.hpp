@@ -3,6 +3,7 @@
 // Reliable broadcast between agents: the only thing agents share.
 
 #include <cstdint>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct ProposalMessage {
   double startTime = 0.0;                     ///< when step 0 of the profile begins (s)
   double stepSeconds = 0.0;                   ///< duration of one diagram move (s)
   std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
+  std::string method;                         ///< "exact", "prioritised" or "none"
+  std::string reason;                         ///< why the fallback was taken (else empty)
 };
 
 /// Any message on the bus.

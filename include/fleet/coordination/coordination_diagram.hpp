@@ -96,15 +96,18 @@ class CoordinationDiagram {
 struct VelocityProfile {
   /// Per robot (axis order): the moves (0-based step indices) during which it halts.
   std::vector<std::vector<int>> haltedSteps;
-  std::vector<CoordinationDiagram::State> states;  ///< the path through the diagram
+  std::vector<CoordinationDiagram::State> states;  ///< the path through the diagram (exact)
   double performanceIndex = 0.0;                   ///< J: the sum of move costs
   bool found = false;                              ///< false when no monotone path exists
+  bool limitReached = false;     ///< the search stopped at its expansion limit (found false)
+  std::uint64_t expansions = 0;  ///< D* PROCESS-STATE calls spent
 };
 
-/// Searches the diagram with D* from the goal corner to `from` (default the origin) and
-/// reads off the velocity profile.
-VelocityProfile planVelocityProfile(const CoordinationDiagram& diagram,
-                                    CoordinationDiagram::State from = 0);
+/// Searches the diagram with Focussed D* from the goal corner to `from` (default the origin)
+/// and reads off the velocity profile; gives up after `limit` expansions (limitReached).
+VelocityProfile planVelocityProfile(
+    const CoordinationDiagram& diagram, CoordinationDiagram::State from = 0,
+    std::uint64_t limit = std::numeric_limits<std::uint64_t>::max());
 
 /// J of a given path through the diagram recomputed move by move (for tests and checks).
 double profileCost(const CoordinationDiagram& diagram,

@@ -34,4 +34,26 @@ RobotTrack makeTrack(int robot, const std::vector<Vec2>& points, double speed, d
 /// (strict: touching edges do not count).
 bool footprintsOverlap(const Vec2& a, double sizeA, const Vec2& b, double sizeB, double margin);
 
+/// True when the footprints overlap at some instant while robot A moves along the chord
+/// a0 -> a1 and robot B along b0 -> b1 over the same interval (exact: the Chebyshev distance
+/// of the relative position is convex and piecewise linear in time).
+bool sweptFootprintsOverlap(const Vec2& a0, const Vec2& a1, double sizeA, const Vec2& b0,
+                            const Vec2& b1, double sizeB, double margin);
+
+/// A track sampled once per diagram step: index k means the robot has walked
+/// min(k * speed * dt, length).
+struct TrackSamples {
+  std::vector<double> walked;  ///< distance walked at each index
+  std::vector<Vec2> places;    ///< position at each index
+  /// The last index (the robot has arrived there).
+  int end() const { return static_cast<int>(places.size()) - 1; }
+};
+
+/// The number of diagram steps robot `track` needs at `dt` seconds per step (throws
+/// std::invalid_argument for a speed <= 0 or more than 10^9 steps).
+int stepsToArrive(const RobotTrack& track, double dt);
+
+/// Samples `track` at every step of `dt` seconds up to its arrival.
+TrackSamples sampleTrack(const RobotTrack& track, double dt);
+
 }  // namespace fleet

@@ -25,6 +25,15 @@ struct RobotSummary {
   std::vector<HaltInterval> halts;  ///< when it halted
 };
 
+/// One coordinated group of the latest coordination round.
+struct GroupSummary {
+  std::vector<std::string> robots;  ///< member names, by id
+  std::string method;               ///< exact | prioritised
+  std::string reason;               ///< why prioritised was used (empty for exact)
+  bool found = false;               ///< a collision-free profile was adopted
+  double performanceIndex = 0.0;    ///< the group's J
+};
+
 /// The outcome of a run.
 struct RunSummary {
   std::string world;                 ///< world name
@@ -35,6 +44,8 @@ struct RunSummary {
   int robotObstacleContacts = 0;     ///< Box2D begin-contacts between robots and obstacles
   double performanceIndex = 0.0;     ///< J of the adopted coordination (0 without)
   int framesWritten = 0;             ///< PNG frames written
+  int coordinationRounds = 0;        ///< times the team coordinated (t = 0 and after repairs)
+  std::vector<GroupSummary> groups;  ///< the latest round's groups of two or more robots
   std::vector<RobotSummary> robots;  ///< in robot id order
 };
 

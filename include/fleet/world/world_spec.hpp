@@ -22,11 +22,13 @@ struct GridWeights {
 
 /// Weights of the coordination-diagram move cost (DESIGN.md "Coordination diagram").
 struct CoordinationSpec {
-  double obstacle = 0.0;      ///< penalty next to collision states
-  double distance = 1.0;      ///< weight of the N-dimensional step length
-  double idle = 1.0;          ///< weight of halted-robot time
-  double giveway = 0.0;       ///< weight of priority-weighted halted time
-  double safetyMargin = 0.1;  ///< cells added to each footprint in the collision check
+  double obstacle = 0.0;       ///< penalty next to collision states
+  double distance = 1.0;       ///< weight of the N-dimensional step length
+  double idle = 1.0;           ///< weight of halted-robot time
+  double giveway = 0.0;        ///< weight of priority-weighted halted time
+  double safetyMargin = 0.1;   ///< cells added to each footprint in the collision check
+  int maxExactRobots = 4;      ///< larger groups use prioritised coordination
+  int maxExpansions = 500000;  ///< an exact search stopped here falls back to prioritised
 };
 
 /// Fixed-step simulation settings.

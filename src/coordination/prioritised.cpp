@@ -1,0 +1,247 @@
+#include "fleet/coordination/prioritised.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <utility>
+
+#include "fleet/planning/dstar.hpp"
+
+namespace fleet {
+namespace {
+
+// A robot planned earlier: where it is at every step of its fixed schedule.
+struct FixedRobot {
+  std::size_t track = 0;   // index into the group's tracks
+  std::vector<int> index;  // its index at steps 0..arrival (then it stays parked)
+};
+
+// Axis-aligned box around everything a track's footprint (grown by the margin) can cover.
+struct Box {
+  Vec2 lo, hi;
+  bool overlaps(const Box& o) const {
+    return lo.x() < o.hi.x() && o.lo.x() < hi.x() && lo.y() < o.hi.y() && o.lo.y() < hi.y();
+  }
+};
+
+Box reachOf(const RobotTrack& t, double margin) {
+  const double grow = 0.5 * t.size + 0.5 * margin;
+  Box b{t.points.front(), t.points.front()};
+  for (const Vec2& p : t.points) {
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  b.lo -= Vec2(grow, grow);
+  b.hi += Vec2(grow, grow);
+  return b;
+}
+
+// The two-dimensional diagram of one robot against fixed schedules: state (t, a) = robot at
+// index a after t steps. A move takes one step: halt (t + 1, a) or advance (t + 1, a + 1).
+// At the horizon H (every fixed robot parked) time stops counting and only advances remain;
+// the goal is (H, end). A graph for DStar with a dense store and a focussing heuristic.
+class TimeDiagram {
+ public:
+  using State = std::uint32_t;
+
+  TimeDiagram(const RobotTrack& track, const TrackSamples& samples,
+              std::vector<std::pair<const RobotTrack*, const TrackSamples*>> others,
+              std::vector<const std::vector<int>*> schedules, const CoordinationSpec& weights,
+              double dt)
+      : track_(track),
+        samples_(samples),
+        others_(std::move(others)),
+        schedules_(std::move(schedules)),
+        weights_(weights),
+        dt_(dt),
+        end_(samples.end()) {
+    int parked = 0;
+    for (const auto* s : schedules_) parked = std::max(parked, static_cast<int>(s->size()) - 1);
+    horizon_ = parked + end_;
+    haltCost_ = (weights_.idle + weights_.giveway * track_.priority) * dt_;
+  }
+
+  std::size_t stateCount() const {
+    return static_cast<std::size_t>(horizon_ + 1) * static_cast<std::size_t>(end_ + 1);
+  }
+  State encode(int t, int a) const {
+    return static_cast<State>(t) * static_cast<State>(end_ + 1) + static_cast<State>(a);
+  }
+  int timeOf(State s) const { return static_cast<int>(s / static_cast<State>(end_ + 1)); }
+  int indexOf(State s) const { return static_cast<int>(s % static_cast<State>(end_ + 1)); }
+  State goal() const { return encode(horizon_, end_); }
+  int end() const { return end_; }
+
+  template <class F>
+  void forEachSuccessor(State x, F&& f) const {
+    const int t = timeOf(x);
+    const int a = indexOf(x);
+    if (t < horizon_) f(encode(t + 1, a), moveCost(t, a, t + 1, a));
+    if (a < end_) {
+      const int t2 = std::min(t + 1, horizon_);
+      f(encode(t2, a + 1), moveCost(t, a, t2, a + 1));
+    }
+  }
+  template <class F>
+  void forEachPredecessor(State x, F&& f) const {
+    const int t = timeOf(x);
+    const int a = indexOf(x);
+    if (t > 0) f(encode(t - 1, a), moveCost(t - 1, a, t, a));
+    if (t > 0 && a > 0) f(encode(t - 1, a - 1), moveCost(t - 1, a - 1, t, a));
+    if (t == horizon_ && a > 0) f(encode(t, a - 1), moveCost(t, a - 1, t, a));
+  }
+
+  // Focussed D*'s heuristic: the walked distance plus the halts the step counts force
+  double focus(State robot, State x) const {
+    const int t0 = timeOf(robot);
+    const int a0 = indexOf(robot);
+    const int t = timeOf(x);
+    const int a = indexOf(x);
+    if (t < t0 || a < a0 || (t < horizon_ && a - a0 > t - t0)) {
+      return CoordinationDiagram::kInfinity;
+    }
+    const int halts = a < end_ ? std::max(0, (t - t0) - (a - a0)) : 0;
+    return weights_.distance * (samples_.walked[a] - samples_.walked[a0]) + haltCost_ * halts;
+  }
+
+ private:
+  // where fixed robot k is after step t
+  const Vec2& otherAt(std::size_t k, int t) const {
+    const std::vector<int>& s = *schedules_[k];
+    return others_[k]
+        .second->places[s[std::min<std::size_t>(static_cast<std::size_t>(t), s.size() - 1)]];
+  }
+  bool collides(int t, int a) const {
+    const Vec2& p = samples_.places[a];
+    for (std::size_t k = 0; k < others_.size(); ++k)
+      if (footprintsOverlap(p, track_.size, otherAt(k, t), others_[k].first->size,
+                            weights_.safetyMargin))
+        return true;
+    return false;
+  }
+  double moveCost(int t, int a, int t2, int a2) const {
+    if (collides(t2, a2)) return CoordinationDiagram::kInfinity;
+    for (std::size_t k = 0; k < others_.size(); ++k)
+      if (sweptFootprintsOverlap(samples_.places[a], samples_.places[a2], track_.size,
+                                 otherAt(k, t), otherAt(k, t2), others_[k].first->size,
+                                 weights_.safetyMargin))
+        return CoordinationDiagram::kInfinity;
+    double cost = 0.0;
+    if (weights_.obstacle > 0.0 &&
+        ((a2 < end_ && collides(t2, a2 + 1)) || (a2 > 0 && collides(t2, a2 - 1)))) {
+      cost += weights_.obstacle;
+    }
+    cost += weights_.distance * (samples_.walked[a2] - samples_.walked[a]);
+    if (a2 == a && a < end_) cost += haltCost_;
+    return cost;
+  }
+
+  const RobotTrack& track_;
+  const TrackSamples& samples_;
+  std::vector<std::pair<const RobotTrack*, const TrackSamples*>> others_;
+  std::vector<const std::vector<int>*> schedules_;
+  CoordinationSpec weights_;
+  double dt_;
+  int end_;
+  int horizon_ = 0;
+  double haltCost_ = 0.0;
+};
+
+// states in one robot's diagram beyond which the fallback gives up (a dense store)
+constexpr std::size_t kMaxTimeDiagramStates = std::size_t{1} << 26;
+
+// The robot's halted steps against the fixed ones, or nothing when no schedule exists.
+std::optional<std::vector<int>> planOne(const TimeDiagram& diagram) {
+  if (diagram.stateCount() > kMaxTimeDiagramStates) return std::nullopt;
+  DStar<TimeDiagram, DenseStore<TimeDiagram::State>> dstar(diagram, diagram.stateCount());
+  const TimeDiagram::State goals[] = {diagram.goal()};
+  dstar.reset(goals);
+  const TimeDiagram::State start = 0;
+  if (dstar.computePath(start) != PlanStatus::Found) return std::nullopt;
+  // close every state on an optimal path, then walk them advancing whenever that is as cheap
+  // as halting: the robot halts as late as possible, as in the exact search
+  const double best = dstar.h(start);
+  const double plateau = best + 1e-9 * std::max(1.0, std::abs(best));
+  for (double f = dstar.minKey(); f >= 0 && f <= plateau; f = dstar.minKey()) dstar.processState();
+  std::vector<int> halted;
+  TimeDiagram::State x = start;
+  for (int step = 0; x != diagram.goal(); ++step) {
+    const double hx = dstar.h(x);
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(hx));
+    TimeDiagram::State next = dstar.back(x);
+    bool advanceTaken = false;
+    diagram.forEachSuccessor(x, [&](TimeDiagram::State y, double c) {
+      if (advanceTaken || dstar.tag(y) != DStarTag::Closed || !(dstar.h(y) + c <= hx + tolerance))
+        return;
+      next = y;
+      advanceTaken = diagram.indexOf(y) != diagram.indexOf(x);
+    });
+    if (next == decltype(dstar)::kNone) return std::nullopt;
+    if (diagram.indexOf(next) == diagram.indexOf(x) && diagram.indexOf(x) < diagram.end()) {
+      halted.push_back(step);
+    }
+    x = next;
+  }
+  return halted;
+}
+
+}  // namespace
+
+VelocityProfile planPrioritisedProfile(const std::vector<RobotTrack>& tracks,
+                                       const CoordinationSpec& weights, double dt) {
+  const std::size_t n = tracks.size();
+  std::vector<TrackSamples> samples;
+  std::vector<Box> reach;
+  for (const RobotTrack& t : tracks) {
+    samples.push_back(sampleTrack(t, dt));
+    reach.push_back(reachOf(t, weights.safetyMargin));
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (tracks[a].priority != tracks[b].priority) return tracks[a].priority > tracks[b].priority;
+    return tracks[a].robot < tracks[b].robot;
+  });
+  VelocityProfile profile;
+  std::set<std::size_t> promoted;  // robots already moved to the front once
+  for (;;) {
+    std::vector<FixedRobot> fixed;
+    std::vector<std::vector<int>> halted(n);
+    std::optional<std::size_t> failed;
+    for (std::size_t r : order) {
+      // only robots whose reach overlaps this one's can ever meet it
+      std::vector<std::pair<const RobotTrack*, const TrackSamples*>> others;
+      std::vector<const std::vector<int>*> schedules;
+      for (const FixedRobot& f : fixed) {
+        if (!reach[r].overlaps(reach[f.track])) continue;
+        others.emplace_back(&tracks[f.track], &samples[f.track]);
+        schedules.push_back(&f.index);
+      }
+      const TimeDiagram diagram(tracks[r], samples[r], others, schedules, weights, dt);
+      std::optional<std::vector<int>> own = planOne(diagram);
+      if (!own) {
+        failed = r;
+        break;
+      }
+      halted[r] = *own;
+      fixed.push_back({r, scheduleOf(samples[r].end(), *own)});
+    }
+    if (!failed) {
+      profile.haltedSteps = std::move(halted);
+      profile.performanceIndex = scheduleCost(tracks, weights, dt, profile.haltedSteps);
+      profile.found = !std::isinf(profile.performanceIndex);
+      return profile;
+    }
+    if (!promoted.insert(*failed).second) break;  // it failed at the front too
+    order.erase(std::find(order.begin(), order.end(), *failed));
+    order.insert(order.begin(), *failed);
+  }
+  profile.haltedSteps.assign(n, {});
+  return profile;
+}
+
+}  // namespace fleet
