@@ -43,7 +43,7 @@ fleet_module(coordination
   SOURCES src/coordination/track.cpp src/coordination/collision_check.cpp
           src/coordination/coordination_diagram.cpp src/coordination/velocity_profile.cpp
           src/coordination/schedule_cost.cpp src/coordination/prioritised.cpp
-          src/coordination/group_coordination.cpp
+          src/coordination/group_coordination.cpp src/coordination/team_coordination.cpp
   DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms
   SOURCES src/comms/message_bus.cpp

@@ -20,3 +20,9 @@ fleet_warnings(frames_bench)
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE fleet::render benchmark::benchmark)
 fleet_warnings(render_bench)
+
+add_executable(coordination_bench coordination_bench.cpp)
+target_link_libraries(coordination_bench PRIVATE fleet::coordination fleet::sim fleet::world
+  benchmark::benchmark)
+target_compile_definitions(coordination_bench PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fleet_warnings(coordination_bench)

@@ -36,7 +36,13 @@ void BM_SingleDynamic(benchmark::State& state) {
   runWorld(state, world);
 }
 
-// 20 robots with seeded random starts and goals on random-64-64-20 (no coordination yet)
+// worlds/warehouse.yaml: 16 robots among shelves, coordinated at t = 0 (issue 5: >= 50x)
+void BM_Warehouse(benchmark::State& state) {
+  static const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/warehouse.yaml");
+  runWorld(state, world);
+}
+
+// 20 robots with seeded random starts and goals on random-64-64-20, coordinated at t = 0
 WorldSpec twentyRobots() {
   const MovingAiMap map = loadMovingAiMap(FLEET_TEST_DATA_DIR "/movingai/random-64-64-20.map");
   WorldSpec w;
@@ -74,6 +80,7 @@ void BM_TwentyRobotsRandom64(benchmark::State& state) {
 
 BENCHMARK(BM_SingleDynamic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwentyRobotsRandom64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Warehouse)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace fleet

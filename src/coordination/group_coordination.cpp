@@ -1,9 +1,34 @@
 #include <stdexcept>
 #include <string>
 
+#include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/prioritised.hpp"
 
 namespace fleet {
+
+namespace {
+
+// A group can only have a profile if every colliding pair has one on its own (a robot that
+// cannot get past another by waiting blocks the whole group): two-dimensional diagrams are
+// cheap, and they spare the exact search a hopeless case. Returns the reason, or "".
+std::string blockingPair(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
+                         double dt) {
+  if (tracks.size() <= 2) return "";
+  for (const CollisionFinding& f : findCollisions(tracks, weights.safetyMargin)) {
+    const auto member = [&](int id) {
+      for (const RobotTrack& t : tracks)
+        if (t.robot == id) return t;
+      return RobotTrack{};
+    };
+    const CoordinationDiagram pair({member(f.robotA), member(f.robotB)}, weights, dt);
+    if (planVelocityProfile(pair).found) continue;
+    return "robot ids " + std::to_string(f.robotA) + " and " + std::to_string(f.robotB) +
+           " cannot pass each other by waiting (no monotone path in their diagram)";
+  }
+  return "";
+}
+
+}  // namespace
 
 const char* toString(CoordinationMethod method) {
   switch (method) {
@@ -31,6 +56,12 @@ GroupProfile coordinateGroup(const std::vector<RobotTrack>& tracks, const Coordi
                    std::to_string(weights.maxExactRobots);
   } else {
     try {
+      if (std::string blocked = blockingPair(tracks, weights, dt); !blocked.empty()) {
+        group.method = CoordinationMethod::Exact;
+        group.reason = std::move(blocked);
+        group.profile.haltedSteps.assign(tracks.size(), {});
+        return group;
+      }
       const CoordinationDiagram diagram(tracks, weights, dt);
       group.profile =
           planVelocityProfile(diagram, 0, static_cast<std::uint64_t>(weights.maxExpansions));

@@ -5,7 +5,7 @@
 #include <iterator>
 
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/prioritised.hpp"
+#include "fleet/coordination/team_coordination.hpp"
 
 namespace fleet {
 
@@ -154,35 +154,26 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
     for (const TimedWaypoint& w : it->second.path) points.push_back(w.position);
     tracks.push_back(makeTrack(r, points, it->second.speed, it->second.size, it->second.priority));
   }
-  const auto findings = findCollisions(tracks, weights.safetyMargin);
-  predicted_ = findings;
-  std::vector<int> group{id_};
-  for (const auto& g : conflictGroups(robots, findings))
-    if (std::find(g.begin(), g.end(), id_) != g.end()) group = g;
+  // the whole team's coordination as this agent sees it; it proposes its own group's part
+  const TeamPlan plan = coordinateTeam(tracks, weights);
+  predicted_ = plan.predicted;
+  const TeamGroup* mine = plan.groupOf(id_);
   ProposalMessage proposal;
-  proposal.group = group;
-  groupTracks_.clear();
   proposal.startTime = time;
-  if (group.size() > 1) {
-    std::vector<RobotTrack> members;
-    double step = 1e9;
-    for (int r : group)
+  proposal.stepSeconds = plan.stepSeconds;
+  groupTracks_.clear();
+  if (mine != nullptr && mine->robots.size() > 1) {
+    proposal.group = mine->robots;
+    for (int r : mine->robots)
       for (const RobotTrack& t : tracks)
-        if (t.robot == r) {
-          members.push_back(t);
-          for (std::size_t i = 1; i < t.points.size(); ++i)
-            step = std::min(step, (t.cumulative[i] - t.cumulative[i - 1]) / t.speed);
-        }
-    if (!(step < 1e9)) step = 1.0;
-    groupTracks_ = members;
-    const GroupProfile chosen = coordinateGroup(members, weights, step);
-    proposal.found = chosen.profile.found;
-    proposal.performanceIndex = chosen.profile.performanceIndex;
-    proposal.stepSeconds = step;
-    proposal.haltedSteps = chosen.profile.haltedSteps;
-    proposal.method = toString(chosen.method);
-    proposal.reason = chosen.reason;
+        if (t.robot == r) groupTracks_.push_back(t);
+    proposal.found = mine->profile.profile.found;
+    proposal.performanceIndex = mine->profile.profile.performanceIndex;
+    proposal.haltedSteps = mine->profile.profile.haltedSteps;
+    proposal.method = toString(mine->profile.method);
+    proposal.reason = mine->profile.reason;
   } else {
+    proposal.group = {id_};
     proposal.found = true;
     proposal.method = toString(CoordinationMethod::None);
   }

@@ -4,7 +4,7 @@ add_dependencies(app_test fleet)
 
 # every scenario world's `expect:` block, checked end to end by the real binary
 set(FLEET_CHECKED_WORLDS showcase single_static single_dynamic crossing crossing_obstacles
-                          three_robots)
+                          three_robots warehouse)
 list(TRANSFORM FLEET_CHECKED_WORLDS PREPEND ${PROJECT_SOURCE_DIR}/worlds/)
 list(TRANSFORM FLEET_CHECKED_WORLDS APPEND .yaml)
 add_test(NAME scenario_expectations

@@ -217,6 +217,52 @@ robots:
   EXPECT_EQ(s.robotObstacleContacts, 0);
 }
 
+TEST(Simulation, WarehouseIsCoordinatedByPriorityWithoutContacts) {
+  const WorldSpec world = scenario("warehouse");
+  ASSERT_GE(world.robots.size(), 12u);
+  ASSERT_EQ(world.blocked.width(), 64);
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  EXPECT_EQ(s.robotObstacleContacts, 0);
+  ASSERT_FALSE(s.groups.empty());
+  bool prioritised = false;
+  double waited = 0.0;
+  for (const GroupSummary& g : s.groups) {
+    EXPECT_TRUE(g.found);
+    if (g.robots.size() > 4) {
+      EXPECT_EQ(g.method, "prioritised");
+    }
+    prioritised = prioritised || g.method == "prioritised";
+  }
+  for (const RobotSummary& r : s.robots) {
+    EXPECT_TRUE(r.reachedGoal) << r.name;
+    waited += r.idleTime;
+  }
+  EXPECT_TRUE(prioritised);
+  EXPECT_GT(waited, 0.0);  // without waiting they would collide
+}
+
+TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
+  // three_robots with the exact search limited to two robots: the same zero contacts, the
+  // summary names the method and why
+  WorldSpec world = scenario("three_robots");
+  world.coordination.maxExactRobots = 2;
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  ASSERT_EQ(s.groups.size(), 1u);
+  EXPECT_EQ(s.groups[0].method, "prioritised");
+  EXPECT_EQ(s.groups[0].reason, "3 robots > max_exact_robots 2");
+  EXPECT_TRUE(s.groups[0].found);
+  // the exact search of the same world is at least as good
+  Simulation exact(scenario("three_robots"));
+  EXPECT_EQ(exact.summary().groups.at(0).method, "exact");
+  EXPECT_LE(exact.summary().groups[0].performanceIndex, s.groups[0].performanceIndex + 1e-9);
+}
+
 TEST(Simulation, AgentsHearEachOthersPaths) {
   const WorldSpec world = scenario("crossing");
   Simulation sim(world);

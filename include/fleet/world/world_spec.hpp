@@ -28,7 +28,7 @@ struct CoordinationSpec {
   double giveway = 0.0;        ///< weight of priority-weighted halted time
   double safetyMargin = 0.1;   ///< cells added to each footprint in the collision check
   int maxExactRobots = 4;      ///< larger groups use prioritised coordination
-  int maxExpansions = 500000;  ///< an exact search stopped here falls back to prioritised
+  int maxExpansions = 100000;  ///< an exact search stopped here falls back to prioritised
 };
 
 /// Fixed-step simulation settings.
