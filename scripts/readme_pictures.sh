@@ -25,4 +25,5 @@ single_dynamic 150
 crossing 95
 crossing_obstacles 95
 three_robots 95
+warehouse 300
 LIST

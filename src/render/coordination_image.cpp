@@ -5,6 +5,9 @@
 namespace fleet {
 namespace {
 
+constexpr std::size_t kEveryPairUpTo = 4;  // robots in a group whose every pair is drawn
+constexpr std::size_t kMaxPlots = 16;      // diagrams in one image
+
 // distance walked by each group member after every move of the adopted profile
 std::vector<std::vector<double>> progressPerMove(const std::vector<RobotTrack>& tracks,
                                                  const ProposalMessage& p) {
@@ -38,10 +41,21 @@ std::vector<DiagramPlot> coordinationPlots(const Simulation& sim, int raster) {
     const auto& tracks = agent->groupTracks();
     if (tracks.size() != p.group.size()) continue;
     const auto progress = progressPerMove(tracks, p);
+    // a small group shows every pair; a large one the pairs that would collide if nobody
+    // waited (the ones its schedule resolves), at most kMaxPlots
+    const auto& predicted = agent->predictedCollisions();
+    const auto wouldCollide = [&](int a, int b) {
+      return std::any_of(predicted.begin(), predicted.end(), [&](const CollisionFinding& f) {
+        return f.robotA == std::min(a, b) && f.robotB == std::max(a, b);
+      });
+    };
+    const bool everyPair = tracks.size() <= kEveryPairUpTo;
     for (std::size_t i = 0; i < tracks.size(); ++i)
       for (std::size_t j = i + 1; j < tracks.size(); ++j) {
         const RobotTrack& up = tracks[i];
         const RobotTrack& across = tracks[j];
+        if (!everyPair && !wouldCollide(up.robot, across.robot)) continue;
+        if (plots.size() >= kMaxPlots) return plots;
         DiagramPlot plot;
         plot.title = names[up.robot].name + " vs " + names[across.robot].name;
         plot.xLabel = names[across.robot].name + ": distance along path (cells)";

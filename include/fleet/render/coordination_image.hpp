@@ -12,7 +12,9 @@ namespace fleet {
 
 /// One plot per pair of robots of every coordinated group (x: the higher id's distance along
 /// its path, y: the lower id's, as the report puts Stella across and Jay up), from the
-/// adopted profile of the latest coordination round. Empty when no group has two robots.
+/// adopted profile of the latest coordination round; in groups of more than four robots only
+/// the pairs that would collide if nobody waited; at most 16 plots. Empty when no group has
+/// two robots.
 std::vector<DiagramPlot> coordinationPlots(const Simulation& sim, int raster = 160);
 
 /// Writes coordinationPlots() tiled into `path` (600-pixel tiles); returns false (writing
