@@ -43,4 +43,6 @@ render: {width: 800, height: 800, fps: 10, view: top}
 expect:
   status: ok
   all_arrive: true
+  max_makespan: 95.0
   robot_robot_contacts: 0
+  robot_obstacle_contacts: 0

@@ -2,11 +2,9 @@ fleet_test(app_test SOURCES fleet_cli_test.cpp DEPS fleet::world nlohmann_json::
 target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
 add_dependencies(app_test fleet)
 
-# every scenario world's `expect:` block, checked end to end by the real binary
-set(FLEET_CHECKED_WORLDS showcase single_static single_dynamic crossing crossing_obstacles
-                          three_robots warehouse)
-list(TRANSFORM FLEET_CHECKED_WORLDS PREPEND ${PROJECT_SOURCE_DIR}/worlds/)
-list(TRANSFORM FLEET_CHECKED_WORLDS APPEND .yaml)
+# every world in worlds/ (each carries an `expect:` block), checked end to end by the binary
+file(GLOB FLEET_CHECKED_WORLDS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.yaml)
+list(SORT FLEET_CHECKED_WORLDS)
 add_test(NAME scenario_expectations
          COMMAND fleet run --check --no-frames ${FLEET_CHECKED_WORLDS}
                  --out ${CMAKE_BINARY_DIR}/scenario_runs
