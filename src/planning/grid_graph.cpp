@@ -129,8 +129,29 @@ std::vector<GridGraph::State> GridGraph::setBlocked(std::span<const Cell> cells,
       }
     }
   }
+  return statesOfCells(affected);
+}
+
+std::vector<GridGraph::State> GridGraph::setExtraCost(std::span<const Cell> cells, double cost) {
+  assert(cost >= 0.0);
+  if (extra_.empty()) {
+    if (cost == 0.0) return {};
+    extra_.assign(flags_.size(), 0.0);
+  }
+  std::vector<Cell> changed;
+  for (Cell c : cells) {
+    assert(contains(c));
+    double& e = extra_[paddedIndex(c)];
+    if (e == cost) continue;
+    e = cost;
+    changed.push_back(c);
+  }
+  return statesOfCells(changed);
+}
+
+std::vector<GridGraph::State> GridGraph::statesOfCells(const std::vector<Cell>& cells) const {
   std::vector<State> states;
-  for (Cell c : affected) {
+  for (Cell c : cells) {
     if (!hasHeadings_) {
       states.push_back(stateOf(c));
     } else {

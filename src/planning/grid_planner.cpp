@@ -35,6 +35,10 @@ void GridPlanner::setBlocked(std::span<const Cell> cells, bool blocked) {
   for (auto s : graph_.setBlocked(cells, blocked)) dstar_.modifyCost(s);
 }
 
+void GridPlanner::setExtraCost(std::span<const Cell> cells, double cost) {
+  for (auto s : graph_.setExtraCost(cells, cost)) dstar_.modifyCost(s);
+}
+
 double pathCost(const GridGraph& graph, std::span<const Cell> path, int heading) {
   if (path.empty()) return GridGraph::kInfinity;
   if (!graph.contains(path[0]) || graph.isBlocked(path[0])) return GridGraph::kInfinity;

@@ -126,6 +126,39 @@ TEST(GridPlanner, RepairAfterBlockingAndUnblockingEqualsAFreshPlan) {
   }
 }
 
+TEST(GridPlanner, ExtraCostRepairEqualsAFreshPlanWithTheSameCosts) {
+  // a detour's penalty on cells of the path, raised and lowered again, repaired by D* and
+  // compared with a fresh plan over a graph given the same extra costs
+  for (const WeightCase& wc : weightCases()) {
+    for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+      SCOPED_TRACE(std::string(wc.name) + " seed " + std::to_string(seed));
+      std::mt19937 rng(seed);
+      const auto map = randomMap(30, 30, 0.15, seed + 300);
+      const Cell start = randomFreeCell(map, rng);
+      const Cell goal = randomFreeCell(map, rng);
+      GridPlanner planner(GridGraph(map, {}, 1.0, wc.weights), goal);
+      GridPlan plan = planner.plan(start);
+      if (plan.status != PlanStatus::Found || plan.path.size() < 4) continue;
+      GridGraph reference(map, {}, 1.0, wc.weights);
+      for (int round = 0; round < 4; ++round) {
+        std::vector<Cell> cells(plan.path.begin() + 1, plan.path.end() - 1);
+        const double cost = round == 3 ? 0.0 : 5.0 * (round + 1);
+        planner.setExtraCost(cells, cost);
+        reference.setExtraCost(cells, cost);
+        const GridPlan repaired = planner.plan(start);
+        GridPlanner fresh(reference, goal);
+        const GridPlan scratch = fresh.plan(start);
+        ASSERT_EQ(repaired.status, scratch.status);
+        EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9) << "round " << round;
+        EXPECT_NEAR(pathCost(planner.graph(), repaired.path), repaired.cost, 1e-9);
+        if (round < 3) {
+          EXPECT_EQ(planner.graph().extraCost(cells[0]), cost);
+        }
+      }
+    }
+  }
+}
+
 TEST(GridPlanner, LargeTurningWeightGivesFewerTurnsAndExactCost) {
   // round a wall, the shortest routes are many and most of them zig-zag; with turning costly
   // the robot takes a few long straight and diagonal legs

@@ -68,6 +68,13 @@ class GridGraph {
   /// (sorted, unique): call D*'s MODIFY-COST on each.
   std::vector<State> setBlocked(std::span<const Cell> cells, bool blocked);
 
+  /// Sets an extra cost for entering each of `cells` (on top of the cost function; 0 removes
+  /// it), e.g. a detour's penalty on another robot's path; returns the states whose incoming
+  /// arc costs changed (sorted, unique): call D*'s MODIFY-COST on each.
+  std::vector<State> setExtraCost(std::span<const Cell> cells, double cost);
+  /// The extra cost of entering c (0 unless setExtraCost set one).
+  double extraCost(Cell c) const { return extra_.empty() ? 0.0 : extra_[paddedIndex(c)]; }
+
  private:
   static constexpr std::uint8_t kFreeCell = 0;
   static constexpr std::uint8_t kBlockedCell = 1;
@@ -80,6 +87,8 @@ class GridGraph {
   Cell cellOfPadded(std::uint32_t p) const {
     return {static_cast<int>(p % stride_) - 1, static_cast<int>(p / stride_) - 1};
   }
+  // every state of the cells (all headings), sorted and unique
+  std::vector<State> statesOfCells(const std::vector<Cell>& cells) const;
   // cost of moving from padded cell a in direction d, without the turning term
   double moveCost(std::uint32_t a, int d) const;
   double turnCost(int from, int to) const {
@@ -98,6 +107,7 @@ class GridGraph {
   std::vector<std::uint8_t> flags_;  // free / blocked / outside, padded by one cell
   std::vector<double> elevation_;    // padded; empty when the slope weight is 0
   std::vector<double> penalty_;      // padded; empty when the obstacle weight is 0
+  std::vector<double> extra_;        // padded; empty until setExtraCost is first called
   struct Offset {
     int dx, dy;
     double distance;
@@ -121,6 +131,7 @@ inline double GridGraph::moveCost(std::uint32_t a, int d) const {
   }
   double c = length * (weights_.distance + weights_.slope * slope);
   if (!penalty_.empty()) c += weights_.obstacle * penalty_[b];
+  if (!extra_.empty()) c += extra_[b];
   return c;
 }
 

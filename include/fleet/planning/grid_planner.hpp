@@ -36,6 +36,10 @@ class GridPlanner {
   /// the next plan() repairs the search instead of starting over.
   void setBlocked(std::span<const Cell> cells, bool blocked);
 
+  /// Sets the extra cost of entering `cells` (GridGraph::setExtraCost) and calls MODIFY-COST
+  /// on every affected state; the next plan() repairs.
+  void setExtraCost(std::span<const Cell> cells, double cost);
+
   /// The graph searched.
   const GridGraph& graph() const { return graph_; }
   /// The goal cell.
