@@ -11,6 +11,7 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "app/world_files.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/planning/grid_planner.hpp"
 #include "fleet/world/movingai.hpp"
@@ -184,7 +185,7 @@ int planQuery(const PlanOptions& o) {
 
 // `fleet plan WORLD.yaml [--robot NAME]`: each robot's own D* plan on the prior map
 int planWorld(const PlanOptions& o) {
-  const WorldSpec world = loadWorld(o.world);
+  const WorldSpec world = loadWorldFile(o.world);
   const Frame frame{world.height(), false};
   nlohmann::json robots = nlohmann::json::array();
   bool found = o.robot.empty();

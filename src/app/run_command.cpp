@@ -17,6 +17,7 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "app/world_files.hpp"
 #include "fleet/render/coordination_image.hpp"
 #include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
@@ -113,7 +114,7 @@ void printSummary(const RunSummary& s, double wallSeconds, const std::string& di
 int runWorlds(const RunOptions& o) {
   // load every world first: a bad file stops the batch before anything runs
   std::vector<WorldSpec> worlds;
-  for (const std::string& path : o.worlds) worlds.push_back(loadWorld(path));
+  for (const std::string& path : o.worlds) worlds.push_back(loadWorldFile(path));
   std::vector<CheckedRun> checked;
   bool allHold = true;
   for (std::size_t i = 0; i < worlds.size(); ++i) {

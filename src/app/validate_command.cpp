@@ -2,7 +2,7 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "fleet/world/world_loader.hpp"
+#include "app/world_files.hpp"
 
 namespace fleet::app {
 
@@ -11,7 +11,7 @@ Command addValidateCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("world", *path, "World file (.yaml)")->required();
   return {cmd, [path] {
-            loadWorld(*path);  // throws InputError: main prints it and exits 2
+            loadWorldFile(*path);  // throws InputError: main prints it and exits 2
             std::printf("ok\n");
             return kExitOk;
           }};

@@ -25,7 +25,9 @@ GridGraph::GridGraph(const Grid<std::uint8_t>& blocked, const Grid<double>& elev
     for (int x = 0; x < width_; ++x)
       flags_[paddedIndex({x, y})] = blocked.at(x, y) ? kBlockedCell : kFreeCell;
 
-  if (weights_.slope > 0 && elevation.size() > 0) {
+  // elevations matter when slope costs something or a max_slope forbids steep arcs
+  const bool slopeLimited = weights_.maxSlope < kInfinity;
+  if ((weights_.slope > 0 || slopeLimited) && elevation.size() > 0) {
     assert(elevation.width() == width_ && elevation.height() == height_);
     elevation_.assign(flags_.size(), 0.0);
     for (int y = 0; y < height_; ++y)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace fleet {
 
@@ -17,6 +18,8 @@ namespace {
 // libpng reports errors through this callback, which longjmps back to the setjmp in the
 // function that made the libpng call. Only plain data lives in those frames, so nothing
 // with a destructor is skipped; the C++ exception is thrown after libpng is torn down.
+constexpr png_uint_32 kMaxGraySide = 16384;  // heightmaps: pixels a side
+
 struct PngErrorState {
   char message[256] = "unknown libpng error";
 };
@@ -103,6 +106,67 @@ bool decodeRows(png_structp png, png_infop info, std::FILE* file, PngInfo* resul
   }
   png_read_image(png, rows->data());
   png_read_end(png, nullptr);
+  return true;
+}
+
+// The setjmp frame for grayscale decoding (plain data only, see PngErrorState): the
+// image header goes to `result`, the file's sample bytes (big-endian for 16 bits) to `bytes`.
+bool decodeGrayRows(png_structp png, png_infop info, std::FILE* file, GrayImage* result,
+                    std::vector<std::uint8_t>* bytes, std::vector<png_bytep>* rows, char* reason,
+                    std::size_t reasonSize) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_set_user_limits(png, kMaxGraySide, kMaxGraySide);
+  png_read_info(png, info);
+  const int colorType = png_get_color_type(png, info);
+  const int bitDepth = png_get_bit_depth(png, info);
+  if (colorType != PNG_COLOR_TYPE_GRAY) {
+    std::snprintf(reason, reasonSize, "it is %s, expected grayscale without alpha",
+                  colorType == PNG_COLOR_TYPE_GRAY_ALPHA ? "grayscale with alpha"
+                  : colorType == PNG_COLOR_TYPE_PALETTE  ? "a palette image"
+                  : colorType == PNG_COLOR_TYPE_RGB      ? "an RGB image"
+                                                         : "an RGBA image");
+    return true;
+  }
+  if (bitDepth != 8 && bitDepth != 16) {
+    std::snprintf(reason, reasonSize, "it has %d-bit samples, expected 8 or 16", bitDepth);
+    return true;
+  }
+  result->width = static_cast<int>(png_get_image_width(png, info));
+  result->height = static_cast<int>(png_get_image_height(png, info));
+  result->bitDepth = bitDepth;
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  const png_size_t rowBytes = png_get_rowbytes(png, info);
+  if (rowBytes != static_cast<png_size_t>(result->width) * (bitDepth / 8)) {
+    png_error(png, "unexpected row size");
+  }
+  bytes->assign(rowBytes * static_cast<std::size_t>(result->height), 0);
+  rows->resize(static_cast<std::size_t>(result->height));
+  for (int y = 0; y < result->height; ++y) {
+    (*rows)[static_cast<std::size_t>(y)] = bytes->data() + rowBytes * static_cast<std::size_t>(y);
+  }
+  png_read_image(png, rows->data());
+  png_read_end(png, nullptr);
+  return true;
+}
+
+// The setjmp frame for grayscale encoding: returns false after a libpng error.
+bool encodeGrayRows(png_structp png, png_infop info, const GrayImage& image,
+                    const std::vector<std::uint8_t>& bytes, std::vector<std::uint8_t>* out) {
+  MemoryWriter writer{out};
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, &writer, writeToMemory, flushMemory);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), image.bitDepth, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  const std::size_t rowBytes = static_cast<std::size_t>(image.width) * (image.bitDepth / 8);
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, bytes.data() + rowBytes * static_cast<std::size_t>(y));
+  }
+  png_write_end(png, nullptr);
   return true;
 }
 
@@ -199,6 +263,79 @@ PngInfo readPng(const std::string& path) {
   std::fclose(file);
   if (!ok) throw std::runtime_error("cannot read PNG " + path + ": " + errorState.message);
   return result;
+}
+
+GrayImage readGrayPng(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw std::runtime_error(osError("cannot open PNG", path, errno));
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, sizeof signature, file) != sizeof signature ||
+      png_sig_cmp(signature, 0, sizeof signature) != 0) {
+    std::fclose(file);
+    throw std::runtime_error("not a PNG file: " + path);
+  }
+  PngErrorState errorState;
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &errorState, pngError, pngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    if (png) png_destroy_read_struct(&png, nullptr, nullptr);
+    std::fclose(file);
+    throw std::runtime_error("readGrayPng: cannot create libpng structures for " + path);
+  }
+  GrayImage result;
+  std::vector<std::uint8_t> bytes;
+  std::vector<png_bytep> rows;
+  char reason[128] = "";
+  const bool ok = decodeGrayRows(png, info, file, &result, &bytes, &rows, reason, sizeof reason);
+  const bool truncated = std::feof(file) != 0;  // libpng says only "Read Error"
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(file);
+  if (!ok && truncated)
+    throw std::runtime_error("cannot read PNG " + path + ": the file ends too early (" +
+                             errorState.message + ")");
+  if (!ok) throw std::runtime_error("cannot read PNG " + path + ": " + errorState.message);
+  if (reason[0] != '\0') throw std::runtime_error("PNG " + path + ": " + reason);
+  const std::size_t count = static_cast<std::size_t>(result.width) * result.height;
+  result.samples.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    result.samples[i] = result.bitDepth == 16
+                            ? static_cast<std::uint16_t>((bytes[2 * i] << 8) | bytes[2 * i + 1])
+                            : bytes[i];
+  }
+  return result;
+}
+
+std::vector<std::uint8_t> encodeGrayPng(const GrayImage& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.samples.size() != static_cast<std::size_t>(image.width) * image.height ||
+      (image.bitDepth != 8 && image.bitDepth != 16)) {
+    throw std::invalid_argument("encodeGrayPng: bad image size or bit depth");
+  }
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(image.samples.size() * 2);
+  for (const std::uint16_t s : image.samples) {
+    if (image.bitDepth == 16) {
+      bytes.push_back(static_cast<std::uint8_t>(s >> 8));
+    } else if (s > 255) {
+      throw std::invalid_argument("encodeGrayPng: an 8-bit sample above 255");
+    }
+    bytes.push_back(static_cast<std::uint8_t>(s & 0xff));
+  }
+  PngErrorState errorState;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &errorState, pngError, pngWarning);
+  if (!png) throw std::runtime_error("encodeGrayPng: png_create_write_struct failed");
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("encodeGrayPng: png_create_info_struct failed");
+  }
+  std::vector<std::uint8_t> out;
+  const bool ok = encodeGrayRows(png, info, image, bytes, &out);
+  png_destroy_write_struct(&png, &info);
+  if (!ok) throw std::runtime_error(std::string("encodeGrayPng: ") + errorState.message);
+  return out;
 }
 
 }  // namespace fleet

@@ -166,9 +166,7 @@ void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpe
   spec.elevation = Grid<double>(width, height, 0.0);
 }
 
-void readTerrain(const FieldNode& node, WorldSpec& spec) {
-  const MapReader t(node, {"elevation"});
-  const FieldNode e = t.required("elevation");
+void readElevationRows(const FieldNode& e, WorldSpec& spec) {
   const std::size_t rows = e.expectSequence("a list of rows of elevations (y = 0 first)");
   if (rows != static_cast<std::size_t>(spec.height()))
     e.fail("has " + std::to_string(rows) + " rows, expected " + std::to_string(spec.height()) +
@@ -183,6 +181,71 @@ void readTerrain(const FieldNode& node, WorldSpec& spec) {
       spec.elevation.at(x, y) =
           row.item(static_cast<std::size_t>(x)).asNumber({-kMaxElevation, kMaxElevation, false});
   }
+}
+
+// the decoded image at the png node's path, with every failure reported at that node
+GrayImage readHeightmapImage(const FieldNode& png, const std::string& path,
+                             const WorldLoadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec) || !std::ifstream(path))
+    png.fail("cannot open heightmap file \"" + path + "\"");
+  if (!options.readHeightmap)
+    png.fail("this program was built without a heightmap reader; use `fleet` to load \"" + path +
+             "\"");
+  GrayImage image;
+  try {
+    image = options.readHeightmap(path);
+  } catch (const std::exception& e) {
+    png.fail(std::string("cannot read heightmap: ") + e.what());
+  }
+  if (image.bitDepth != 8 && image.bitDepth != 16)
+    png.fail("heightmap \"" + path + "\" has " + std::to_string(image.bitDepth) +
+             "-bit samples; expected 8- or 16-bit grayscale");
+  if (image.samples.size() != static_cast<std::size_t>(image.width) * image.height)
+    png.fail("heightmap \"" + path + "\" decoded to the wrong number of samples");
+  return image;
+}
+
+// heightmap: {png, scale, offset}: elevation = offset + scale * sample; PNG row 0 is the top
+void readHeightmap(const FieldNode& node, const std::string& worldPath,
+                   const WorldLoadOptions& options, WorldSpec& spec) {
+  const MapReader h(node, {"png", "scale", "offset"});
+  const FieldNode png = h.required("png");
+  const std::string given = png.asString();
+  if (given.empty()) png.fail("expected the path of a grayscale PNG file, found \"\"");
+  const double scale = h.required("scale").asNumber(NumberRange::positive(kMaxElevation));
+  const double offset = h.number("offset", 0.0, {-kMaxElevation, kMaxElevation, false});
+  spec.heightmapPath = resolveMapPath(worldPath, given);
+  const GrayImage image = readHeightmapImage(png, spec.heightmapPath, options);
+  if (image.width != spec.width() || image.height != spec.height())
+    png.fail("heightmap \"" + spec.heightmapPath + "\" is " + std::to_string(image.width) + "x" +
+             std::to_string(image.height) + " pixels; expected the grid's " +
+             std::to_string(spec.width()) + "x" + std::to_string(spec.height()));
+  for (int row = 0; row < image.height; ++row)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint16_t sample = image.samples[static_cast<std::size_t>(row) * image.width + x];
+      const double metres = offset + scale * sample;
+      if (metres < -kMaxElevation || metres > kMaxElevation)
+        node.fail("offset + scale * sample is " + formatNumber(metres) + " m at pixel (" +
+                  std::to_string(x) + "," + std::to_string(row) + "); elevations must be in [" +
+                  formatNumber(-kMaxElevation) + ", " + formatNumber(kMaxElevation) + "]");
+      spec.elevation.at(x, spec.height() - 1 - row) = metres;
+    }
+}
+
+// terrain: exactly one of elevation (inline rows) and heightmap (a PNG), plus max_slope
+void readTerrain(const FieldNode& node, const std::string& worldPath,
+                 const WorldLoadOptions& options, WorldSpec& spec) {
+  const MapReader t(node, {"elevation", "heightmap", "max_slope"});
+  const std::optional<FieldNode> elevation = t.find("elevation");
+  const std::optional<FieldNode> heightmap = t.find("heightmap");
+  if (elevation && heightmap)
+    heightmap->failAs(node.path(), "give either \"elevation\" or \"heightmap\", not both");
+  if (!elevation && !heightmap) node.fail("missing required key \"elevation\" or \"heightmap\"");
+  if (elevation) readElevationRows(*elevation, spec);
+  if (heightmap) readHeightmap(*heightmap, worldPath, options, spec);
+  spec.weights.maxSlope =
+      t.number("max_slope", spec.weights.maxSlope, NumberRange::positive(kMaxWeight));
 }
 
 std::string readRobotName(const FieldNode& node) {
@@ -417,7 +480,8 @@ ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robot
   return e;
 }
 
-WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
+WorldSpec readWorld(const YAML::Node& root, const std::string& path,
+                    const WorldLoadOptions& options) {
   const FieldNode top(root, path, "", root.Mark());
   if (!root.IsMap())
     top.fail("expected a map of world settings at the top level, found " + top.describe());
@@ -432,7 +496,8 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
     if (spec.name.empty()) name->fail("must not be empty");
   }
   readGridAndMap(m, path, spec);
-  if (const std::optional<FieldNode> terrain = m.find("terrain")) readTerrain(*terrain, spec);
+  if (const std::optional<FieldNode> terrain = m.find("terrain"))
+    readTerrain(*terrain, path, options, spec);
 
   spec.obstacles = readObstacleList(m.find("obstacles"), spec.blocked, kObstacleColor);
   for (const ObstacleSpec& o : spec.obstacles)
@@ -455,24 +520,25 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path) {
 
 }  // namespace
 
-WorldSpec parseWorld(const std::string& yamlText, const std::string& path) {
+WorldSpec parseWorld(const std::string& yamlText, const std::string& path,
+                     const WorldLoadOptions& options) {
   const YAML::Node root = loadSingleDocument(yamlText, path);
   try {
-    return readWorld(root, path);
+    return readWorld(root, path, options);
   } catch (const YAML::Exception& e) {
     // the readers only use non-throwing yaml-cpp calls; this is a safety net
     failAt(path, e.mark, e.msg);
   }
 }
 
-WorldSpec loadWorld(const std::string& path) {
+WorldSpec loadWorld(const std::string& path, const WorldLoadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   if (!in || std::filesystem::is_directory(path, ec))
     failAt(path, YAML::Mark::null_mark(), "cannot open file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseWorld(text.str(), path);
+  return parseWorld(text.str(), path, options);
 }
 
 }  // namespace fleet

@@ -4,6 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include "fleet/planning/grid_planner.hpp"
+#include "support/reference_dijkstra.hpp"
 
 namespace fleet {
 namespace {
@@ -107,6 +114,139 @@ TEST(GridGraph, SetBlockedReportsTheCellItsNeighboursAndPenaltyChanges) {
   EXPECT_FALSE(std::binary_search(affected.begin(), affected.end(), g.stateOf({8, 8})));
   EXPECT_GT(g.clearancePenalty({6, 4}), 0.0);
   EXPECT_TRUE(g.setBlocked(std::span(&c, 1), true).empty());  // no change, nothing to do
+}
+
+// ---- terrain.max_slope ------------------------------------------------------------------------
+
+TEST(GridGraph, MaxSlopeMakesArcsInfiniteExactlyAboveTheThreshold) {
+  GridWeights w;
+  w.maxSlope = 0.5;
+  // along x: rises of 0.5 (exactly the limit), 0.25 and 0.5 + 1e-9 (just above) per metre
+  Grid<double> elevation(4, 2, 0.0);
+  elevation.at(1, 0) = 0.5;
+  elevation.at(2, 0) = 0.75;
+  elevation.at(3, 0) = 1.25 + 1e-9;
+  const GridGraph g(openGrid(4, 2), elevation, 1.0, w);  // slope weight 0: only the limit
+  EXPECT_DOUBLE_EQ(g.cost(g.stateOf({0, 0}), g.stateOf({1, 0})), 1.0);
+  EXPECT_DOUBLE_EQ(g.cost(g.stateOf({1, 0}), g.stateOf({2, 0})), 1.0);
+  EXPECT_EQ(g.cost(g.stateOf({2, 0}), g.stateOf({3, 0})), GridGraph::kInfinity);
+  EXPECT_EQ(g.cost(g.stateOf({3, 0}), g.stateOf({2, 0})), GridGraph::kInfinity);  // downhill too
+  // the diagonal (0,1) -> (1,0) rises 0.5 over sqrt2: allowed; (1,1) -> (3,0) is no arc
+  EXPECT_DOUBLE_EQ(g.cost(g.stateOf({0, 1}), g.stateOf({1, 0})), std::sqrt(2.0));
+  // (2,1) -> (3,0): 1.25 over sqrt2 = 0.88 > 0.5
+  EXPECT_EQ(g.cost(g.stateOf({2, 1}), g.stateOf({3, 0})), GridGraph::kInfinity);
+  g.forEachPredecessor(g.stateOf({3, 0}), [&](GridGraph::State p, double c) {
+    EXPECT_EQ(g.cost(p, g.stateOf({3, 0})), c);
+  });
+}
+
+TEST(GridGraph, MaxSlopeScalesWithCellSizeAndKeepsTheSlopeTerm) {
+  GridWeights w;
+  w.slope = 2.0;
+  w.maxSlope = 1.0;
+  Grid<double> elevation(3, 1, 0.0);
+  elevation.at(1, 0) = 0.5;  // 0.5 m over 0.5 m: slope 1, allowed
+  elevation.at(2, 0) = 1.5;  // 1 m over 0.5 m: slope 2, forbidden
+  const GridGraph g(openGrid(3, 1), elevation, 0.5, w);
+  EXPECT_DOUBLE_EQ(g.cost(g.stateOf({0, 0}), g.stateOf({1, 0})), 3.0);
+  EXPECT_EQ(g.cost(g.stateOf({1, 0}), g.stateOf({2, 0})), GridGraph::kInfinity);
+}
+
+// A forward Dijkstra written from the spec (no turning, no clearance): arc cost
+// length * (distance + slope weight * slope), and no arc where slope > max_slope.
+double referenceCostWithMaxSlope(const Grid<std::uint8_t>& blocked, const Grid<double>& elevation,
+                                 double cellSize, const GridWeights& w, Cell start, Cell goal) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int width = blocked.width();
+  auto free = [&](int x, int y) { return blocked.contains({x, y}) && blocked.at(x, y) == 0; };
+  std::vector<double> dist(blocked.size(), inf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(start.y * width + start.x)] = 0;
+  queue.emplace(0.0, start.y * width + start.x);
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(i)]) continue;
+    const int x = i % width;
+    const int y = i / width;
+    if (x == goal.x && y == goal.y) return d;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && (!free(x + dx, y) || !free(x, y + dy))) continue;
+        const double length = std::hypot(dx, dy);
+        const double slope =
+            std::abs(elevation.at(x + dx, y + dy) - elevation.at(x, y)) / (length * cellSize);
+        if (slope > w.maxSlope) continue;
+        const double c = d + length * (w.distance + w.slope * slope);
+        const int j = (y + dy) * width + x + dx;
+        if (c < dist[static_cast<std::size_t>(j)]) {
+          dist[static_cast<std::size_t>(j)] = c;
+          queue.emplace(c, j);
+        }
+      }
+  }
+  return inf;
+}
+
+TEST(GridGraph, PlannerWithMaxSlopeAgreesWithAnIndependentDijkstra) {
+  int unreachable = 0;
+  int changedByLimit = 0;
+  for (std::uint32_t seed = 1; seed <= 16; ++seed) {
+    std::mt19937 rng(seed * 104729u);
+    const int w = 10 + static_cast<int>(rng() % 15);
+    const int h = 10 + static_cast<int>(rng() % 15);
+    Grid<std::uint8_t> blocked(w, h, 0);
+    for (std::size_t i = 0; i < blocked.size(); ++i) blocked[i] = rng() % 10 == 0 ? 1 : 0;
+    Grid<double> elevation(w, h, 0.0);
+    for (std::size_t i = 0; i < elevation.size(); ++i) elevation[i] = (rng() % 100) / 100.0;
+    const Cell start{0, 0};
+    const Cell goal{w - 1, h - 1};
+    blocked.at(0, 0) = 0;
+    blocked.at(w - 1, h - 1) = 0;
+    GridWeights weights;
+    weights.slope = (seed % 2) ? 1.5 : 0.0;
+    weights.maxSlope = 0.4;
+    const double expected =
+        referenceCostWithMaxSlope(blocked, elevation, 1.0, weights, start, goal);
+    GridPlanner planner(GridGraph(blocked, elevation, 1.0, weights), goal);
+    const GridPlan plan = planner.plan(start);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    GridWeights unlimited = weights;
+    unlimited.maxSlope = std::numeric_limits<double>::infinity();
+    const double free = testing::referenceCost(blocked, elevation, 1.0, unlimited, start, goal);
+    if (std::isinf(expected)) {
+      ++unreachable;
+      EXPECT_EQ(plan.status, PlanStatus::NoPath);
+      continue;
+    }
+    ASSERT_EQ(plan.status, PlanStatus::Found);
+    EXPECT_NEAR(plan.cost, expected, 1e-9);
+    if (expected > free + 1e-9) ++changedByLimit;
+    for (std::size_t i = 1; i < plan.path.size(); ++i) {
+      const Cell a = plan.path[i - 1];
+      const Cell b = plan.path[i];
+      const double run = std::hypot(b.x - a.x, b.y - a.y);
+      EXPECT_LE(std::abs(elevation.at(b.x, b.y) - elevation.at(a.x, a.y)) / run, 0.4);
+    }
+  }
+  // the cases must exercise the limit: some paths get longer, not everything is cut off
+  EXPECT_GT(changedByLimit, 3) << unreachable << " unreachable";
+  EXPECT_LT(unreachable, 12) << changedByLimit << " changed";
+}
+
+TEST(GridGraph, WithoutMaxSlopeThePlannerMatchesTheSharedReference) {
+  Grid<double> elevation(6, 6, 0.0);
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 6; ++x) elevation.at(x, y) = (x * 7 + y * 3) % 5 * 0.4;
+  GridWeights weights;
+  weights.slope = 1.0;
+  weights.maxSlope = 100.0;  // far above every slope: same costs as no limit
+  GridPlanner planner(GridGraph(openGrid(6, 6), elevation, 1.0, weights), {5, 5});
+  const double expected =
+      testing::referenceCost(openGrid(6, 6), elevation, 1.0, weights, {0, 0}, {5, 5});
+  EXPECT_NEAR(planner.plan({0, 0}).cost, expected, 1e-9);
 }
 
 }  // namespace

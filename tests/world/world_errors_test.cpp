@@ -144,7 +144,7 @@ TEST(WorldErrors, MissingRequiredKeys) {
   EXPECT_EQ(errorOf(withRobot(kJay, "events:\n  - {at: 2}\n")),
             "inline.yaml:5:5: events[0]: missing required key \"drop\"");
   EXPECT_EQ(errorOf(withRobot(kJay, "terrain: {}\n")),
-            "inline.yaml:4:10: terrain: missing required key \"elevation\"");
+            "inline.yaml:4:10: terrain: missing required key \"elevation\" or \"heightmap\"");
 }
 
 TEST(WorldErrors, ObstacleNeedsExactlyOneOfRectAndCells) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/render/image.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "support/world_text.hpp"
 
@@ -270,7 +271,9 @@ TEST(WorldFiles, EveryWorldLoads) {
   for (const std::filesystem::path& file : worldFiles()) {
     SCOPED_TRACE(file.string());
     try {
-      const WorldSpec w = loadWorld(file.string());
+      WorldLoadOptions options;
+      options.readHeightmap = readGrayPng;  // as `fleet` loads them (worlds/hills.yaml)
+      const WorldSpec w = loadWorld(file.string(), options);
       EXPECT_EQ(w.name, file.stem().string());
       names.insert(w.name);
     } catch (const InputError& e) {

@@ -24,7 +24,8 @@ class GridGraph {
   /// Cost of an arc that cannot be taken.
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-  /// A graph over `blocked` (1 = obstacle) with `elevation` in metres (empty grid = flat).
+  /// A graph over `blocked` (1 = obstacle) with `elevation` in metres (empty grid = flat);
+  /// arcs steeper than weights.maxSlope (rise over run) cost infinity.
   GridGraph(const Grid<std::uint8_t>& blocked, const Grid<double>& elevation, double cellSize,
             const GridWeights& weights);
 
@@ -105,7 +106,7 @@ class GridGraph {
   std::int32_t offset_[8];           // padded index step per direction
   double stepLength_[8];             // 1 or sqrt(2)
   std::vector<std::uint8_t> flags_;  // free / blocked / outside, padded by one cell
-  std::vector<double> elevation_;    // padded; empty when the slope weight is 0
+  std::vector<double> elevation_;    // padded; empty when neither slope weight nor max_slope
   std::vector<double> penalty_;      // padded; empty when the obstacle weight is 0
   std::vector<double> extra_;        // padded; empty until setExtraCost is first called
   struct Offset {
@@ -128,6 +129,7 @@ inline double GridGraph::moveCost(std::uint32_t a, int d) const {
   if (!elevation_.empty()) {
     const double rise = elevation_[b] - elevation_[a];
     slope = (rise < 0 ? -rise : rise) / (length * cellSize_);
+    if (slope > weights_.maxSlope) return kInfinity;  // too steep (terrain.max_slope)
   }
   double c = length * (weights_.distance + weights_.slope * slope);
   if (!penalty_.empty()) c += weights_.obstacle * penalty_[b];

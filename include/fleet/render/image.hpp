@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "fleet/world/heightmap.hpp"
+
 namespace fleet {
 
 /// 8-bit RGBA pixels, rows top-down (row 0 is the top of the picture).
@@ -42,5 +44,14 @@ struct PngInfo {
 };
 /// Reads a PNG back with libpng (for tests and tools); throws std::runtime_error on error.
 PngInfo readPng(const std::string& path);
+
+/// Reads an 8- or 16-bit grayscale PNG (a terrain heightmap; a HeightmapReader), samples
+/// as stored, row 0 at the top. Throws std::runtime_error naming the path and the reason
+/// for anything else: a missing file, colour or alpha, other bit depths, a corrupt or
+/// truncated file, more than 16384 pixels a side.
+GrayImage readGrayPng(const std::string& path);
+/// Encodes an 8- or 16-bit grayscale PNG (bitDepth 8: samples must be <= 255); throws
+/// std::invalid_argument on a bad image.
+std::vector<std::uint8_t> encodeGrayPng(const GrayImage& image);
 
 }  // namespace fleet

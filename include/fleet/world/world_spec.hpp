@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ struct GridWeights {
   double obstacle = 0.0;        ///< weight of the clearance penalty of the cell entered
   double obstacleRadius = 2.0;  ///< cells from the nearest obstacle where the penalty reaches 0
   double turn = 0.0;            ///< weight per 45 degrees of heading change
+  /// `terrain.max_slope`: arcs steeper than this (rise over run) cannot be taken
+  double maxSlope = std::numeric_limits<double>::infinity();
 };
 
 /// Weights of the coordination-diagram move cost (DESIGN.md "Coordination diagram").
@@ -97,6 +100,7 @@ struct WorldSpec {
   std::string name;                     ///< world name (defaults to the file's stem)
   std::string sourcePath;               ///< file it was loaded from
   std::string mapPath;                  ///< resolved MovingAI map path, empty if none
+  std::string heightmapPath;            ///< resolved terrain.heightmap.png path, empty if none
   double cellSize = 1.0;                ///< metres per cell, > 0
   Grid<std::uint8_t> blocked;           ///< prior map: 1 where the map or `obstacles` block a cell
   std::vector<ObstacleSpec> obstacles;  ///< listed static obstacles (prior map)
