@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fleet/render/terrain.hpp"
+
 namespace fleet {
 
 namespace {
@@ -228,7 +230,7 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   if (key.gridWidth != scene.gridWidth || key.gridHeight != scene.gridHeight ||
       !same(key.background, scene.background) || !same(key.floor, scene.floor) ||
       !same(key.gridLine, scene.gridLine) || !same(key.camera, scene.camera) ||
-      key.boxes.size() != staticCount) {
+      key.terrain != scene.terrain || key.boxes.size() != staticCount) {
     return false;
   }
   for (std::size_t i = 0; i < staticCount; ++i) {
@@ -352,6 +354,7 @@ struct Renderer::Impl {
   }
 
   void render(const Scene& scene, Image& out);
+  void drawTerrain(const Scene& scene, const View& view);
   void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
 };
 
@@ -410,6 +413,26 @@ void Renderer::setStaticCache(bool enabled) {
   impl_->staticValid = false;
 }
 
+// The height-field floor (terrain.hpp): shaded triangles, then grid lines along its cell edges.
+void Renderer::Impl::drawTerrain(const Scene& scene, const View& view) {
+  const TerrainMesh mesh = buildTerrainMesh(*scene.terrain, scene.floor, scene.camera.kind);
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    push(vertices, view.clip(mesh.points[i]), mesh.colors[i]);
+  }
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  glDisable(GL_BLEND);
+  draw(vertices);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  vertices.clear();
+  const double gridWidth = std::max(0.5, 1.0 * height / kReferenceHeight);
+  for (const auto& line : mesh.gridLines) {
+    addRibbon(view, line, gridWidth, 0.0, scene.gridLine, vertices);
+  }
+  setBlend(scene.gridLine.a < 1.0f);
+  drawRibbons(scene.gridLine.a < 1.0f);
+}
+
 // Clears the bound framebuffer and draws what does not change between frames: floor, grid
 // lines and the opaque boxes among the first `staticCount` (drawn in scene order).
 void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_t staticCount) {
@@ -422,7 +445,9 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
   vertices.clear();
 
   // Floor, pushed back a little so grid lines and paths on it win the depth test.
-  if (scene.gridWidth > 0 && scene.gridHeight > 0) {
+  if (scene.terrain) {
+    drawTerrain(scene, view);
+  } else if (scene.gridWidth > 0 && scene.gridHeight > 0) {
     const double x0 = -0.5, y0 = -0.5;
     const double x1 = scene.gridWidth - 0.5, y1 = scene.gridHeight - 0.5;
     pushQuad(vertices,
@@ -500,6 +525,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       staticKey.floor = scene.floor;
       staticKey.gridLine = scene.gridLine;
       staticKey.camera = scene.camera;
+      staticKey.terrain = scene.terrain;
       staticKey.boxes.assign(scene.boxes.begin(),
                              scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));
       staticKey.staticBoxCount = staticCount;

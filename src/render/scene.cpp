@@ -70,7 +70,8 @@ bool framesAll(const SceneCamera& camera, const std::array<Eigen::Vector3d, 8>& 
 
 }  // namespace
 
-SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind) {
+SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind, double minZ,
+                          double maxZ) {
   const double w = std::max(gridWidth, 1);
   const double h = std::max(gridHeight, 1);
   SceneCamera camera;
@@ -93,12 +94,12 @@ SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind)
   // The floor's corners and the same corners 1.5 cells up (robots, goals) must fit.
   std::array<Eigen::Vector3d, 8> corners;
   for (int i = 0; i < 8; ++i) {
-    corners[static_cast<std::size_t>(i)] =
-        Eigen::Vector3d((i & 1) ? w - 0.5 : -0.5, (i & 2) ? h - 0.5 : -0.5, (i & 4) ? 1.5 : 0.0);
+    corners[static_cast<std::size_t>(i)] = Eigen::Vector3d(
+        (i & 1) ? w - 0.5 : -0.5, (i & 2) ? h - 0.5 : -0.5, (i & 4) ? maxZ + 1.5 : minZ);
   }
   // Bisect the distance at which the grid just fits with a small margin.
   double lo = 0.5;
-  double hi = 8.0 * (w + h) + 10.0;
+  double hi = 8.0 * (w + h + (maxZ - minZ)) + 10.0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double mid = 0.5 * (lo + hi);
     camera.eye = camera.target + direction * mid;

@@ -1,8 +1,11 @@
 #include "fleet/render/scene_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "fleet/physics/physics_world.hpp"
+#include "fleet/render/terrain.hpp"
 
 namespace fleet {
 namespace {
@@ -10,9 +13,25 @@ namespace {
 constexpr double kObstacleHeight = 0.9;
 constexpr double kPathLift = 0.03;  // paths float just above the floor
 
-// boxes covering `cells` (merged into rectangles), `height` tall, in `color`
+// lowest and highest terrain under the cells x0..x1, y0..y1 (centres and corners)
+std::pair<double, double> terrainRange(const SceneTerrain& t, Cell lo, Cell hi) {
+  double low = t.cell(lo.x, lo.y);
+  double high = low;
+  for (int y = lo.y; y <= hi.y + 1; ++y)
+    for (int x = lo.x; x <= hi.x + 1; ++x) {
+      for (double z : {t.corner(x, y), t.cell(std::min(x, hi.x), std::min(y, hi.y))}) {
+        low = std::min(low, z);
+        high = std::max(high, z);
+      }
+    }
+  return {low, high};
+}
+
+// boxes covering `cells` (merged into rectangles), `height` tall, in `color`; on terrain a
+// box reaches from the lowest ground under it to `height` above the highest
 void addCellBoxes(const std::vector<Cell>& cells, int width, int height, const Rgba& color,
-                  std::vector<SceneBox>& out, double boxHeight = kObstacleHeight) {
+                  const SceneTerrain* terrain, std::vector<SceneBox>& out,
+                  double boxHeight = kObstacleHeight) {
   if (cells.empty()) return;
   Grid<std::uint8_t> mask(width, height, 0);
   for (Cell c : cells)
@@ -21,6 +40,11 @@ void addCellBoxes(const std::vector<Cell>& cells, int width, int height, const R
     SceneBox box;
     box.centre = {(b.lo.x + b.hi.x) / 2.0, (b.lo.y + b.hi.y) / 2.0, boxHeight / 2};
     box.size = {b.hi.x - b.lo.x + 1.0, b.hi.y - b.lo.y + 1.0, boxHeight};
+    if (terrain) {
+      const auto [low, high] = terrainRange(*terrain, b.lo, b.hi);
+      box.centre.z() = (low + high + boxHeight) / 2;
+      box.size.z() = high + boxHeight - low;
+    }
     box.color = color;
     out.push_back(box);
   }
@@ -35,9 +59,34 @@ Rgba faded(Rgba c) {
   return c;
 }
 
-std::vector<Eigen::Vector3d> lifted(const std::vector<Cell>& cells, double z) {
-  std::vector<Eigen::Vector3d> points;
-  for (Cell c : cells) points.push_back({double(c.x), double(c.y), z});
+constexpr double kTerrainSampleStep = 0.25;  // cells between path points on terrain
+
+// points `lift` above the ground: flat, the points themselves; on terrain, every segment
+// sampled at least each kTerrainSampleStep cells so the line follows the surface
+std::vector<Eigen::Vector3d> onGround(const std::vector<Eigen::Vector2d>& points, double lift,
+                                      const SceneTerrain* terrain) {
+  std::vector<Eigen::Vector3d> out;
+  if (!terrain) {
+    for (const Eigen::Vector2d& p : points) out.push_back({p.x(), p.y(), lift});
+    return out;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int pieces =
+        i == 0 ? 1
+               : std::max(1, static_cast<int>(std::ceil((points[i] - points[i - 1]).norm() /
+                                                        kTerrainSampleStep)));
+    for (int k = i == 0 ? 0 : 1; k <= (i == 0 ? 0 : pieces); ++k) {
+      const Eigen::Vector2d q =
+          i == 0 ? points[0] : points[i - 1] + (points[i] - points[i - 1]) * (double(k) / pieces);
+      out.push_back({q.x(), q.y(), terrain->surfaceAt(q.x(), q.y()) + lift});
+    }
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector2d> cellPoints(const std::vector<Cell>& cells) {
+  std::vector<Eigen::Vector2d> points;
+  for (Cell c : cells) points.push_back({double(c.x), double(c.y)});
   return points;
 }
 
@@ -48,19 +97,23 @@ Rgba toRgba(const Rgb& c, float alpha) {
 }
 
 SceneBuilder::SceneBuilder(const Simulation& sim, SceneCamera::Kind view)
-    : sim_(sim), camera_(defaultCamera(sim.world().width(), sim.world().height(), view)) {
+    : sim_(sim), terrain_(makeSceneTerrain(sim.world().elevation, sim.world().cellSize)) {
   const WorldSpec& w = sim.world();
+  // the top-down view draws the terrain hill-shaded at z = 0; objects stand on z = 0 there
+  raised_ = view == SceneCamera::Kind::Perspective ? terrain_.get() : nullptr;
+  camera_ = defaultCamera(w.width(), w.height(), view, raised_ ? terrain_->minHeight : 0.0,
+                          raised_ ? terrain_->maxHeight : 0.0);
   // listed obstacles in their colours; the remaining blocked cells (the map) in slate gray
   Grid<std::uint8_t> listed(w.width(), w.height(), 0);
   for (const ObstacleSpec& o : w.obstacles) {
-    addCellBoxes(o.cells, w.width(), w.height(), toRgba(o.color), staticBoxes_);
+    addCellBoxes(o.cells, w.width(), w.height(), toRgba(o.color), raised_, staticBoxes_);
     for (Cell c : o.cells) listed[c] = 1;
   }
   std::vector<Cell> mapCells;
   for (int y = 0; y < w.height(); ++y)
     for (int x = 0; x < w.width(); ++x)
       if (w.blocked.at(x, y) && !listed.at(x, y)) mapCells.push_back({x, y});
-  addCellBoxes(mapCells, w.width(), w.height(), {0.36f, 0.40f, 0.46f, 1}, staticBoxes_);
+  addCellBoxes(mapCells, w.width(), w.height(), {0.36f, 0.40f, 0.46f, 1}, raised_, staticBoxes_);
 }
 
 Scene SceneBuilder::build() const {
@@ -69,6 +122,7 @@ Scene SceneBuilder::build() const {
   scene.gridWidth = w.width();
   scene.gridHeight = w.height();
   scene.camera = camera_;
+  scene.terrain = terrain_;
   scene.boxes = staticBoxes_;
   scene.staticBoxCount = staticBoxes_.size();
   // hidden obstacles: translucent until some robot's belief holds the cell
@@ -80,24 +134,24 @@ Scene SceneBuilder::build() const {
       for (const auto& agent : sim_.agents()) seen = seen || agent->belief()[c] != 0;
       (seen ? sensed : unknown).push_back(c);
     }
-    addCellBoxes(sensed, w.width(), w.height(), toRgba(o.color), scene.boxes);
-    addCellBoxes(unknown, w.width(), w.height(), toRgba(o.color, 0.3f), scene.boxes);
+    addCellBoxes(sensed, w.width(), w.height(), toRgba(o.color), raised_, scene.boxes);
+    addCellBoxes(unknown, w.width(), w.height(), toRgba(o.color, 0.3f), raised_, scene.boxes);
   }
   for (int e : sim_.dropsDone())
     addCellBoxes(w.events[e].obstacle.cells, w.width(), w.height(),
-                 toRgba(w.events[e].obstacle.color), scene.boxes);
+                 toRgba(w.events[e].obstacle.color), raised_, scene.boxes);
   // goals, robots, paths
   for (const auto& agent : sim_.agents()) {
     const RobotSpec& r = w.robots[agent->id()];
     SceneBox goal;
-    goal.centre = {double(r.goal.x), double(r.goal.y), 0.65};
+    goal.centre = {double(r.goal.x), double(r.goal.y), 0.65 + groundAt(r.goal.x, r.goal.y)};
     goal.size = {1.3, 1.3, 1.3};
     goal.color = toRgba(r.color, 0.5f);
     scene.boxes.push_back(goal);
 
     const Vec2 p = sim_.physics().position(agent->id());
     SceneBox robot;
-    robot.centre = {p.x(), p.y(), r.size / 2};
+    robot.centre = {p.x(), p.y(), r.size / 2 + groundAt(p.x(), p.y())};
     robot.size = {r.size, r.size, r.size};
     robot.color = toRgba(r.color);
     robot.outlined = agent->mode() == RobotMode::Halted || agent->mode() == RobotMode::Unreachable;
@@ -105,12 +159,13 @@ Scene SceneBuilder::build() const {
 
     const auto& paths = agent->paths();
     for (std::size_t i = 0; i + 1 < paths.size(); ++i)
-      scene.lines.push_back({lifted(paths[i].cells, kPathLift), faded(toRgba(r.color)), 2.5f});
+      scene.lines.push_back(
+          {onGround(cellPoints(paths[i].cells), kPathLift, raised_), faded(toRgba(r.color)), 2.5f});
     if (!paths.empty() && agent->mode() != RobotMode::Arrived) {
       // the current path from where the robot is now
-      SceneLine current{{}, toRgba(r.color), 3.5f};
-      for (const Vec2& q : agent->follower().remainingFrom(p))
-        current.points.push_back({q.x(), q.y(), kPathLift * 2});
+      std::vector<Eigen::Vector2d> remaining;
+      for (const Vec2& q : agent->follower().remainingFrom(p)) remaining.push_back({q.x(), q.y()});
+      SceneLine current{onGround(remaining, kPathLift * 2, raised_), toRgba(r.color), 3.5f};
       if (current.points.size() >= 2) scene.lines.push_back(current);
     }
   }
@@ -122,7 +177,7 @@ Scene SceneBuilder::build() const {
     for (const CollisionFinding& c : first.predictedCollisions()) {
       if (sim_.time() > since + c.start) continue;
       SceneBox marker;
-      marker.centre = {c.place.x(), c.place.y(), 0.12};
+      marker.centre = {c.place.x(), c.place.y(), 0.12 + groundAt(c.place.x(), c.place.y())};
       marker.size = {0.7, 0.7, 0.24};
       marker.color = toRgba(w.robots[c.robotB].color, 0.85f);
       scene.boxes.push_back(marker);
@@ -143,6 +198,10 @@ Scene SceneBuilder::build() const {
     scene.hud.push_back(line);
   }
   return scene;
+}
+
+double SceneBuilder::groundAt(double x, double y) const {
+  return raised_ ? raised_->surfaceAt(x, y) : 0.0;
 }
 
 }  // namespace fleet

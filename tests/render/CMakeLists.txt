@@ -1,4 +1,5 @@
 fleet_test(render_test SOURCES image_test.cpp scene_test.cpp renderer_test.cpp gray_png_test.cpp
+          terrain_render_test.cpp
   DEPS fleet::render)
 fleet_test(plot_test SOURCES text_test.cpp diagram_plot_test.cpp DEPS fleet::render)
 fleet_test(frame_recorder_test SOURCES frame_recorder_test.cpp DEPS fleet::render fleet::world)

@@ -6,10 +6,13 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace fleet {
+
+struct SceneTerrain;  // fleet/render/terrain.hpp
 
 /// A colour with opacity, each channel 0..1.
 struct Rgba {
@@ -58,10 +61,14 @@ struct Scene {
   std::vector<SceneLine> lines;             ///< drawn after opaque boxes
   std::vector<std::string> hud;             ///< text lines, top-left, first line larger
   SceneCamera camera;                       ///< the view
+  /// The floor's height field (shared between frames); null: the flat floor at z = 0.
+  std::shared_ptr<const SceneTerrain> terrain;
 };
 
-/// The camera for a W x H grid: the report's 3/4 view from the south-west, or top-down.
-SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind);
+/// The camera for a W x H grid: the report's 3/4 view from the south-west, or top-down. The
+/// perspective view also fits floor heights from `minZ` to `maxZ` (cells; terrain).
+SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind, double minZ = 0.0,
+                          double maxZ = 0.0);
 
 /// Column-major 4x4 projection * view matrix for an image of the given aspect (w / h);
 /// the GL renderer loads exactly this, so tests can predict pixels.

@@ -2,6 +2,7 @@
 
 // Turns the simulation's state into a Scene (plain data, no GL): the report's rviz figures.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,9 @@
 
 namespace fleet {
 
-/// Builds frames of one run. The static geometry (map, listed obstacles) is computed once.
+/// Builds frames of one run. The static geometry (map, listed obstacles, terrain) is computed
+/// once. On terrain (perspective view) everything stands on the ground; top-down the floor is
+/// hill-shaded and everything stays at z = 0.
 class SceneBuilder {
  public:
   /// A builder for `sim`'s world seen through `view`.
@@ -21,9 +24,13 @@ class SceneBuilder {
   /// cubes, robots as cubes (outlined when halted), each robot's current path and its
   /// superseded paths faded, and the HUD (world, time, each robot's state).
   Scene build() const;
+  /// Height of the ground at (x, y) in cells as frames show it (0 unless perspective terrain).
+  double groundAt(double x, double y) const;
 
  private:
   const Simulation& sim_;
+  std::shared_ptr<const SceneTerrain> terrain_;  // null for flat worlds
+  const SceneTerrain* raised_ = nullptr;         // terrain_ in perspective, else null
   SceneCamera camera_;
   std::vector<SceneBox> staticBoxes_;  // map cells and listed obstacles
 };

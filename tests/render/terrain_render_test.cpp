@@ -1,0 +1,157 @@
+// Terrain in frames: the height field's surface, hill shading top-down, objects raised onto
+// the ground in perspective, and byte-identical terrain frames.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "fleet/render/image.hpp"
+#include "fleet/render/renderer.hpp"
+#include "fleet/render/scene.hpp"
+#include "fleet/render/scene_builder.hpp"
+#include "fleet/render/terrain.hpp"
+#include "fleet/sim/simulation.hpp"
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+namespace {
+
+using Kind = SceneCamera::Kind;
+
+// a 21x21 ridge along y: ground rising to the east over x = 5..15, flat on both sides
+std::shared_ptr<const SceneTerrain> ramp() {
+  Grid<double> elevation(21, 21, 0.0);
+  for (int y = 0; y < 21; ++y)
+    for (int x = 0; x < 21; ++x) elevation.at(x, y) = std::clamp(x - 5, 0, 10) * 0.4;
+  return makeSceneTerrain(elevation, 1.0);
+}
+
+// a pyramid: four faces looking north, south, east and west
+std::shared_ptr<const SceneTerrain> pyramid() {
+  Grid<double> elevation(21, 21, 0.0);
+  for (int y = 0; y < 21; ++y)
+    for (int x = 0; x < 21; ++x)
+      elevation.at(x, y) = std::max(0, 8 - std::max(std::abs(x - 10), std::abs(y - 10))) * 0.5;
+  return makeSceneTerrain(elevation, 1.0);
+}
+
+Scene sceneWith(std::shared_ptr<const SceneTerrain> terrain, Kind kind) {
+  Scene scene;
+  scene.gridWidth = 21;
+  scene.gridHeight = 21;
+  scene.terrain = terrain;
+  scene.camera = terrain && kind == Kind::Perspective
+                     ? defaultCamera(21, 21, kind, terrain->minHeight, terrain->maxHeight)
+                     : defaultCamera(21, 21, kind);
+  return scene;
+}
+
+int brightness(const Image& image, const Eigen::Vector3d& pixel) {
+  const std::uint8_t* p = image.at(static_cast<int>(pixel.x()), static_cast<int>(pixel.y()));
+  return p[0] + p[1] + p[2];
+}
+
+TEST(SceneTerrain, FlatElevationGivesNoTerrain) {
+  EXPECT_EQ(makeSceneTerrain(Grid<double>(4, 3, 0.0), 1.0), nullptr);
+  EXPECT_EQ(makeSceneTerrain(Grid<double>(), 1.0), nullptr);
+}
+
+TEST(SceneTerrain, SurfacePassesThroughCellCentresAndCornerMeans) {
+  Grid<double> elevation(2, 2, 0.0);
+  elevation.at(1, 0) = 2.0;
+  elevation.at(1, 1) = 4.0;
+  const auto t = makeSceneTerrain(elevation, 0.5);  // cells: heights / cell size
+  ASSERT_NE(t, nullptr);
+  EXPECT_DOUBLE_EQ(t->surfaceAt(1, 0), 4.0);
+  EXPECT_DOUBLE_EQ(t->surfaceAt(1, 1), 8.0);
+  EXPECT_DOUBLE_EQ(t->surfaceAt(0.5, 0.5), 3.0);  // the middle corner: mean of 0, 4, 0, 8
+  // the east edge of cell (0,0): halfway between corners (1,0) = 2 and (1,1) = 3
+  EXPECT_DOUBLE_EQ(t->surfaceAt(0.5, 0.0), 2.5);
+  EXPECT_DOUBLE_EQ(t->surfaceAt(0.25, 0.0), (0.0 + 2.5) / 2);  // halfway from the centre
+  EXPECT_DOUBLE_EQ(t->surfaceAt(-3, -3), 0.0);  // beyond the border: the border's height
+  EXPECT_DOUBLE_EQ(t->maxHeight, 8.0);
+  EXPECT_GT(t->cellNormal(0, 0).x(), -1.0);
+  EXPECT_LT(t->cellNormal(0, 0).x(), 0.0);  // rising to the east: the normal leans west
+}
+
+TEST(TerrainRender, TopDownHillShadingLightsTheSlopeFacingTheLight) {
+  // light from the north-west: the west and north faces brighter than the east and south
+  Renderer renderer(200, 200);
+  const Scene scene = sceneWith(pyramid(), Kind::Top);
+  const Image image = renderer.render(scene);
+  auto at = [&](double x, double y) {
+    return brightness(image, projectToPixel(scene.camera, 200, 200, {x, y, 0}));
+  };
+  const int west = at(6.2, 10.3), east = at(13.8, 10.3);
+  const int north = at(10.3, 13.8), south = at(10.3, 6.2);
+  EXPECT_GT(west, east + 60);
+  EXPECT_GT(north, south + 60);
+  EXPECT_LT(east, at(1.2, 1.2));  // darker than flat ground
+}
+
+TEST(TerrainRender, PerspectiveTerrainRaisesTheRobotOnScreen) {
+  const auto t = ramp();
+  Scene flat = sceneWith(nullptr, Kind::Perspective);
+  Scene hilly = sceneWith(t, Kind::Perspective);
+  hilly.camera = flat.camera;  // same view: only the ground differs
+  SceneBox robot;
+  robot.size = {0.8, 0.8, 0.8};
+  robot.color = {0.9f, 0.1f, 0.1f, 1};
+  robot.centre = {15, 10, 0.4};
+  flat.boxes.push_back(robot);
+  robot.centre.z() = 0.4 + t->surfaceAt(15, 10);
+  hilly.boxes.push_back(robot);
+  const Eigen::Vector3d low = projectToPixel(flat.camera, 200, 200, flat.boxes[0].centre);
+  const Eigen::Vector3d high = projectToPixel(hilly.camera, 200, 200, hilly.boxes[0].centre);
+  EXPECT_LT(high.y(), low.y() - 10);  // rows count from the top: higher on screen
+  Renderer renderer(200, 200);
+  const Image image = renderer.render(hilly);
+  const std::uint8_t* p = image.at(static_cast<int>(high.x()), static_cast<int>(high.y()));
+  EXPECT_GT(p[0], 150);  // the red robot is drawn there, on top of the ramp
+  EXPECT_LT(p[1], 80);
+}
+
+TEST(TerrainRender, TerrainFramesAreByteIdenticalWithAndWithoutTheCache) {
+  Scene scene = sceneWith(pyramid(), Kind::Perspective);
+  Renderer a(160, 160);
+  Renderer b(160, 160);
+  b.setStaticCache(false);
+  const Image first = a.render(scene);
+  EXPECT_EQ(a.render(scene).rgba, first.rgba);
+  EXPECT_EQ(b.render(scene).rgba, first.rgba);
+  // a different terrain is not served from the cache
+  scene.terrain = ramp();
+  EXPECT_NE(a.render(scene).rgba, first.rgba);
+}
+
+TEST(TerrainRender, HillsWorldStandsRobotAndPathOnTheGround) {
+  WorldLoadOptions options;
+  options.readHeightmap = readGrayPng;
+  WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/hills.yaml", options);
+  world.weights.slope = 0.0;  // straight over the hill
+  world.robots[0].start = {14, 15};
+  Simulation sim(world);
+  const SceneBuilder perspective(sim, Kind::Perspective);
+  const SceneBuilder top(sim, Kind::Top);
+  const Scene p = perspective.build();
+  const Scene t = top.build();
+  ASSERT_NE(p.terrain, nullptr);
+  ASSERT_NE(t.terrain, nullptr);
+  EXPECT_EQ(p.terrain->heights, t.terrain->heights);
+  const double ground = perspective.groundAt(14, 15);
+  EXPECT_GT(ground, 0.5);
+  EXPECT_EQ(top.groundAt(14, 15), 0.0);
+  // the robot box (the last opaque one) sits on the ground; the path rises over the hill
+  double robotZ = 0;
+  for (const SceneBox& b : p.boxes)
+    if (b.color.a == 1.0f) robotZ = b.centre.z();
+  EXPECT_NEAR(robotZ, ground + world.robots[0].size / 2, 1e-9);
+  ASSERT_FALSE(p.lines.empty());
+  double highest = 0;
+  for (const auto& q : p.lines.back().points) highest = std::max(highest, q.z());
+  EXPECT_GT(highest, 4.0);
+}
+
+}  // namespace
+}  // namespace fleet
