@@ -26,4 +26,5 @@ crossing 95
 crossing_obstacles 95
 three_robots 95
 warehouse 300
+hills 150
 LIST
