@@ -44,6 +44,7 @@ fleet_module(coordination
           src/coordination/coordination_diagram.cpp src/coordination/velocity_profile.cpp
           src/coordination/schedule_cost.cpp src/coordination/prioritised.cpp
           src/coordination/group_coordination.cpp src/coordination/team_coordination.cpp
+          src/coordination/detour.cpp
   DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms
   SOURCES src/comms/message_bus.cpp

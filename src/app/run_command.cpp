@@ -102,11 +102,22 @@ void printSummary(const RunSummary& s, double wallSeconds, const std::string& di
       s.world.c_str(), s.status.c_str(), s.time, s.makespan, wallSeconds, s.robotRobotContacts,
       s.robotObstacleContacts);
   for (const RobotSummary& r : s.robots) {
-    const char* state = r.reachedGoal ? "arrived" : r.unreachable ? "unreachable" : "en route";
+    const char* state = r.reachedGoal   ? "arrived"
+                        : r.unreachable ? "unreachable"
+                        : r.deadlocked  ? "deadlocked"
+                                        : "en route";
     std::printf("  %-10s %s at %.2f s, travelled %.2f cells, idle %.2f s, %d replan%s\n",
                 r.name.c_str(), state, r.arrivalTime, r.pathLength, r.idleTime, r.replans,
                 r.replans == 1 ? "" : "s");
   }
+  for (const DetourSummary& d : s.detours) {
+    std::printf("  detour at %.2f s: %s (%s) ", d.time, d.robot.c_str(), d.reason.c_str());
+    if (d.accepted)
+      std::printf("taken, %+.2f cells\n", d.addedLength);
+    else
+      std::printf("%s\n", d.offered ? "offered, not better" : "none found");
+  }
+  if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
   std::printf("  outputs: %s/summary.json, trace.csv, paths.json, coordination.json\n",
               dir.c_str());
 }

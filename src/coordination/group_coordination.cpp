@@ -67,6 +67,14 @@ GroupProfile coordinateGroup(const std::vector<RobotTrack>& tracks, const Coordi
           planVelocityProfile(diagram, 0, static_cast<std::uint64_t>(weights.maxExpansions));
       if (!group.profile.limitReached) {
         group.method = CoordinationMethod::Exact;
+        if (!group.profile.found) {
+          group.reason =
+              tracks.size() == 2
+                  ? "robot ids " + std::to_string(tracks[0].robot) + " and " +
+                        std::to_string(tracks[1].robot) +
+                        " cannot pass each other by waiting (no monotone path in their diagram)"
+                  : "no schedule by waiting (no monotone path in the diagram)";
+        }
         return group;
       }
       group.reason =
@@ -77,6 +85,7 @@ GroupProfile coordinateGroup(const std::vector<RobotTrack>& tracks, const Coordi
   }
   group.method = CoordinationMethod::Prioritised;
   group.profile = planPrioritisedProfile(tracks, weights, dt);
+  if (!group.profile.found) group.reason += "; no robot order gave every robot a schedule";
   return group;
 }
 

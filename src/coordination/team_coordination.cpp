@@ -1,6 +1,7 @@
 #include "fleet/coordination/team_coordination.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <map>
 
@@ -40,6 +41,32 @@ const TeamGroup* TeamPlan::groupOf(int id) const {
   return nullptr;
 }
 
+int TeamPlan::blockedRobots() const {
+  int n = 0;
+  for (const TeamGroup& g : groups)
+    if (!g.profile.profile.found) n += static_cast<int>(g.robots.size());
+  return n;
+}
+
+int TeamPlan::conflictedRobots() const {
+  int n = 0;
+  for (const TeamGroup& g : groups)
+    if (g.robots.size() > 1) n += static_cast<int>(g.robots.size());
+  return n;
+}
+
+double TeamPlan::cost() const {
+  double total = 0.0;
+  for (const TeamGroup& g : groups)
+    if (g.profile.profile.found) total += g.profile.profile.performanceIndex;
+  return total;
+}
+
+bool betterPlan(const TeamPlan& a, const TeamPlan& b) {
+  if (a.blockedRobots() != b.blockedRobots()) return a.blockedRobots() < b.blockedRobots();
+  return a.cost() < b.cost() - 1e-9 * std::max(1.0, std::abs(b.cost()));
+}
+
 double teamStep(const std::vector<RobotTrack>& tracks) {
   double step = 0.0;
   for (const RobotTrack& t : tracks)
@@ -52,7 +79,33 @@ double teamStep(const std::vector<RobotTrack>& tracks) {
   return step > 0.0 ? step : 1.0;
 }
 
-TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights) {
+namespace {
+
+// the bytes of everything a group's profile depends on
+std::string groupKey(const std::vector<RobotTrack>& members, double dt) {
+  std::string key;
+  const auto put = [&key](const auto& value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  put(dt);
+  for (const RobotTrack& t : members) {
+    put(t.robot);
+    put(t.speed);
+    put(t.size);
+    put(t.priority);
+    put(t.points.size());
+    for (const Vec2& p : t.points) {
+      put(p.x());
+      put(p.y());
+    }
+  }
+  return key;
+}
+
+}  // namespace
+
+TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
+                        GroupCache* cache) {
   TeamPlan plan;
   plan.stepSeconds = teamStep(tracks);
   plan.predicted = findCollisions(tracks, weights.safetyMargin);
@@ -63,7 +116,8 @@ TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const Coordinatio
     idEnd = std::max(idEnd, tracks[i].robot + 1);
   }
   std::vector<CollisionFinding> links = plan.predicted;  // pairs that must share a group
-  std::map<std::vector<int>, GroupProfile> solved;       // groups already coordinated
+  GroupCache local;                                      // groups already coordinated
+  GroupCache& solved = cache != nullptr ? *cache : local;
   for (;;) {
     plan.groups.clear();
     for (std::vector<int>& ids : conflictGroups(idEnd, links)) {
@@ -71,13 +125,29 @@ TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const Coordinatio
           std::remove_if(ids.begin(), ids.end(), [&](int id) { return trackOf.count(id) == 0; }),
           ids.end());
       if (ids.empty()) continue;
-      auto it = solved.find(ids);
+      std::vector<RobotTrack> members;
+      for (int id : ids) members.push_back(tracks[trackOf[id]]);
+      const std::string key = groupKey(members, plan.stepSeconds);
+      auto it = solved.find(key);
       if (it == solved.end()) {
-        std::vector<RobotTrack> members;
-        for (int id : ids) members.push_back(tracks[trackOf[id]]);
-        it = solved.emplace(ids, coordinateGroup(members, weights, plan.stepSeconds)).first;
+        GroupProfile profile = coordinateGroup(members, weights, plan.stepSeconds);
+        if (members.size() == 1) {
+          // alone: J is its path's cost with nobody to wait for
+          profile.profile.performanceIndex =
+              scheduleCost(members, weights, plan.stepSeconds, profile.profile.haltedSteps);
+        }
+        it = solved.emplace(key, std::move(profile)).first;
       }
-      plan.groups.push_back({ids, it->second});
+      TeamGroup group{ids, it->second};
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const int end = stepsToArrive(tracks[trackOf[ids[k]]], plan.stepSeconds);
+        const auto& halted = group.profile.profile.haltedSteps;
+        group.freeSteps = std::max(group.freeSteps, end);
+        group.steps = std::max(
+            group.steps,
+            static_cast<int>(scheduleOf(end, k < halted.size() ? halted[k] : kNoHalts).size()) - 1);
+      }
+      plan.groups.push_back(std::move(group));
     }
     // every robot on the common time grid, following its group's schedule
     std::vector<Timeline> timelines(tracks.size());

@@ -33,6 +33,7 @@ std::string summaryJson(const RunSummary& s) {
     robots.push_back({{"name", r.name},
                       {"reached_goal", r.reachedGoal},
                       {"unreachable", r.unreachable},
+                      {"deadlocked", r.deadlocked},
                       {"arrival_time", r.arrivalTime},
                       {"path_length", r.pathLength},
                       {"idle_time", r.idleTime},
@@ -47,6 +48,22 @@ std::string summaryJson(const RunSummary& s) {
     group["performance_index"] = g.performanceIndex;
     groups.push_back(group);
   }
+  Json detours = Json::array();
+  for (const DetourSummary& d : s.detours) {
+    detours.push_back({{"time", d.time},
+                       {"robot", d.robot},
+                       {"avoid", d.avoid},
+                       {"reason", d.reason},
+                       {"offered", d.offered},
+                       {"accepted", d.accepted},
+                       {"added_length", d.addedLength},
+                       {"cost_before", d.costBefore},
+                       {"cost_after", d.offered ? Json(d.costAfter) : Json(nullptr)},
+                       {"blocked_before", d.blockedBefore},
+                       {"blocked_after", d.offered ? Json(d.blockedAfter) : Json(nullptr)}});
+  }
+  Json deadlock = nullptr;
+  if (!s.deadlocked.empty()) deadlock = {{"robots", s.deadlocked}, {"reason", s.deadlockReason}};
   const Json out = {{"world", s.world},
                     {"status", s.status},
                     {"time", s.time},
@@ -57,6 +74,8 @@ std::string summaryJson(const RunSummary& s) {
                     {"frames_written", s.framesWritten},
                     {"coordination_rounds", s.coordinationRounds},
                     {"groups", groups},
+                    {"detours", detours},
+                    {"deadlock", deadlock},
                     {"robots", robots}};
   return out.dump(2) + "\n";
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 
 namespace fleet {
 namespace {
@@ -22,7 +23,7 @@ class PhysicsProbe final : public WorldProbe {
 };
 
 bool stopped(RobotMode m) {
-  return m == RobotMode::Halted || m == RobotMode::Unreachable;
+  return m == RobotMode::Halted || m == RobotMode::Unreachable || m == RobotMode::Deadlocked;
 }
 
 }  // namespace
@@ -72,12 +73,37 @@ bool Simulation::sense(bool force) {
 void Simulation::coordinate() {
   const double now = time();
   auto position = [&](std::size_t i) { return physics_->position(static_cast<int>(i)); };
-  for (std::size_t i = 0; i < agents_.size(); ++i)
+  const CoordinationSpec& weights = world_.coordination;
+  const auto deliver = [&] {
+    bus_.flush();
+    for (auto& agent : agents_) agent->receive(bus_);
+  };
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    agents_[i]->beginCoordination();
     agents_[i]->broadcastRemainingPath(position(i), now, bus_);
-  bus_.flush();
-  for (auto& agent : agents_) agent->receive(bus_);
+  }
+  deliver();
+  // detour phase: every agent finds the same next detour in its own team plan; the detourer
+  // offers a repaired path, every agent judges it the same way, the detourer follows it if
+  // the team takes it; bounded rounds
+  for (int round = 0; round < weights.maxDetourRounds; ++round) {
+    std::vector<std::optional<DetourChoice>> choices;
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      choices.push_back(agents_[i]->nextDetour(position(i), weights));
+    if (!choices.front()) break;  // all agents agree; robot 0 speaks for the loop
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      if (choices[i]) agents_[i]->offerDetour(*choices[i], position(i), now, weights, bus_);
+    deliver();
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      if (!choices[i]) continue;
+      const DetourRecord record =
+          agents_[i]->judgeDetour(*choices[i], position(i), now, weights, bus_);
+      if (record.robot == static_cast<int>(i)) recordDetour(record);
+    }
+    deliver();
+  }
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    agents_[i]->propose(position(i), now, world_.coordination, bus_);
+    agents_[i]->propose(position(i), now, weights, bus_);
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
   double total = 0.0;
@@ -93,11 +119,47 @@ void Simulation::coordinate() {
     GroupSummary g;
     for (int r : p.group) g.robots.push_back(world_.robots[r].name);
     g.method = p.method;
-    g.reason = p.reason;
+    g.reason = withNames(p.reason);
     g.found = p.found;
     g.performanceIndex = p.performanceIndex;
     summary_.groups.push_back(std::move(g));
   }
+  summary_.deadlocked.clear();
+  summary_.deadlockReason.clear();
+  for (const auto& agent : agents_)
+    if (agent->deadlocked()) {
+      summary_.deadlocked.push_back(world_.robots[agent->id()].name);
+      if (summary_.deadlockReason.empty())
+        summary_.deadlockReason = withNames(agent->ownProposal().reason);
+    }
+}
+
+std::string Simulation::withNames(const std::string& text) const {
+  // "robot ids 0 and 1" (coordination knows ids) -> "Ana and Ben"
+  static const std::regex ids("robot ids ([0-9]+) and ([0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(text, m, ids)) return text;
+  const auto name = [&](const std::string& id) {
+    const std::size_t i = std::stoul(id);
+    return i < world_.robots.size() ? world_.robots[i].name : id;
+  };
+  return m.prefix().str() + name(m[1].str()) + " and " + name(m[2].str()) + m.suffix().str();
+}
+
+void Simulation::recordDetour(const DetourRecord& r) {
+  DetourSummary d;
+  d.time = r.time;
+  d.robot = world_.robots[r.robot].name;
+  for (int id : r.avoid) d.avoid.push_back(world_.robots[id].name);
+  d.reason = r.reason;
+  d.offered = r.offered;
+  d.accepted = r.accepted;
+  d.addedLength = r.addedLength;
+  d.costBefore = r.costBefore;
+  d.costAfter = r.costAfter;
+  d.blockedBefore = r.blockedBefore;
+  d.blockedAfter = r.blockedAfter;
+  summary_.detours.push_back(std::move(d));
 }
 
 void Simulation::step() {
@@ -147,13 +209,17 @@ void Simulation::step() {
     if (recordTrace_) trace_.push_back({end, id, after, commands[i], mode});
   }
   const bool allDone = std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
-    return a->mode() == RobotMode::Arrived || a->mode() == RobotMode::Unreachable;
+    return a->mode() == RobotMode::Arrived || a->mode() == RobotMode::Unreachable ||
+           a->mode() == RobotMode::Deadlocked;
   });
   if (allDone) {
-    const bool anyUnreachable = std::any_of(agents_.begin(), agents_.end(), [](const auto& a) {
-      return a->mode() == RobotMode::Unreachable;
-    });
-    finish(anyUnreachable ? "unreachable" : "ok");
+    const auto any = [&](RobotMode m) {
+      return std::any_of(agents_.begin(), agents_.end(),
+                         [m](const auto& a) { return a->mode() == m; });
+    };
+    finish(any(RobotMode::Deadlocked)    ? "deadlock"
+           : any(RobotMode::Unreachable) ? "unreachable"
+                                         : "ok");
   } else if (steps_ >= maxSteps_) {
     finish("timeout");
   }
@@ -172,6 +238,7 @@ void Simulation::finish(const std::string& status) {
       haltStart_[i] = -1.0;
     }
     r.unreachable = agents_[i]->mode() == RobotMode::Unreachable;
+    r.deadlocked = agents_[i]->mode() == RobotMode::Deadlocked;
     r.replans = agents_[i]->replans();
     if (!r.reachedGoal) r.arrivalTime = end;
     r.idleTime = 0.0;

@@ -30,6 +30,7 @@ constexpr std::size_t kMaxNameLength = 64;
 constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
 constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
 constexpr int kMaxExactRobots = 8;         // dimensions of an exact coordination diagram
+constexpr int kMaxDetourRounds = 1000;     // detour attempts per coordination round
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
@@ -355,8 +356,9 @@ void readWeights(const FieldNode& node, GridWeights& w) {
 }
 
 void readCoordination(const FieldNode& node, CoordinationSpec& c) {
-  const MapReader m(node, {"obstacle", "distance", "idle", "giveway", "safety_margin",
-                           "max_exact_robots", "max_expansions"});
+  const MapReader m(
+      node, {"obstacle", "distance", "idle", "giveway", "safety_margin", "max_exact_robots",
+             "max_expansions", "strategy", "wait_bound", "detour_penalty", "max_detour_rounds"});
   const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
   c.obstacle = m.number("obstacle", c.obstacle, weight);
   c.distance = m.number("distance", c.distance, weight);
@@ -366,6 +368,22 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
       m.number("safety_margin", c.safetyMargin, NumberRange::nonNegative(kMaxSafetyMargin));
   c.maxExactRobots = m.integer("max_exact_robots", c.maxExactRobots, 1, kMaxExactRobots);
   c.maxExpansions = m.integer("max_expansions", c.maxExpansions, 1, kMaxCount);
+  if (const std::optional<FieldNode> s = m.find("strategy")) {
+    const std::string name = s->asString();
+    if (name == "combined") {
+      c.strategy = CoordinationSpec::Strategy::Combined;
+    } else if (name == "velocity") {
+      c.strategy = CoordinationSpec::Strategy::VelocityOnly;
+    } else if (name == "detour") {
+      c.strategy = CoordinationSpec::Strategy::DetourOnly;
+    } else {
+      s->fail("expected one of combined, velocity, detour, got '" + name + "'");
+    }
+  }
+  c.waitBound = m.number("wait_bound", c.waitBound, NumberRange::nonNegative(kMaxWeight));
+  c.detourPenalty =
+      m.number("detour_penalty", c.detourPenalty, NumberRange::nonNegative(kMaxWeight));
+  c.maxDetourRounds = m.integer("max_detour_rounds", c.maxDetourRounds, 0, kMaxDetourRounds);
 }
 
 void readSim(const FieldNode& node, SimSpec& sim) {

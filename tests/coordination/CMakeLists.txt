@@ -2,3 +2,4 @@ fleet_test(collision_test SOURCES track_test.cpp collision_check_test.cpp DEPS f
 fleet_test(diagram_test SOURCES diagram_test.cpp DEPS fleet::coordination)
 fleet_test(prioritised_test SOURCES prioritised_test.cpp DEPS fleet::coordination)
 fleet_test(team_test SOURCES team_coordination_test.cpp DEPS fleet::coordination)
+fleet_test(detour_choice_test SOURCES detour_test.cpp DEPS fleet::coordination)

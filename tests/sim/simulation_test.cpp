@@ -135,20 +135,57 @@ robots:
   EXPECT_GT(s.robots[0].pathLength, 14.0 + 1.0);  // it went round
 }
 
-TEST(Simulation, RobotsDrivenIntoEachOtherAreCounted) {
-  // no coordination yet: two robots swapping along one row meet head on
+TEST(Simulation, RobotsThatTouchAreCounted) {
+  // side by side on neighbouring rows, footprints of a whole cell and no safety margin: the
+  // collision check sees edges that only touch (no overlap), Box2D reports the contact
   const WorldSpec world = parseWorld(R"(
+name: touching
+grid: {width: 9, height: 2}
+coordination: {safety_margin: 0}
+robots:
+  - {name: Ana, start: [0, 0], goal: [8, 0], size: 1.0}
+  - {name: Ben, start: [0, 1], goal: [8, 1], size: 1.0}
+sim: {max_time: 20}
+)",
+                                     "touching.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_GE(s.robotRobotContacts, 1);
+}
+
+TEST(Simulation, HeadOnInAOneCellCorridorEndsInDeadlockWithoutContact) {
+  // two robots swapping along one row: no waiting schedule exists and there is no room to
+  // detour, so both halt, the run ends at once with status deadlock naming them
+  for (const char* strategy : {"combined", "velocity", "detour"}) {
+    SCOPED_TRACE(strategy);
+    const WorldSpec world = parseWorld(std::string(R"(
 name: headon
 grid: {width: 9, height: 1}
+coordination: {strategy: )") + strategy + R"(}
 robots:
   - {name: Ana, start: [0, 0], goal: [8, 0]}
   - {name: Ben, start: [8, 0], goal: [0, 0]}
 sim: {max_time: 20}
 )",
-                                     "headon.yaml");
-  Simulation sim(world);
-  const RunSummary& s = sim.run();
-  EXPECT_GE(s.robotRobotContacts, 1);
+                                       "headon.yaml");
+    Simulation sim(world);
+    const RunSummary& s = sim.run();
+    EXPECT_EQ(s.status, "deadlock");
+    EXPECT_EQ(s.robotRobotContacts, 0);
+    EXPECT_EQ(s.deadlocked, (std::vector<std::string>{"Ana", "Ben"}));
+    EXPECT_NE(s.deadlockReason.find("cannot pass each other"), std::string::npos)
+        << s.deadlockReason;
+    EXPECT_LT(s.time, 0.1);  // decided at t = 0, not at max_time
+    for (const RobotSummary& r : s.robots) EXPECT_TRUE(r.deadlocked);
+    // a detour was looked for (none exists) unless waiting was forced
+    if (std::string(strategy) != "velocity") {
+      EXPECT_FALSE(s.detours.empty());
+      for (const DetourSummary& d : s.detours) EXPECT_FALSE(d.accepted);
+    } else {
+      EXPECT_TRUE(s.detours.empty());
+    }
+  }
 }
 
 TEST(Simulation, CrossingMakesExactlyOneRobotWaitOneTimeUnitAtNine) {

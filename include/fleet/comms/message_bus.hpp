@@ -25,6 +25,7 @@ struct PathMessage {
   double size = 0.0;                ///< footprint side, cells
   double priority = 1.0;            ///< importance (give-way weight)
   bool replanned = false;           ///< true when it repairs an earlier path
+  bool detourCandidate = false;     ///< an offered detour, not yet adopted
 };
 
 /// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.
@@ -37,6 +38,7 @@ struct ProposalMessage {
   std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
   std::string method;                         ///< "exact", "prioritised" or "none"
   std::string reason;                         ///< why the fallback was taken (else empty)
+  bool deadlocked = false;  ///< the sender's group has no profile even after detours
 };
 
 /// Any message on the bus.

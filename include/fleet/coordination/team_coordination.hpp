@@ -5,6 +5,8 @@
 // coordinated on its own (exact or prioritised), on one time grid for the team; groups whose
 // adopted schedules would still meet are merged and re-coordinated until no two groups meet.
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "fleet/coordination/collision_check.hpp"
@@ -18,6 +20,8 @@ namespace fleet {
 struct TeamGroup {
   std::vector<int> robots;  ///< robot ids, ascending
   GroupProfile profile;     ///< halted steps per member (in `robots` order) and J
+  int freeSteps = 0;        ///< steps until the last member arrives if nobody waited
+  int steps = 0;            ///< steps until the last member arrives with the profile's halts
 };
 
 /// The team's coordination.
@@ -28,14 +32,30 @@ struct TeamPlan {
   int merges = 0;                           ///< groups merged because their schedules met
   /// The group containing robot `id` (nullptr if none).
   const TeamGroup* groupOf(int id) const;
+  /// Robots in groups without a collision-free profile (waiting alone cannot help them).
+  int blockedRobots() const;
+  /// Robots in groups of two or more (in a conflict).
+  int conflictedRobots() const;
+  /// Sum of J over the groups that have a profile (a group of one: its path's distance cost).
+  double cost() const;
 };
+
+/// True when plan `a` is better than `b`: fewer blocked robots, then a lower cost.
+bool betterPlan(const TeamPlan& a, const TeamPlan& b);
 
 /// Seconds per diagram step for a team: the quickest traversal of any segment of at least
 /// half a cell (shorter ones are the partial first segment of a robot caught mid-move), 1 s
 /// for a team that has no such segment.
 double teamStep(const std::vector<RobotTrack>& tracks);
 
-/// Plans the team's coordination from every robot's track (ids in RobotTrack::robot).
-TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights);
+/// Group profiles already computed, keyed by the exact tracks and step they were made from
+/// (valid for one CoordinationSpec): re-planning a team after one robot's path changed only
+/// re-coordinates the groups that changed.
+using GroupCache = std::map<std::string, GroupProfile>;
+
+/// Plans the team's coordination from every robot's track (ids in RobotTrack::robot),
+/// reusing and filling `cache` when given.
+TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
+                        GroupCache* cache = nullptr);
 
 }  // namespace fleet

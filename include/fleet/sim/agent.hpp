@@ -6,12 +6,15 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/control/path_follower.hpp"
 #include "fleet/coordination/collision_check.hpp"
+#include "fleet/coordination/detour.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/core/vec2.hpp"
@@ -27,15 +30,31 @@ enum class RobotMode : std::uint8_t {
   Halted,       ///< stopped before its goal (waiting)
   Arrived,      ///< at its goal
   Unreachable,  ///< its goal cannot be reached on what it knows: halted for good
+  Deadlocked,   ///< neither waiting nor a detour gets it past another robot: halted
 };
 
 /// Lower-case name of a mode as written in trace.csv (`moving`, `halted`, ...).
 const char* toString(RobotMode mode);
 
+/// One detour attempt of a coordination round.
+struct DetourRecord {
+  double time = 0.0;         ///< simulated seconds
+  int robot = -1;            ///< who tried it
+  std::vector<int> avoid;    ///< whose paths it avoided
+  std::string reason;        ///< `no_profile`, `long_wait` or `conflict`
+  bool offered = false;      ///< a different path was found
+  bool accepted = false;     ///< the team took it (better plan)
+  double addedLength = 0.0;  ///< candidate minus previous remaining length (cells)
+  double costBefore = 0.0;   ///< team J without the detour
+  double costAfter = 0.0;    ///< team J with it (when offered)
+  int blockedBefore = 0;     ///< robots without a profile before
+  int blockedAfter = 0;      ///< and with the detour
+};
+
 /// A path an agent adopted, and why.
 struct PathRecord {
   double time = 0.0;             ///< simulated seconds when it was made
-  std::string reason;            ///< `initial` or `sensed`
+  std::string reason;            ///< `initial`, `sensed` or `detour`
   std::vector<Cell> cells;       ///< from the cell it planned from to the goal
   double cost = 0.0;             ///< D* cost of the path
   std::uint64_t expansions = 0;  ///< D* expansions spent making it
@@ -59,6 +78,21 @@ class RobotAgent {
   void receive(MessageBus& bus);
   /// Coordination round 1: broadcasts its remaining path from `position` at `time`.
   void broadcastRemainingPath(const Vec2& position, double time, MessageBus& bus);
+  /// Detour phase: the team plan as it sees it (its own remaining path from memory, the
+  /// others' from messages, its own detour candidate or the one it heard in place of the
+  /// detourer's path when `withCandidate`).
+  TeamPlan teamPlan(const Vec2& position, const CoordinationSpec& weights,
+                    bool withCandidate = false) const;
+  /// Detour phase: the next detour its team plan calls for (every agent computes the same).
+  std::optional<DetourChoice> nextDetour(const Vec2& position, const CoordinationSpec& weights);
+  /// Detour phase: if `choice` names it, re-plans with the avoided robots' path cells (and
+  /// their neighbours) made costlier by MODIFY-COST and broadcasts the candidate path.
+  void offerDetour(const DetourChoice& choice, const Vec2& position, double time,
+                   const CoordinationSpec& weights, MessageBus& bus);
+  /// Detour phase: judges the candidate (if one was offered) against the plan without it; the
+  /// detourer follows an accepted candidate. Returns the record of this attempt.
+  DetourRecord judgeDetour(const DetourChoice& choice, const Vec2& position, double time,
+                           const CoordinationSpec& weights, MessageBus& bus);
   /// Coordination round 2 (seed steps 2-5): from the paths it heard, finds collisions, builds
   /// its group's coordination diagram, searches it with D* and broadcasts the proposal.
   void propose(const Vec2& position, double time, const CoordinationSpec& weights, MessageBus& bus);
@@ -79,9 +113,17 @@ class RobotAgent {
   const std::vector<CollisionFinding>& predictedCollisions() const { return predicted_; }
   /// The tracks of its group in the last round, in group order (what the diagram was built of).
   const std::vector<RobotTrack>& groupTracks() const { return groupTracks_; }
+  /// True when its last round left it in a group without a profile, parked.
+  bool deadlocked() const { return deadlocked_; }
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
+  /// Starts a coordination round's detour phase (forgets the robots tried so far).
+  void beginCoordination() {
+    detoursTried_.clear();
+    groupCache_.clear();
+    currentPlan_.reset();
+  }
   /// Every path it adopted, oldest first.
   const std::vector<PathRecord>& paths() const { return paths_; }
   /// Its belief map (1 = blocked).
@@ -94,6 +136,11 @@ class RobotAgent {
   const PathFollower& follower() const { return follower_; }
 
  private:
+  // the cell it plans from (the one it is heading for, or the one it left when that is now
+  // blocked) and the heading it enters it with
+  std::pair<Cell, int> anchor(const Vec2& position) const;
+  // every robot's remaining path as a track
+  std::vector<RobotTrack> tracks(const Vec2& position, bool withCandidate) const;
   // adopts a planned path: follower from `position`, record, broadcast
   // the path still ahead (just `position` once arrived or stuck)
   std::vector<Vec2> remaining(const Vec2& position) const;
@@ -116,6 +163,12 @@ class RobotAgent {
   ProposalMessage adopted_;
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
+  std::set<int> detoursTried_;                            // robots that detoured this round
+  std::optional<std::pair<int, PathMessage>> candidate_;  // a detour on offer, by its robot
+  std::optional<GridPlan> ownCandidate_;                  // its own offered detour
+  bool deadlocked_ = false;                               // in a blocked group, parked
+  std::optional<TeamPlan> currentPlan_;                   // the plan the detour was chosen on
+  mutable GroupCache groupCache_;  // a memo: group profiles of this round, by their tracks
 };
 
 }  // namespace fleet

@@ -18,11 +18,27 @@ struct RobotSummary {
   std::string name;                 ///< robot name
   bool reachedGoal = false;         ///< true if it arrived
   bool unreachable = false;         ///< true if its goal became unreachable (it halted)
+  bool deadlocked = false;          ///< true if it ended halted in a deadlock
   double arrivalTime = 0.0;         ///< seconds; the end time if it never arrived
   double pathLength = 0.0;          ///< cells actually travelled
   double idleTime = 0.0;            ///< seconds halted before arriving
   int replans = 0;                  ///< D* repairs after sensed changes
   std::vector<HaltInterval> halts;  ///< when it halted
+};
+
+/// One detour attempt (DESIGN.md "Detour + velocity control").
+struct DetourSummary {
+  double time = 0.0;               ///< simulated seconds of the coordination round
+  std::string robot;               ///< who tried it
+  std::vector<std::string> avoid;  ///< whose paths it avoided
+  std::string reason;              ///< no_profile | long_wait | conflict
+  bool offered = false;            ///< its D* found a different path
+  bool accepted = false;           ///< the team took it
+  double addedLength = 0.0;        ///< path length added (cells; negative if shorter)
+  double costBefore = 0.0;         ///< team J without it
+  double costAfter = 0.0;          ///< team J with it (when offered)
+  int blockedBefore = 0;           ///< robots with no profile, before
+  int blockedAfter = 0;            ///< and after
 };
 
 /// One coordinated group of the latest coordination round.
@@ -36,17 +52,20 @@ struct GroupSummary {
 
 /// The outcome of a run.
 struct RunSummary {
-  std::string world;                 ///< world name
-  std::string status = "ok";         ///< ok | timeout | unreachable | deadlock
-  double time = 0.0;                 ///< simulated seconds at the end
-  double makespan = 0.0;             ///< latest arrival time (seconds)
-  int robotRobotContacts = 0;        ///< Box2D begin-contacts between robots
-  int robotObstacleContacts = 0;     ///< Box2D begin-contacts between robots and obstacles
-  double performanceIndex = 0.0;     ///< J of the adopted coordination (0 without)
-  int framesWritten = 0;             ///< PNG frames written
-  int coordinationRounds = 0;        ///< times the team coordinated (t = 0 and after repairs)
-  std::vector<GroupSummary> groups;  ///< the latest round's groups of two or more robots
-  std::vector<RobotSummary> robots;  ///< in robot id order
+  std::string world;                    ///< world name
+  std::string status = "ok";            ///< ok | timeout | unreachable | deadlock
+  double time = 0.0;                    ///< simulated seconds at the end
+  double makespan = 0.0;                ///< latest arrival time (seconds)
+  int robotRobotContacts = 0;           ///< Box2D begin-contacts between robots
+  int robotObstacleContacts = 0;        ///< Box2D begin-contacts between robots and obstacles
+  double performanceIndex = 0.0;        ///< J of the adopted coordination (0 without)
+  int framesWritten = 0;                ///< PNG frames written
+  int coordinationRounds = 0;           ///< times the team coordinated (t = 0 and after repairs)
+  std::vector<GroupSummary> groups;     ///< the latest round's groups of two or more robots
+  std::vector<DetourSummary> detours;   ///< every detour tried, in order
+  std::vector<std::string> deadlocked;  ///< robots halted in a deadlock (latest round)
+  std::string deadlockReason;           ///< why (the first deadlocked robot's group)
+  std::vector<RobotSummary> robots;     ///< in robot id order
 };
 
 /// One expectation that did not hold.

@@ -67,6 +67,8 @@ class Simulation {
   bool sense(bool force);
   void coordinate();
   void finish(const std::string& status);
+  void recordDetour(const DetourRecord& record);
+  std::string withNames(const std::string& text) const;
 
   const WorldSpec& world_;
   std::unique_ptr<PhysicsWorld> physics_;

@@ -32,6 +32,12 @@ struct CoordinationSpec {
   double safetyMargin = 0.1;   ///< cells added to each footprint in the collision check
   int maxExactRobots = 4;      ///< larger groups use prioritised coordination
   int maxExpansions = 100000;  ///< an exact search stopped here falls back to prioritised
+  /// How conflicts are resolved: waiting, detouring, or whichever is cheaper.
+  enum class Strategy { Combined, VelocityOnly, DetourOnly };
+  Strategy strategy = Strategy::Combined;  ///< `strategy`: combined | velocity | detour
+  double waitBound = 0.25;      ///< try detours when waits stretch a group's makespan by more
+  double detourPenalty = 10.0;  ///< extra cost per cell of another robot's path in a detour
+  int maxDetourRounds = 4;      ///< detour attempts per coordination round
 };
 
 /// Fixed-step simulation settings.
