@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the small pictures the README shows (renders/readme/*.png): runs each of the
-# report's scenarios at 400x400 and keeps one frame of each.
+# scenarios (400x400 unless the list says otherwise) and keeps one frame of each.
 # Usage: scripts/readme_pictures.sh   (after ./run.sh or ./test.sh has built build/fleet)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,9 +9,9 @@ out=renders/readme
 mkdir -p "$out"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-# world  frame-to-keep (10 frames per simulated second)
-while read -r world frame; do
-  "$fleet" run "worlds/$world.yaml" --size 400x400 --out "$work/$world" >/dev/null
+# world  frame-to-keep (10 frames per simulated second)  [size, default 400x400]
+while read -r world frame size; do
+  "$fleet" run "worlds/$world.yaml" --size "${size:-400x400}" --out "$work/$world" >/dev/null
   cp "$work/$world/frames/frame_$(printf %06d "$frame").png" "$out/$world.png"
   echo "$out/$world.png (t = $((frame / 10)).$((frame % 10)) s)"
   if [ "$world" = crossing ]; then
@@ -27,4 +27,7 @@ crossing_obstacles 95
 three_robots 95
 warehouse 300
 hills 150
+corridor_swap 80 400x200
+narrow_crossing 80 400x240
+dead_end 0 400x200
 LIST

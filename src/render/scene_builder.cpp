@@ -154,7 +154,9 @@ Scene SceneBuilder::build() const {
     robot.centre = {p.x(), p.y(), r.size / 2 + groundAt(p.x(), p.y())};
     robot.size = {r.size, r.size, r.size};
     robot.color = toRgba(r.color);
-    robot.outlined = agent->mode() == RobotMode::Halted || agent->mode() == RobotMode::Unreachable;
+    robot.outlined = agent->mode() == RobotMode::Halted ||
+                     agent->mode() == RobotMode::Unreachable ||
+                     agent->mode() == RobotMode::Deadlocked;
     scene.boxes.push_back(robot);
 
     const auto& paths = agent->paths();

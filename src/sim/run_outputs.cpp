@@ -38,7 +38,8 @@ std::string summaryJson(const RunSummary& s) {
                       {"path_length", r.pathLength},
                       {"idle_time", r.idleTime},
                       {"replans", r.replans},
-                      {"halts", halts}});
+                      {"halts", halts},
+                      {"waits_for", r.waitsFor}});
   }
   Json groups = Json::array();
   for (const GroupSummary& g : s.groups) {

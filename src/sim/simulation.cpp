@@ -124,6 +124,21 @@ void Simulation::coordinate() {
     g.performanceIndex = p.performanceIndex;
     summary_.groups.push_back(std::move(g));
   }
+  for (const auto& agent : agents_) {
+    std::vector<std::string>& waitsFor = summary_.robots[agent->id()].waitsFor;
+    waitsFor.clear();
+    if (agent->plannedHalts().empty()) continue;
+    const auto& group = agent->adopted().group;
+    for (const CollisionFinding& f : agent->predictedCollisions()) {
+      const int other = f.robotA == agent->id()   ? f.robotB
+                        : f.robotB == agent->id() ? f.robotA
+                                                  : -1;
+      if (other < 0 || std::find(group.begin(), group.end(), other) == group.end()) continue;
+      const std::string& name = world_.robots[other].name;
+      if (std::find(waitsFor.begin(), waitsFor.end(), name) == waitsFor.end())
+        waitsFor.push_back(name);
+    }
+  }
   summary_.deadlocked.clear();
   summary_.deadlockReason.clear();
   for (const auto& agent : agents_)

@@ -292,6 +292,27 @@ TEST(WorldErrors, NonPositiveValues) {
             "inline.yaml:1:15: grid.width: must be an integer in 1..8192, found 0");
 }
 
+TEST(WorldErrors, CoordinationStrategyAndLimits) {
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {strategy: wait}\n")),
+            "inline.yaml:4:26: coordination.strategy: expected one of combined, velocity, detour, "
+            "got 'wait'");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_exact_robots: 9}\n")),
+            "inline.yaml:4:34: coordination.max_exact_robots: must be an integer in 1..8, found 9");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {wait_bound: -1}\n")),
+            "inline.yaml:4:28: coordination.wait_bound: must be a finite number >= 0 and <= "
+            "1000000, found -1");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_detour_rounds: 1.5}\n")),
+            "inline.yaml:4:35: coordination.max_detour_rounds: expected an integer, found 1.5");
+  const WorldSpec w = parseWorld("grid: {width: 21, height: 21}\nrobots:\n  - " + kJay +
+                                     "\ncoordination: {strategy: velocity, max_expansions: 7, "
+                                     "detour_penalty: 3, max_detour_rounds: 0}\n",
+                                 "inline.yaml");
+  EXPECT_EQ(w.coordination.strategy, CoordinationSpec::Strategy::VelocityOnly);
+  EXPECT_EQ(w.coordination.maxExpansions, 7);
+  EXPECT_EQ(w.coordination.detourPenalty, 3.0);
+  EXPECT_EQ(w.coordination.maxDetourRounds, 0);
+}
+
 TEST(WorldErrors, NegativeValues) {
   EXPECT_EQ(errorOf(withRobot(kJay, "weights: {turn: -0.5}\n")),
             "inline.yaml:4:17: weights.turn: must be a finite number >= 0 and <= 1000000, found "

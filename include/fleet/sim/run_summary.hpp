@@ -24,6 +24,9 @@ struct RobotSummary {
   double idleTime = 0.0;            ///< seconds halted before arriving
   int replans = 0;                  ///< D* repairs after sensed changes
   std::vector<HaltInterval> halts;  ///< when it halted
+  /// Whom its latest planned waits yield to: the robots of its group it would have met had
+  /// nobody waited (empty when it was not told to wait).
+  std::vector<std::string> waitsFor;
 };
 
 /// One detour attempt (DESIGN.md "Detour + velocity control").
