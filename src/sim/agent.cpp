@@ -229,7 +229,7 @@ void RobotAgent::offerDetour(const DetourChoice& choice, const Vec2& position, d
 }
 
 DetourRecord RobotAgent::judgeDetour(const DetourChoice& choice, const Vec2& position, double time,
-                                     const CoordinationSpec& weights, MessageBus& bus) {
+                                     const CoordinationSpec& weights) {
   DetourRecord record;
   record.time = time;
   record.robot = choice.robot;
@@ -258,7 +258,7 @@ DetourRecord RobotAgent::judgeDetour(const DetourChoice& choice, const Vec2& pos
   if (record.accepted) {
     currentPlan_ = after;
     if (choice.robot == id_) {
-      followPath(*ownCandidate_, position, time, "detour", bus);
+      acceptedDetour_ = std::move(ownCandidate_);  // followed in settleDetour (it broadcasts)
     } else {
       candidate_->second.detourCandidate = false;
       othersPaths_[choice.robot] = candidate_->second;
@@ -269,8 +269,13 @@ DetourRecord RobotAgent::judgeDetour(const DetourChoice& choice, const Vec2& pos
   return record;
 }
 
-void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights,
-                         MessageBus& bus) {
+void RobotAgent::settleDetour(const Vec2& position, double time, MessageBus& bus) {
+  if (!acceptedDetour_) return;
+  followPath(*acceptedDetour_, position, time, "detour", bus);
+  acceptedDetour_.reset();
+}
+
+void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights) {
   proposals_.clear();
   const std::vector<RobotTrack> all = tracks(position, false);
   predicted_ = findCollisions(all, weights.safetyMargin);
@@ -311,7 +316,10 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
   }
   ownProposal_ = proposal;
   proposals_[id_] = proposal;
-  bus.broadcast(id_, time, std::move(proposal));
+}
+
+void RobotAgent::sendProposal(MessageBus& bus) {
+  bus.broadcast(id_, ownProposal_.startTime, ownProposal_);
 }
 
 double RobotAgent::adopt() {

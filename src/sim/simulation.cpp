@@ -1,8 +1,11 @@
 #include "fleet/sim/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <regex>
+#include <thread>
 
 namespace fleet {
 namespace {
@@ -28,11 +31,16 @@ bool stopped(RobotMode m) {
 
 }  // namespace
 
-Simulation::Simulation(const WorldSpec& world)
+unsigned defaultWorkerThreads() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
     : world_(world),
       physics_(std::make_unique<PhysicsWorld>(world)),
       probe_(std::make_unique<PhysicsProbe>(*physics_)),
-      bus_(static_cast<int>(world.robots.size())) {
+      bus_(static_cast<int>(world.robots.size())),
+      workerThreads_(std::max(1u, workerThreads)) {
   const double dt = world_.sim.dt;
   maxSteps_ = static_cast<std::uint64_t>(std::ceil(world_.sim.maxTime / dt - 1e-9));
   senseEvery_ = std::max<std::uint64_t>(
@@ -72,7 +80,9 @@ bool Simulation::sense(bool force) {
 
 void Simulation::coordinate() {
   const double now = time();
-  auto position = [&](std::size_t i) { return physics_->position(static_cast<int>(i)); };
+  std::vector<Vec2> positions;
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    positions.push_back(physics_->position(static_cast<int>(i)));
   const CoordinationSpec& weights = world_.coordination;
   const auto deliver = [&] {
     bus_.flush();
@@ -80,32 +90,34 @@ void Simulation::coordinate() {
   };
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     agents_[i]->beginCoordination();
-    agents_[i]->broadcastRemainingPath(position(i), now, bus_);
+    agents_[i]->broadcastRemainingPath(positions[i], now, bus_);
   }
   deliver();
   // detour phase: every agent finds the same next detour in its own team plan; the detourer
   // offers a repaired path, every agent judges it the same way, the detourer follows it if
-  // the team takes it; bounded rounds
+  // the team takes it; bounded rounds. The agents think in parallel (each touches only its
+  // own memory); what they send goes on the bus in id order.
   for (int round = 0; round < weights.maxDetourRounds; ++round) {
-    std::vector<std::optional<DetourChoice>> choices;
-    for (std::size_t i = 0; i < agents_.size(); ++i)
-      choices.push_back(agents_[i]->nextDetour(position(i), weights));
+    std::vector<std::optional<DetourChoice>> choices(agents_.size());
+    forEachAgent(
+        [&](std::size_t i) { choices[i] = agents_[i]->nextDetour(positions[i], weights); });
     if (!choices.front()) break;  // all agents agree; robot 0 speaks for the loop
     for (std::size_t i = 0; i < agents_.size(); ++i)
-      if (choices[i]) agents_[i]->offerDetour(*choices[i], position(i), now, weights, bus_);
+      if (choices[i]) agents_[i]->offerDetour(*choices[i], positions[i], now, weights, bus_);
     deliver();
+    std::vector<DetourRecord> records(agents_.size());
+    forEachAgent([&](std::size_t i) {
+      if (choices[i]) records[i] = agents_[i]->judgeDetour(*choices[i], positions[i], now, weights);
+    });
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-      if (!choices[i]) continue;
-      const DetourRecord record =
-          agents_[i]->judgeDetour(*choices[i], position(i), now, weights, bus_);
-      if (record.robot == static_cast<int>(i)) recordDetour(record);
+      agents_[i]->settleDetour(positions[i], now, bus_);
+      if (choices[i] && records[i].robot == static_cast<int>(i)) recordDetour(records[i]);
     }
     deliver();
   }
-  for (std::size_t i = 0; i < agents_.size(); ++i)
-    agents_[i]->propose(position(i), now, weights, bus_);
-  bus_.flush();
-  for (auto& agent : agents_) agent->receive(bus_);
+  forEachAgent([&](std::size_t i) { agents_[i]->propose(positions[i], now, weights); });
+  for (auto& agent : agents_) agent->sendProposal(bus_);
+  deliver();
   double total = 0.0;
   for (auto& agent : agents_) total += agent->adopt();
   summary_.performanceIndex = total;
@@ -159,6 +171,30 @@ std::string Simulation::withNames(const std::string& text) const {
     return i < world_.robots.size() ? world_.robots[i].name : id;
   };
   return m.prefix().str() + name(m[1].str()) + " and " + name(m[2].str()) + m.suffix().str();
+}
+
+void Simulation::forEachAgent(const std::function<void(std::size_t)>& f) const {
+  const std::size_t n = agents_.size();
+  const std::size_t workers = std::min<std::size_t>(workerThreads_, n);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  const auto work = [&](std::size_t w) {
+    try {
+      for (std::size_t i = next++; i < n; i = next++) f(i);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 void Simulation::recordDetour(const DetourRecord& r) {

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
 
@@ -116,6 +117,24 @@ TEST(Detour, ARobotNotInTheDeadlockCarriesOn) {
   EXPECT_TRUE(robot(s, "Cleo").reachedGoal);
   EXPECT_FALSE(robot(s, "Cleo").deadlocked);
   EXPECT_EQ(s.robotRobotContacts, 0);
+}
+
+TEST(Detour, AgentsThinkingInParallelChangeNothing) {
+  // coordination spreads the agents over threads: one or three give identical outputs
+  for (const char* name : {"narrow_crossing", "dead_end", "warehouse"}) {
+    SCOPED_TRACE(name);
+    const WorldSpec world = scenario(name);
+    std::string first;
+    for (unsigned threads : {1u, 3u}) {
+      Simulation sim(world, threads);
+      const RunSummary& s = sim.run();
+      const std::string text = summaryJson(s) + traceCsv(sim) + coordinationJson(sim);
+      if (first.empty())
+        first = text;
+      else
+        EXPECT_EQ(text, first) << threads << " threads";
+    }
+  }
 }
 
 // a random 12 x 9 world with a wall of random gaps across the middle, two robots that

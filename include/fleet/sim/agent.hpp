@@ -89,13 +89,19 @@ class RobotAgent {
   /// their neighbours) made costlier by MODIFY-COST and broadcasts the candidate path.
   void offerDetour(const DetourChoice& choice, const Vec2& position, double time,
                    const CoordinationSpec& weights, MessageBus& bus);
-  /// Detour phase: judges the candidate (if one was offered) against the plan without it; the
-  /// detourer follows an accepted candidate. Returns the record of this attempt.
+  /// Detour phase: judges the candidate (if one was offered) against the plan without it and
+  /// takes an accepted one into its picture of the team. Returns the record of this attempt.
+  /// Touches only its own memory (agents may judge in parallel).
   DetourRecord judgeDetour(const DetourChoice& choice, const Vec2& position, double time,
-                           const CoordinationSpec& weights, MessageBus& bus);
+                           const CoordinationSpec& weights);
+  /// Detour phase: the detourer follows its accepted candidate and broadcasts it.
+  void settleDetour(const Vec2& position, double time, MessageBus& bus);
   /// Coordination round 2 (seed steps 2-5): from the paths it heard, finds collisions, builds
-  /// its group's coordination diagram, searches it with D* and broadcasts the proposal.
-  void propose(const Vec2& position, double time, const CoordinationSpec& weights, MessageBus& bus);
+  /// its group's coordination diagram and searches it with D* (the team plan; robots that
+  /// cannot be helped are parked as deadlocked). Touches only its own memory.
+  void propose(const Vec2& position, double time, const CoordinationSpec& weights);
+  /// Broadcasts the proposal propose() made.
+  void sendProposal(MessageBus& bus);
   /// Coordination round 3 (seed step 6): adopts the minimum-J proposal for its group (ties:
   /// lowest proposer id) and turns its halts into time intervals. Returns the adopted J
   /// (0 when alone).
@@ -166,6 +172,7 @@ class RobotAgent {
   std::set<int> detoursTried_;                            // robots that detoured this round
   std::optional<std::pair<int, PathMessage>> candidate_;  // a detour on offer, by its robot
   std::optional<GridPlan> ownCandidate_;                  // its own offered detour
+  std::optional<GridPlan> acceptedDetour_;                // taken, to follow in settleDetour
   bool deadlocked_ = false;                               // in a blocked group, parked
   std::optional<TeamPlan> currentPlan_;                   // the plan the detour was chosen on
   mutable GroupCache groupCache_;  // a memo: group profiles of this round, by their tracks

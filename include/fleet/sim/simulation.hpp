@@ -4,6 +4,7 @@
 // together. Simulated time only: nothing here reads the wall clock.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,11 +26,16 @@ struct TraceRow {
   RobotMode mode = RobotMode::Moving;  ///< mode after the step
 };
 
+/// The machine's hardware threads (at least 1).
+unsigned defaultWorkerThreads();
+
 /// A run of one world: construct, then step() until finished() (or call run()).
 class Simulation {
  public:
   /// Builds the true world and one agent per robot; every agent plans and broadcasts.
-  explicit Simulation(const WorldSpec& world);
+  /// `workerThreads`: threads the agents think on while they coordinate (any number gives
+  /// the same results; 1 for runs that are themselves run in parallel).
+  explicit Simulation(const WorldSpec& world, unsigned workerThreads = defaultWorkerThreads());
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -68,6 +74,8 @@ class Simulation {
   void coordinate();
   void finish(const std::string& status);
   void recordDetour(const DetourRecord& record);
+  // runs f(i) for every agent index on up to workerThreads_ threads
+  void forEachAgent(const std::function<void(std::size_t)>& f) const;
   std::string withNames(const std::string& text) const;
 
   const WorldSpec& world_;
@@ -82,6 +90,7 @@ class Simulation {
   std::vector<int> dropsDone_;
   std::vector<TraceRow> trace_;
   bool recordTrace_ = true;
+  unsigned workerThreads_ = 1;
   bool finished_ = false;
   int coordinationRounds_ = 0;
   RunSummary summary_;
