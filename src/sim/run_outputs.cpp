@@ -23,6 +23,24 @@ std::string number(double v) {
   return buffer;
 }
 
+Json detoursJson(const std::vector<DetourSummary>& list) {
+  Json detours = Json::array();
+  for (const DetourSummary& d : list) {
+    detours.push_back({{"time", d.time},
+                       {"robot", d.robot},
+                       {"avoid", d.avoid},
+                       {"reason", d.reason},
+                       {"offered", d.offered},
+                       {"accepted", d.accepted},
+                       {"added_length", d.addedLength},
+                       {"cost_before", d.costBefore},
+                       {"cost_after", d.offered ? Json(d.costAfter) : Json(nullptr)},
+                       {"blocked_before", d.blockedBefore},
+                       {"blocked_after", d.offered ? Json(d.blockedAfter) : Json(nullptr)}});
+  }
+  return detours;
+}
+
 }  // namespace
 
 std::string summaryJson(const RunSummary& s) {
@@ -49,20 +67,7 @@ std::string summaryJson(const RunSummary& s) {
     group["performance_index"] = g.performanceIndex;
     groups.push_back(group);
   }
-  Json detours = Json::array();
-  for (const DetourSummary& d : s.detours) {
-    detours.push_back({{"time", d.time},
-                       {"robot", d.robot},
-                       {"avoid", d.avoid},
-                       {"reason", d.reason},
-                       {"offered", d.offered},
-                       {"accepted", d.accepted},
-                       {"added_length", d.addedLength},
-                       {"cost_before", d.costBefore},
-                       {"cost_after", d.offered ? Json(d.costAfter) : Json(nullptr)},
-                       {"blocked_before", d.blockedBefore},
-                       {"blocked_after", d.offered ? Json(d.blockedAfter) : Json(nullptr)}});
-  }
+  const Json detours = detoursJson(s.detours);
   Json deadlock = nullptr;
   if (!s.deadlocked.empty()) deadlock = {{"robots", s.deadlocked}, {"reason", s.deadlockReason}};
   const Json out = {{"world", s.world},
@@ -152,7 +157,9 @@ std::string coordinationJson(const Simulation& sim) {
   const Json out = {{"world", sim.world().name},
                     {"rounds", sim.coordinationRounds()},
                     {"collisions_if_nobody_waits", collisions},
-                    {"groups", groups}};
+                    {"groups", groups},
+                    {"detours", detoursJson(sim.summary().detours)},
+                    {"deadlocked", sim.summary().deadlocked}};
   return out.dump(2) + "\n";
 }
 
