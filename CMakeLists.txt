@@ -33,7 +33,7 @@ fleet_module(core
   DEPS Eigen3::Eigen)
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
-          src/world/yaml_reader.cpp
+          src/world/yaml_reader.cpp src/world/world_overrides.cpp
   DEPS fleet::core)
 target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning
@@ -69,14 +69,21 @@ fleet_module(render
   SOURCES src/render/image.cpp src/render/scene.cpp src/render/renderer.cpp
           src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
           src/render/frame_recorder.cpp src/render/coordination_image.cpp src/render/terrain.cpp
+          src/render/sweep_plot.cpp
   DEPS fleet::core fleet::sim fleet::coordination Threads::Threads)
 # only render/ sees GL, OSMesa, libpng and FreeType
 target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+fleet_module(sweep
+  SOURCES src/sweep/sweep_params.cpp src/sweep/sweep_results.cpp src/sweep/sweep_best.cpp
+          src/sweep/sweep_runner.cpp src/sweep/sweep_session.cpp
+  DEPS fleet::sim fleet::world Threads::Threads)
+target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
-                     src/app/validate_command.cpp src/app/run_command.cpp)
+                     src/app/validate_command.cpp src/app/run_command.cpp
+                     src/app/sweep_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fleet PRIVATE fleet::render fleet::sim fleet::planning fleet::world CLI11::CLI11
+target_link_libraries(fleet PRIVATE fleet::render fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 fleet_warnings(fleet)
 

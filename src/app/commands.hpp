@@ -26,5 +26,9 @@ Command addValidateCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 /// Registers `fleet run WORLD... [--out DIR] [--no-frames] [--check] [--junit FILE]`.
 Command addRunCommand(CLI::App& app);
+/// Registers `fleet sweep WORLD... --param NAME=SPEC... --out DIR [--jobs N] [--shard K/N]`.
+Command addSweepCommand(CLI::App& app);
+/// Registers `fleet sweep-merge DIR... --out DIR`.
+Command addSweepMergeCommand(CLI::App& app);
 
 }  // namespace fleet::app

@@ -1,0 +1,41 @@
+#pragma once
+
+// Running the configurations of a sweep: one isolated headless Simulation per run, many runs
+// on worker threads.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fleet/sweep/sweep_params.hpp"
+#include "fleet/sweep/sweep_results.hpp"
+#include "fleet/world/heightmap.hpp"
+#include "fleet/world/world_overrides.hpp"
+
+namespace fleet {
+
+/// A world file taking part in a sweep.
+struct SweepWorld {
+  std::string path;  ///< as given on the command line
+  std::string name;  ///< the world's name (key of its runs)
+  std::string text;  ///< the file's YAML text
+};
+
+/// Reads and validates a world file; throws InputError (file:line:col: field: message).
+SweepWorld loadSweepWorld(const std::string& path, const WorldLoadOptions& options);
+
+/// The overrides of one configuration.
+std::vector<WorldOverride> sweepOverrides(const std::vector<std::string>& paramNames,
+                                          const std::vector<std::string>& values);
+
+/// Runs one configuration headless (no trace, no frames, one coordination thread) and
+/// returns its row; wallSeconds is measured. Throws InputError if the values are rejected.
+RunResult runSweepConfiguration(const SweepWorld& world, const std::vector<std::string>& paramNames,
+                                const std::vector<std::string>& values,
+                                const WorldLoadOptions& options);
+
+/// Calls task(i) for i in [0, count) on `jobs` threads (each index once, in any order). The
+/// first exception a task throws stops the others taking new work and is rethrown here.
+void runInParallel(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& task);
+
+}  // namespace fleet

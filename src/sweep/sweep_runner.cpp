@@ -1,0 +1,83 @@
+#include "fleet/sweep/sweep_runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "fleet/sim/simulation.hpp"
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+
+SweepWorld loadSweepWorld(const std::string& path, const WorldLoadOptions& options) {
+  SweepWorld w;
+  w.path = path;
+  w.text = readWorldText(path);
+  w.name = parseWorld(w.text, path, options).name;
+  return w;
+}
+
+std::vector<WorldOverride> sweepOverrides(const std::vector<std::string>& paramNames,
+                                          const std::vector<std::string>& values) {
+  std::vector<WorldOverride> overrides;
+  for (std::size_t i = 0; i < paramNames.size() && i < values.size(); ++i)
+    overrides.push_back({paramNames[i], values[i]});
+  return overrides;
+}
+
+RunResult runSweepConfiguration(const SweepWorld& world, const std::vector<std::string>& paramNames,
+                                const std::vector<std::string>& values,
+                                const WorldLoadOptions& options) {
+  const auto began = std::chrono::steady_clock::now();
+  const WorldSpec spec =
+      parseWorldWithOverrides(world.text, world.path, sweepOverrides(paramNames, values), options);
+  Simulation sim(spec, /*workerThreads=*/1);
+  sim.setRecordTrace(false);
+  const RunSummary& s = sim.run();
+  RunResult r;
+  r.run = {world.name, values};
+  r.status = s.status;
+  r.makespan = s.makespan;
+  r.performanceIndex = s.performanceIndex;
+  r.robotRobotContacts = s.robotRobotContacts;
+  r.robotObstacleContacts = s.robotObstacleContacts;
+  for (const RobotSummary& robot : s.robots) {
+    r.pathLength += robot.pathLength;
+    r.idleTime += robot.idleTime;
+    r.replans += robot.replans;
+  }
+  for (const auto& agent : sim.agents())
+    for (const PathRecord& p : agent->paths()) r.expansions += p.expansions;
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return r;
+}
+
+void runInParallel(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto work = [&] {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= count) return;
+      try {
+        task(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const unsigned threads = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(count)));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace fleet
