@@ -1,0 +1,94 @@
+// The plan of a sweep, the checks before it runs, resuming and the final outputs, without
+// the command line.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fleet/core/diagnostic.hpp"
+#include "fleet/sweep/sweep_session.hpp"
+
+namespace fleet {
+namespace {
+
+const std::string kWorld = R"(name: tiny
+grid: {width: 6, height: 6}
+robots:
+  - {name: Jay, start: [0, 0], goal: [5, 5], speed: 1.4142135623730951}
+  - {name: Stella, start: [5, 0], goal: [0, 5], speed: 1.4142135623730951}
+)";
+
+SweepSetup setupWith(const std::vector<std::string>& params) {
+  SweepSetup s;
+  s.worlds.push_back({"tiny.yaml", "tiny", kWorld});
+  for (const std::string& p : params) s.params.push_back(parseSweepParam(p));
+  return s;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(SweepSession, PlanSizeIsTheGridAndShardsSplitIt) {
+  SweepSetup s = setupWith({"weights.turn=0:1:0.5", "coordination.idle=0,2"});
+  s.worlds.push_back({"other.yaml", "other", kWorld});
+  EXPECT_EQ(planSweep(s).runs.size(), 12u);
+  s.shard = parseShard("2/5");
+  const SweepPlan p = planSweep(s);
+  EXPECT_EQ(p.gridSize, 12u);
+  EXPECT_EQ(p.runs.size(), 3u);  // runs 2, 7, 12
+}
+
+TEST(SweepSession, RejectsDuplicateWorldsParamsAndMetrics) {
+  SweepSetup s = setupWith({"weights.turn=0,1"});
+  s.worlds.push_back(s.worlds.front());
+  EXPECT_THROW(planSweep(s), InputError);
+  EXPECT_THROW(planSweep(setupWith({"weights.turn=0", "weights.turn=1"})), InputError);
+  SweepSetup m = setupWith({"weights.turn=0"});
+  m.metric = "speed";
+  EXPECT_THROW(planSweep(m), InputError);
+}
+
+TEST(SweepSession, ChecksEveryValueBeforeRunning) {
+  const SweepSetup s = setupWith({"weights.turn=0,1,-2"});
+  try {
+    checkSweep(s, planSweep(s), {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--param weights.turn=-2"), std::string::npos);
+  }
+}
+
+TEST(SweepSession, ResumeKeepsFinishedRunsAndFinishWritesSortedOutputs) {
+  const std::string dir = ::testing::TempDir() + "sweep_session_resume";
+  std::filesystem::remove_all(dir);
+  const SweepSetup s = setupWith({"coordination.idle=0,1,2"});
+  const SweepPlan plan = planSweep(s);
+  ASSERT_TRUE(resumeSweep(dir, s, plan).empty());
+  std::vector<RunResult> rows;
+  {
+    ResultsAppender appender(dir);
+    for (std::size_t i = plan.runs.size(); i-- > 0;) {  // finish in reverse order
+      rows.push_back(runSweepConfiguration(s.worlds[0], plan.paramNames, plan.runs[i].values, {}));
+      appender.append(rows.back());
+    }
+  }
+  std::size_t dropped = 0;
+  EXPECT_EQ(resumeSweep(dir, s, plan, &dropped).size(), 3u);
+  EXPECT_EQ(dropped, 0u);
+  const SweepOutcome out = finishSweep(dir, s, plan.paramNames, rows);
+  EXPECT_EQ(out.sorted.front().run.values[0], "0");
+  const std::string csv = readFile(dir + "/results.csv");
+  EXPECT_LT(csv.find("\ntiny,0,"), csv.find("\ntiny,1,"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/best_tiny.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/best.json"));
+  // another sweep in the same directory is refused
+  const SweepSetup other = setupWith({"weights.turn=0,1"});
+  EXPECT_THROW(resumeSweep(dir, other, planSweep(other)), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fleet

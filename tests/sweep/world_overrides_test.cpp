@@ -1,0 +1,75 @@
+// Overriding world keys before validation (`--param NAME=VALUE`).
+
+#include <gtest/gtest.h>
+
+#include "fleet/core/diagnostic.hpp"
+#include "fleet/world/world_loader.hpp"
+#include "fleet/world/world_overrides.hpp"
+
+namespace fleet {
+namespace {
+
+const std::string kWorld = R"(name: tiny   # a comment
+grid: {width: 8, height: 8}
+robots:
+  - {name: Jay, start: [0, 0], goal: [7, 7]}
+  - {name: Stella, start: [7, 0], goal: [0, 7], priority: 2}
+weights: {distance: 1.0}
+)";
+
+std::string errorOf(const std::vector<WorldOverride>& overrides) {
+  try {
+    parseWorldWithOverrides(kWorld, "tiny.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WorldOverrides, SetsExistingAndNewKeysAndRobotsByName) {
+  const WorldSpec w = parseWorldWithOverrides(kWorld, "tiny.yaml",
+                                              {{"weights.turn", "0.5"},
+                                               {"weights.distance", "2"},
+                                               {"coordination.idle", "3"},
+                                               {"robots.Stella.priority", "7"},
+                                               {"coordination.strategy", "velocity"}});
+  EXPECT_DOUBLE_EQ(w.weights.turn, 0.5);
+  EXPECT_DOUBLE_EQ(w.weights.distance, 2.0);
+  EXPECT_DOUBLE_EQ(w.coordination.idle, 3.0);
+  EXPECT_DOUBLE_EQ(w.robots[1].priority, 7.0);
+  EXPECT_DOUBLE_EQ(w.robots[0].priority, 1.0);
+  EXPECT_EQ(w.name, "tiny");
+}
+
+TEST(WorldOverrides, AppliedTextIsAWorldWithTheValues) {
+  const std::string text = applyWorldOverrides(kWorld, "tiny.yaml", {{"weights.turn", "0.25"}});
+  EXPECT_DOUBLE_EQ(parseWorld(text, "best.yaml").weights.turn, 0.25);
+}
+
+TEST(WorldOverrides, ErrorsNameTheParameter) {
+  EXPECT_NE(errorOf({{"weights.trun", "1"}}).find("--param weights.trun=1"), std::string::npos);
+  EXPECT_NE(errorOf({{"weights.trun", "1"}}).find("did you mean \"turn\""), std::string::npos);
+  EXPECT_NE(errorOf({{"weight.turn", "1"}}).find("did you mean \"weights\""), std::string::npos);
+  const std::string negative = errorOf({{"coordination.idle", "1"}, {"weights.turn", "-1"}});
+  EXPECT_NE(negative.find("--param weights.turn=-1:"), std::string::npos) << negative;
+  EXPECT_EQ(negative.find("coordination.idle"), std::string::npos) << negative;
+  EXPECT_NE(errorOf({{"robots.Jy.priority", "1"}}).find("no robot named \"Jy\""),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"robots.Jay.prio", "1"}}).find("--param robots.Jay.prio=1"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"name.x", "1"}}).find("is a value"), std::string::npos);
+  EXPECT_NE(errorOf({{"weights.turn", "abc"}}).find("expected a number"), std::string::npos);
+}
+
+TEST(WorldOverrides, TheWorldsOwnErrorsKeepTheirPosition) {
+  try {
+    parseWorldWithOverrides("grid: {width: 8, height: 8}\nrobots: 3\n", "bad.yaml",
+                            {{"weights.turn", "1"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.yaml:2:", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fleet
