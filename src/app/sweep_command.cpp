@@ -21,6 +21,7 @@
 #include "fleet/render/image.hpp"
 #include "fleet/render/sweep_plot.hpp"
 #include "fleet/render/text.hpp"
+#include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/sweep/sweep_session.hpp"
 
@@ -272,13 +273,7 @@ int mergeSweeps(const MergeOptions& o) {
   if (merged.size() < plan.gridSize) std::printf(" (%zu missing)", plan.gridSize - merged.size());
   std::printf("\n");
   const SweepOutcome outcome = finishSweep(o.out, *setup, plan.paramNames, std::move(merged));
-  {
-    std::FILE* f = std::fopen((o.out + "/sweep.json").c_str(), "wb");
-    if (f == nullptr) throw std::runtime_error(o.out + "/sweep.json: cannot write");
-    const std::string text = manifestJson(*setup, plan);
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fclose(f);
-  }
+  writeFileAtomically(o.out + "/sweep.json", manifestJson(*setup, plan));
   report(o.out, *setup, plan, outcome, o.noPlots);
   return kExitOk;
 }
