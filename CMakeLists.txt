@@ -13,6 +13,13 @@ add_compile_options(-ffp-contract=off)
 
 option(FLEET_BUILD_TESTS "Build the unit tests" ON)
 option(FLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FLEET_SANITIZE)
+  # any report fails the test that caused it (no recovery from undefined behaviour)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FleetModule)

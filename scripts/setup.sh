@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Shared set-up for run.sh and test.sh: install the Debian packages Fleet needs if any is
 # missing (one apt-get update, then one install), configure once, build incrementally.
-# Source it, then call fleet_setup. BUILD_DIR (default build) and BUILD_TYPE (default Release)
-# may be set in the environment.
+# Source it, then call fleet_setup. BUILD_DIR (default build), BUILD_TYPE (default Release)
+# and FLEET_CMAKE_ARGS (extra options for the first configure) may be set in the environment.
 
 FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
                 libbenchmark-dev libeigen3-dev libbox2d-dev libosmesa6-dev libpng-dev
@@ -36,7 +36,9 @@ fleet_setup() {
   BUILD_DIR="${BUILD_DIR:-$root/build}"
   fleet_install_packages
   if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
-    cmake -S "$root" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
+    # shellcheck disable=SC2086  # FLEET_CMAKE_ARGS is a list of options
+    cmake -S "$root" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
+      ${FLEET_CMAKE_ARGS:-} >/dev/null
   fi
   cmake --build "$BUILD_DIR" -j "$(nproc)" -- --no-print-directory
 }

@@ -37,7 +37,7 @@ unsigned defaultWorkerThreads() {
 
 Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
     : world_(world),
-      physics_(std::make_unique<PhysicsWorld>(world)),
+      physics_(std::make_unique<PhysicsWorld>(world_)),
       probe_(std::make_unique<PhysicsProbe>(*physics_)),
       bus_(static_cast<int>(world.robots.size())),
       workerThreads_(std::max(1u, workerThreads)) {

@@ -78,7 +78,7 @@ class Simulation {
   void forEachAgent(const std::function<void(std::size_t)>& f) const;
   std::string withNames(const std::string& text) const;
 
-  const WorldSpec& world_;
+  WorldSpec world_;  // its own copy: the caller's may be a temporary
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<WorldProbe> probe_;
   MessageBus bus_;
