@@ -109,13 +109,31 @@ bool decodeRows(png_structp png, png_infop info, std::FILE* file, PngInfo* resul
   return true;
 }
 
+// PNG bytes in memory, read from `pos` on; `ranOut` records a read past the end.
+struct MemoryReader {
+  const std::uint8_t* data;
+  std::size_t size;
+  std::size_t pos;
+  bool ranOut;
+};
+
+void readFromMemory(png_structp png, png_bytep out, png_size_t length) {
+  auto* reader = static_cast<MemoryReader*>(png_get_io_ptr(png));
+  if (length > reader->size - reader->pos) {
+    reader->ranOut = true;
+    png_error(png, "Read Error");
+  }
+  std::memcpy(out, reader->data + reader->pos, length);
+  reader->pos += length;
+}
+
 // The setjmp frame for grayscale decoding (plain data only, see PngErrorState): the
 // image header goes to `result`, the file's sample bytes (big-endian for 16 bits) to `bytes`.
-bool decodeGrayRows(png_structp png, png_infop info, std::FILE* file, GrayImage* result,
+bool decodeGrayRows(png_structp png, png_infop info, MemoryReader* reader, GrayImage* result,
                     std::vector<std::uint8_t>* bytes, std::vector<png_bytep>* rows, char* reason,
                     std::size_t reasonSize) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, file);
+  png_set_read_fn(png, reader, readFromMemory);
   png_set_sig_bytes(png, 8);
   png_set_user_limits(png, kMaxGraySide, kMaxGraySide);
   png_read_info(png, info);
@@ -268,34 +286,41 @@ PngInfo readPng(const std::string& path) {
 GrayImage readGrayPng(const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) throw std::runtime_error(osError("cannot open PNG", path, errno));
-  png_byte signature[8] = {};
-  if (std::fread(signature, 1, sizeof signature, file) != sizeof signature ||
-      png_sig_cmp(signature, 0, sizeof signature) != 0) {
-    std::fclose(file);
-    throw std::runtime_error("not a PNG file: " + path);
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t chunk[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) {
+    bytes.insert(bytes.end(), chunk, chunk + got);
   }
+  const bool failed = std::ferror(file) != 0;
+  const int error = errno;
+  std::fclose(file);
+  if (failed) throw std::runtime_error(osError("cannot read PNG", path, error));
+  return decodeGrayPng(bytes.data(), bytes.size(), path);
+}
+
+GrayImage decodeGrayPng(const std::uint8_t* data, std::size_t size, const std::string& name) {
+  if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw std::runtime_error("not a PNG file: " + name);
   PngErrorState errorState;
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &errorState, pngError, pngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     if (png) png_destroy_read_struct(&png, nullptr, nullptr);
-    std::fclose(file);
-    throw std::runtime_error("readGrayPng: cannot create libpng structures for " + path);
+    throw std::runtime_error("readGrayPng: cannot create libpng structures for " + name);
   }
   GrayImage result;
   std::vector<std::uint8_t> bytes;
   std::vector<png_bytep> rows;
   char reason[128] = "";
-  const bool ok = decodeGrayRows(png, info, file, &result, &bytes, &rows, reason, sizeof reason);
-  const bool truncated = std::feof(file) != 0;  // libpng says only "Read Error"
+  MemoryReader reader{data, size, 8, false};
+  const bool ok = decodeGrayRows(png, info, &reader, &result, &bytes, &rows, reason, sizeof reason);
   png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(file);
-  if (!ok && truncated)
-    throw std::runtime_error("cannot read PNG " + path + ": the file ends too early (" +
+  if (!ok && reader.ranOut)  // libpng says only "Read Error"
+    throw std::runtime_error("cannot read PNG " + name + ": the file ends too early (" +
                              errorState.message + ")");
-  if (!ok) throw std::runtime_error("cannot read PNG " + path + ": " + errorState.message);
-  if (reason[0] != '\0') throw std::runtime_error("PNG " + path + ": " + reason);
+  if (!ok) throw std::runtime_error("cannot read PNG " + name + ": " + errorState.message);
+  if (reason[0] != '\0') throw std::runtime_error("PNG " + name + ": " + reason);
   const std::size_t count = static_cast<std::size_t>(result.width) * result.height;
   result.samples.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

@@ -2,6 +2,7 @@
 
 // An RGBA8 image in memory and its PNG form (libpng, only in src/render/).
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ PngInfo readPng(const std::string& path);
 /// for anything else: a missing file, colour or alpha, other bit depths, a corrupt or
 /// truncated file, more than 16384 pixels a side.
 GrayImage readGrayPng(const std::string& path);
+/// readGrayPng on PNG bytes in memory (`name` stands for the file in messages): the same
+/// checks and the same std::runtime_error messages.
+GrayImage decodeGrayPng(const std::uint8_t* data, std::size_t size, const std::string& name);
 /// Encodes an 8- or 16-bit grayscale PNG (bitDepth 8: samples must be <= 255); throws
 /// std::invalid_argument on a bad image.
 std::vector<std::uint8_t> encodeGrayPng(const GrayImage& image);

@@ -1,0 +1,28 @@
+# libFuzzer targets (FLEET_FUZZ=ON, clang): each feeds its input to one of the real parsers
+# and lets anything but the parser's own error type (a crash, a sanitizer report, another
+# exception) stop the run. README.md "Robustness" has the commands.
+function(fleet_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fleet_warnings(${name})
+endfunction()
+
+# The PNG decoder of fleet_render, built on its own: the fuzzers need nothing else of render/,
+# and the rest of it does not compile with clang 14 (src/render/sweep_plot.cpp captures a
+# structured binding in a lambda, which clang accepts from version 16).
+add_library(fleet_fuzz_png STATIC ${PROJECT_SOURCE_DIR}/src/render/image.cpp)
+target_include_directories(fleet_fuzz_png PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(fleet_fuzz_png PRIVATE PNG::PNG)
+fleet_warnings(fleet_fuzz_png)
+
+fleet_fuzzer(world_loader_fuzz SOURCES world_loader_fuzz.cpp DEPS fleet::world fleet_fuzz_png)
+fleet_fuzzer(movingai_map_fuzz SOURCES movingai_map_fuzz.cpp DEPS fleet::world)
+fleet_fuzzer(movingai_scen_fuzz SOURCES movingai_scen_fuzz.cpp DEPS fleet::world)
+fleet_fuzzer(heightmap_fuzz SOURCES heightmap_fuzz.cpp DEPS fleet::world fleet_fuzz_png)
+
+add_custom_target(fleet_fuzzers DEPENDS world_loader_fuzz movingai_map_fuzz movingai_scen_fuzz
+                                        heightmap_fuzz)

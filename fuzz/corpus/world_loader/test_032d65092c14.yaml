@@ -1,0 +1,3 @@
+grid: {width: 21, height: 21}
+robots:
+  - 

@@ -1,0 +1,1 @@
+coordination: {max_exact_robots: 9}

@@ -1,0 +1,3 @@
+}
+robots:
+  - {name: Jay, start: [1, 1], goal: [2, 2]}

@@ -1,0 +1,3 @@
+expect:
+  robots:
+    Zebedee: {reaches_goal: true}

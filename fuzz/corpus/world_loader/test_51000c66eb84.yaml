@@ -1,0 +1,3 @@
+grid: {width: 0, height: 21}
+robots:
+  - 

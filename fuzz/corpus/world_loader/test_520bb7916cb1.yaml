@@ -1,0 +1,2 @@
+robots:
+  - {name: A, start: [0, 

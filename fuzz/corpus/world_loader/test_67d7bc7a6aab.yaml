@@ -1,0 +1,1 @@
+expect: {robots: {Jay: {max_arrival_time: -2}}}

@@ -1,0 +1,3 @@
+map: {movingai: maps/none.map}
+robots:
+  - 

@@ -1,0 +1,3 @@
+name: random
+grid: {width: 12, height: 9}
+obstacles:

@@ -1,0 +1,4 @@
+expect:
+  robots:
+    Jay: {}
+    Jay: {}

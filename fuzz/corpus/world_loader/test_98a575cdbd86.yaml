@@ -1,0 +1,3 @@
+grid: {width: 9000, height: 21}
+robots:
+  - 

@@ -1,0 +1,3 @@
+expect:
+  robots:
+    Jya: {reaches_goal: true}

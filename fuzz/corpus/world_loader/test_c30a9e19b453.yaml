@@ -1,0 +1,1 @@
+expect: {robots: {Jay: {min_replans: 4, max_replans: 3}}}

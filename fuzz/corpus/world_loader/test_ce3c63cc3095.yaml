@@ -1,0 +1,3 @@
+grid: {width: 20.5, height: 21}
+robots:
+  - 

@@ -1,0 +1,1 @@
+expect: {robots: {Jay: {max_idle_time: "2"}}}

@@ -1,0 +1,1 @@
+grid: {width: 21, height: 21}

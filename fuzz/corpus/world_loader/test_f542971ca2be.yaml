@@ -1,0 +1,2 @@
+grid: {width: 21, height: 21
+robots: []
