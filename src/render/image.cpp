@@ -19,6 +19,8 @@ namespace {
 // function that made the libpng call. Only plain data lives in those frames, so nothing
 // with a destructor is skipped; the C++ exception is thrown after libpng is torn down.
 constexpr png_uint_32 kMaxGraySide = 16384;  // heightmaps: pixels a side
+// heightmaps: pixels in all (32 MB of 16-bit samples); a world grid has at most 2048x2048 cells
+constexpr std::uint64_t kMaxGrayPixels = 4096 * 4096;
 
 struct PngErrorState {
   char message[256] = "unknown libpng error";
@@ -136,6 +138,11 @@ bool decodeGrayRows(png_structp png, png_infop info, MemoryReader* reader, GrayI
   png_set_read_fn(png, reader, readFromMemory);
   png_set_sig_bytes(png, 8);
   png_set_user_limits(png, kMaxGraySide, kMaxGraySide);
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+  // fuzz builds only (FLEET_FUZZ): mutated bytes get past the checksums to the decoder
+  png_set_crc_action(png, PNG_CRC_QUIET_USE, PNG_CRC_QUIET_USE);
+  png_set_option(png, PNG_IGNORE_ADLER32, PNG_OPTION_ON);
+#endif
   png_read_info(png, info);
   const int colorType = png_get_color_type(png, info);
   const int bitDepth = png_get_bit_depth(png, info);
@@ -151,21 +158,38 @@ bool decodeGrayRows(png_structp png, png_infop info, MemoryReader* reader, GrayI
     std::snprintf(reason, reasonSize, "it has %d-bit samples, expected 8 or 16", bitDepth);
     return true;
   }
-  result->width = static_cast<int>(png_get_image_width(png, info));
-  result->height = static_cast<int>(png_get_image_height(png, info));
+  const png_uint_32 width = png_get_image_width(png, info);
+  const png_uint_32 height = png_get_image_height(png, info);
+  if (static_cast<std::uint64_t>(width) * height > kMaxGrayPixels) {
+    std::snprintf(reason, reasonSize, "it is %ux%u pixels, more than %llu in all",
+                  static_cast<unsigned>(width), static_cast<unsigned>(height),
+                  static_cast<unsigned long long>(kMaxGrayPixels));
+    return true;
+  }
+  result->width = static_cast<int>(width);
+  result->height = static_cast<int>(height);
   result->bitDepth = bitDepth;
-  png_set_interlace_handling(png);
+  const int passes = png_set_interlace_handling(png);
   png_read_update_info(png, info);
   const png_size_t rowBytes = png_get_rowbytes(png, info);
   if (rowBytes != static_cast<png_size_t>(result->width) * (bitDepth / 8)) {
     png_error(png, "unexpected row size");
   }
-  bytes->assign(rowBytes * static_cast<std::size_t>(result->height), 0);
-  rows->resize(static_cast<std::size_t>(result->height));
-  for (int y = 0; y < result->height; ++y) {
-    (*rows)[static_cast<std::size_t>(y)] = bytes->data() + rowBytes * static_cast<std::size_t>(y);
+  if (passes == 1) {
+    // row by row, the buffer growing with the rows decoded: a file that claims a large image
+    // but holds little data fails before the whole image is allocated
+    for (std::size_t y = 0; y < static_cast<std::size_t>(result->height); ++y) {
+      bytes->resize(rowBytes * (y + 1));
+      png_read_row(png, bytes->data() + rowBytes * y, nullptr);
+    }
+  } else {  // interlaced: every pass writes into the whole image
+    bytes->assign(rowBytes * static_cast<std::size_t>(result->height), 0);
+    rows->resize(static_cast<std::size_t>(result->height));
+    for (int y = 0; y < result->height; ++y) {
+      (*rows)[static_cast<std::size_t>(y)] = bytes->data() + rowBytes * static_cast<std::size_t>(y);
+    }
+    png_read_image(png, rows->data());
   }
-  png_read_image(png, rows->data());
   png_read_end(png, nullptr);
   return true;
 }

@@ -1,6 +1,7 @@
 #include "fleet/world/world_loader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,7 +15,12 @@
 namespace fleet {
 namespace {
 
-constexpr int kMaxGridSide = 8192;          // same limit as the MovingAI importer
+constexpr int kMaxGridSide = 8192;  // same limit as the MovingAI importer
+// cells of the grid (blocked + elevation: 9 bytes a cell) and cells listed by obstacles,
+// hidden obstacles and drops together (8 bytes each): a few lines of YAML must not make the
+// loader allocate gigabytes
+constexpr std::int64_t kMaxGridCells = 2048 * 2048;
+constexpr std::int64_t kMaxListedCells = 2048 * 2048;
 constexpr double kMaxWeight = 1e6;          // cost weights, priorities
 constexpr double kMaxSpeed = 1e6;           // cells per second
 constexpr double kMaxRobotSize = 100.0;     // cells
@@ -57,7 +63,9 @@ void checkInside(const Grid<std::uint8_t>& grid, const FieldNode& at, Cell c,
 }
 
 // reads {rect: [x0, y0, x1, y1]} or {cells: [[x, y], ...]}, plus an optional colour
-ObstacleSpec readObstacle(const FieldNode& node, const Grid<std::uint8_t>& grid, Rgb defaultColor) {
+// `listed` counts the cells of all obstacles read so far (at most kMaxListedCells)
+ObstacleSpec readObstacle(const FieldNode& node, const Grid<std::uint8_t>& grid, Rgb defaultColor,
+                          std::int64_t& listed) {
   const MapReader m(node, {"rect", "cells", "color"});
   const std::optional<FieldNode> rect = m.find("rect");
   const std::optional<FieldNode> cells = m.find("cells");
@@ -80,11 +88,23 @@ ObstacleSpec readObstacle(const FieldNode& node, const Grid<std::uint8_t>& grid,
                              : "y0 = " + std::to_string(lo.y) +
                                    " is greater than y1 = " + std::to_string(hi.y) +
                                    "; a rect is [x0, y0, x1, y1] with y0 <= y1");
+    const std::int64_t area =
+        (static_cast<std::int64_t>(hi.x) - lo.x + 1) * (static_cast<std::int64_t>(hi.y) - lo.y + 1);
+    if (listed + area > kMaxListedCells)
+      rect->fail("covers " + std::to_string(area) + " cells; obstacles, hidden_obstacles and " +
+                 "events may cover at most " + std::to_string(kMaxListedCells) +
+                 " listed cells in all");
+    listed += area;
     for (int y = lo.y; y <= hi.y; ++y)
       for (int x = lo.x; x <= hi.x; ++x) obstacle.cells.push_back({x, y});
   } else {
     const std::size_t n = cells->expectSequence("a list of cells [[x, y], ...]");
     if (n == 0) cells->fail("expected at least one cell [x, y]");
+    if (listed + static_cast<std::int64_t>(n) > kMaxListedCells)
+      cells->fail("lists " + std::to_string(n) + " cells; obstacles, hidden_obstacles and " +
+                  "events may cover at most " + std::to_string(kMaxListedCells) +
+                  " listed cells in all");
+    listed += static_cast<std::int64_t>(n);
     for (std::size_t i = 0; i < n; ++i) {
       const FieldNode item = cells->item(i);
       const Cell c = item.asCell();
@@ -96,17 +116,18 @@ ObstacleSpec readObstacle(const FieldNode& node, const Grid<std::uint8_t>& grid,
 }
 
 std::vector<ObstacleSpec> readObstacleList(const std::optional<FieldNode>& node,
-                                           const Grid<std::uint8_t>& grid, Rgb defaultColor) {
+                                           const Grid<std::uint8_t>& grid, Rgb defaultColor,
+                                           std::int64_t& listed) {
   std::vector<ObstacleSpec> out;
   if (!node) return out;
   const std::size_t n = node->expectSequence("a list of obstacles");
   for (std::size_t i = 0; i < n; ++i)
-    out.push_back(readObstacle(node->item(i), grid, defaultColor));
+    out.push_back(readObstacle(node->item(i), grid, defaultColor, listed));
   return out;
 }
 
 std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node,
-                                  const Grid<std::uint8_t>& grid) {
+                                  const Grid<std::uint8_t>& grid, std::int64_t& listed) {
   std::vector<DropEvent> events;
   if (!node) return events;
   const std::size_t n = node->expectSequence("a list of events");
@@ -114,7 +135,7 @@ std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node,
     const MapReader e(node->item(i), {"at", "drop"});
     DropEvent event;
     event.at = e.required("at").asNumber(NumberRange::nonNegative(kMaxTime));
-    event.obstacle = readObstacle(e.required("drop"), grid, kHiddenColor);
+    event.obstacle = readObstacle(e.required("drop"), grid, kHiddenColor, listed);
     events.push_back(std::move(event));
   }
   std::stable_sort(events.begin(), events.end(),
@@ -131,9 +152,11 @@ std::string resolveMapPath(const std::string& worldPath, const std::string& mapP
 // map: and grid: together fix the grid size, the map cells of the prior map and the cell size
 void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpec& spec) {
   std::optional<MovingAiMap> map;
+  std::optional<FieldNode> mapFile;
   if (const std::optional<FieldNode> node = top.find("map")) {
     const MapReader m(*node, {"movingai"});
     const FieldNode file = m.required("movingai");
+    mapFile = file;
     const std::string given = file.asString();
     if (given.empty()) file.fail("expected the path of a MovingAI .map file, found \"\"");
     spec.mapPath = resolveMapPath(worldPath, given);
@@ -162,6 +185,14 @@ void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpe
                       std::to_string(*side) + " of the map \"" + spec.mapPath + "\"");
       }
     }
+  }
+  if (static_cast<std::int64_t>(width) * height > kMaxGridCells) {
+    const std::string message = std::to_string(width) + "x" + std::to_string(height) + " is " +
+                                std::to_string(static_cast<std::int64_t>(width) * height) +
+                                " cells; at most " + std::to_string(kMaxGridCells) +
+                                " are allowed (2048x2048)";
+    if (map) mapFile->fail("the map \"" + spec.mapPath + "\" is " + message);
+    gridNode->fail(message);
   }
   spec.blocked = map ? std::move(map->blocked) : Grid<std::uint8_t>(width, height, 0);
   spec.elevation = Grid<double>(width, height, 0.0);
@@ -517,11 +548,13 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
   if (const std::optional<FieldNode> terrain = m.find("terrain"))
     readTerrain(*terrain, path, options, spec);
 
-  spec.obstacles = readObstacleList(m.find("obstacles"), spec.blocked, kObstacleColor);
+  std::int64_t listed = 0;  // obstacle cells listed so far
+  spec.obstacles = readObstacleList(m.find("obstacles"), spec.blocked, kObstacleColor, listed);
   for (const ObstacleSpec& o : spec.obstacles)
     for (Cell c : o.cells) spec.blocked[c] = 1;
-  spec.hiddenObstacles = readObstacleList(m.find("hidden_obstacles"), spec.blocked, kHiddenColor);
-  spec.events = readEvents(m.find("events"), spec.blocked);
+  spec.hiddenObstacles =
+      readObstacleList(m.find("hidden_obstacles"), spec.blocked, kHiddenColor, listed);
+  spec.events = readEvents(m.find("events"), spec.blocked, listed);
 
   const std::vector<RobotFields> robotFields = readRobots(m.required("robots"), spec);
   checkRobotCells(spec, robotFields);

@@ -2,3 +2,4 @@ fleet_test(world_test
   SOURCES world_loader_test.cpp world_errors_test.cpp color_test.cpp movingai_test.cpp
           world_expect_test.cpp heightmap_test.cpp hills_world_test.cpp
   DEPS fleet::world fleet::render)  # render: readGrayPng for the worlds with heightmaps
+fleet_test(fuzz_regression_test SOURCES fuzz_regression_test.cpp DEPS fleet::world fleet::render)

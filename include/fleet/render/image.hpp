@@ -49,7 +49,7 @@ PngInfo readPng(const std::string& path);
 /// Reads an 8- or 16-bit grayscale PNG (a terrain heightmap; a HeightmapReader), samples
 /// as stored, row 0 at the top. Throws std::runtime_error naming the path and the reason
 /// for anything else: a missing file, colour or alpha, other bit depths, a corrupt or
-/// truncated file, more than 16384 pixels a side.
+/// truncated file, more than 16384 pixels a side or 4096 x 4096 pixels in all.
 GrayImage readGrayPng(const std::string& path);
 /// readGrayPng on PNG bytes in memory (`name` stands for the file in messages): the same
 /// checks and the same std::runtime_error messages.
