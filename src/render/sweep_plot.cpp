@@ -202,7 +202,10 @@ Image plotSweepLine(const SweepPlot& plot, int width, int height, const TextPain
   for (std::size_t i = 0; i < n; ++i) numeric = numeric && asNumber(plot.xValues[i], xs[i]);
   if (!numeric)
     for (std::size_t i = 0; i < n; ++i) xs[i] = static_cast<double>(i);
-  const auto [yLo, yHi] = valueRange(plot.values, true);
+  // plain names, not a structured binding: lambdas below capture them (clang < 16 cannot)
+  const auto yRange = valueRange(plot.values, true);
+  const double yLo = yRange.first;
+  const double yHi = yRange.second;
   const double yStep = niceStep(yHi - yLo, 6);
   const std::vector<double> yTicks = ticksBetween(yLo, yHi, yStep);
   int yTickW = 0;

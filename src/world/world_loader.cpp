@@ -24,6 +24,7 @@ constexpr std::int64_t kMaxListedCells = 2048 * 2048;
 constexpr double kMaxWeight = 1e6;          // cost weights, priorities
 constexpr double kMaxSpeed = 1e6;           // cells per second
 constexpr double kMaxRobotSize = 100.0;     // cells
+constexpr std::size_t kMaxRobots = 1000;    // every agent coordinates the whole team
 constexpr double kMaxCellSize = 1000.0;     // metres
 constexpr double kMaxElevation = 1e5;       // metres, either sign
 constexpr double kMaxTime = 1e7;            // seconds of simulated time
@@ -300,6 +301,9 @@ struct RobotFields {
 std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
   const std::size_t n = node.expectSequence("a list of robots");
   if (n == 0) node.fail("expected at least one robot");
+  if (n > kMaxRobots) {
+    node.fail("at most " + std::to_string(kMaxRobots) + " robots, found " + std::to_string(n));
+  }
   std::vector<RobotFields> fields;
   for (std::size_t i = 0; i < n; ++i) {
     const MapReader r(node.item(i), {"name", "color", "start", "goal", "speed", "size", "priority",

@@ -313,6 +313,15 @@ TEST(WorldErrors, CoordinationStrategyAndLimits) {
   EXPECT_EQ(w.coordination.maxDetourRounds, 0);
 }
 
+TEST(WorldErrors, TooManyRobots) {
+  std::string robots;
+  for (int i = 0; i < 1001; ++i)
+    robots += "  - {name: r" + std::to_string(i) + ", start: [" + std::to_string(i % 40) + ", " +
+              std::to_string(i / 40) + "], goal: [0, 39]}\n";
+  EXPECT_EQ(errorOf("grid: {width: 40, height: 40}\nrobots:\n" + robots),
+            "inline.yaml:3:3: robots: at most 1000 robots, found 1001");
+}
+
 TEST(WorldErrors, NegativeValues) {
   EXPECT_EQ(errorOf(withRobot(kJay, "weights: {turn: -0.5}\n")),
             "inline.yaml:4:17: weights.turn: must be a finite number >= 0 and <= 1000000, found "
