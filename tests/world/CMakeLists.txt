@@ -3,3 +3,4 @@ fleet_test(world_test
           world_expect_test.cpp heightmap_test.cpp hills_world_test.cpp
   DEPS fleet::world fleet::render)  # render: readGrayPng for the worlds with heightmaps
 fleet_test(fuzz_regression_test SOURCES fuzz_regression_test.cpp DEPS fleet::world fleet::render)
+fleet_test(hostile_input_test SOURCES hostile_input_test.cpp DEPS fleet::world)
