@@ -2,8 +2,10 @@
 // exit status as a user or a script would.
 
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include <fstream>
 
 #include <cmath>
 #include <cstdio>
@@ -337,6 +339,19 @@ TEST(FleetRun, BadSizeOrViewExitsWith2) {
   const CliRun view = runFleet("run " + world + " --view sideways --out /tmp/never");
   EXPECT_EQ(view.status, 2);
   EXPECT_NE(view.err.find("--view"), std::string::npos) << view.err;
+}
+
+TEST(FleetRun, AnUnwritableOutputDirectoryIsReportedWithThePathAndTheOsError) {
+  // a regular file where the output directory should go: no signal, the path and the reason
+  const std::string blocker = ::testing::TempDir() + "fleet_run_blocker";
+  { std::ofstream(blocker) << "not a directory"; }
+  const std::string world = std::string(FLEET_SOURCE_DIR) + "/worlds/single_static.yaml";
+  for (const char* frames : {" --no-frames", ""}) {
+    const CliRun r = runFleet("run " + world + frames + " --size 32x32 --out " + blocker + "/x");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find(blocker + "/x"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
+  }
 }
 
 TEST(FleetRun, BadWorldIsRejectedBeforeAnythingRuns) {
