@@ -1,5 +1,7 @@
 #include "fleet/render/diagram_plot.hpp"
 
+#include "plot_canvas.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +12,15 @@ namespace fleet {
 
 namespace {
 
+using plot::blend;
+using plot::fillRect;
+using plot::niceStep;
+using plot::overlap;
+using plot::textAscent;
+using plot::textLineHeight;
+using plot::tickLabel;
+using plot::toByte;
+
 const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};            // text, ticks
 const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};          // plot frame
 const Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};           // grid lines
@@ -18,42 +29,6 @@ const Rgba kCollisionEdge{0.72f, 0.20f, 0.19f, 0.85f};
 const Rgba kSchedule{0.10f, 0.36f, 0.78f, 1.0f};
 const Rgba kLegendBox{1.0f, 1.0f, 1.0f, 0.92f};
 const Rgba kLegendEdge{0.75f, 0.75f, 0.77f, 1.0f};
-
-std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
-// Source-over blend of `color` with opacity color.a * coverage onto pixel (x, y), if inside.
-void blend(Image& image, int x, int y, const Rgba& color, float coverage) {
-  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-  const float a = std::clamp(color.a * coverage, 0.0f, 1.0f);
-  if (a <= 0.0f) return;
-  const float keep = 1.0f - a;
-  std::uint8_t* p = image.at(x, y);
-  p[0] = toByte(p[0] / 255.0f * keep + color.r * a);
-  p[1] = toByte(p[1] / 255.0f * keep + color.g * a);
-  p[2] = toByte(p[2] / 255.0f * keep + color.b * a);
-  p[3] = toByte(a + p[3] / 255.0f * keep);
-}
-
-// Overlap of the pixel span [i, i+1) with [a, b).
-double overlap(int i, double a, double b) {
-  return std::max(0.0, std::min(b, i + 1.0) - std::max(a, static_cast<double>(i)));
-}
-
-// Fills the real rectangle [x0, x1) x [y0, y1) with area coverage at its edges.
-void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& color) {
-  const int i0 = std::max(0, static_cast<int>(std::floor(x0)));
-  const int i1 = std::min(image.width, static_cast<int>(std::ceil(x1)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(y0)));
-  const int j1 = std::min(image.height, static_cast<int>(std::ceil(y1)));
-  for (int j = j0; j < j1; ++j) {
-    const double cy = overlap(j, y0, y1);
-    for (int i = i0; i < i1; ++i) {
-      blend(image, i, j, color, static_cast<float>(cy * overlap(i, x0, x1)));
-    }
-  }
-}
 
 // A float coverage layer, blended once so overlapping shapes don't darken each other.
 struct Mask {
@@ -93,26 +68,6 @@ void strokeSegment(Mask& mask, const Eigen::Vector2d& a, const Eigen::Vector2d& 
   }
 }
 
-// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
-double niceStep(double range, int target) {
-  const double raw = range / std::max(1, target);
-  if (!(raw > 0) || !std::isfinite(raw)) return 1.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= raw * (1 - 1e-9)) return m * p;
-  }
-  return 10.0 * p;
-}
-
-std::string tickLabel(double value, double step) {
-  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s = buf;
-  if (s == "-0") s = "0";
-  return s;
-}
-
 std::vector<double> ticks(double maxValue, double step) {
   std::vector<double> out;
   for (int k = 0; k * step <= maxValue * (1 + 1e-9); ++k) out.push_back(k * step);
@@ -144,13 +99,6 @@ void drawVertical(Image& image, const std::string& s, int x, int y, int size,
   }
 }
 
-int textAscent(int size) {
-  return static_cast<int>(std::ceil(0.93 * size));
-}
-int textHeight(int size) {
-  return static_cast<int>(std::ceil(1.17 * size));
-}
-
 }  // namespace
 
 Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPainter& text) {
@@ -170,17 +118,17 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
 
   // vertical layout first: the y ticks depend on the plot height, the left margin on them
   const int top =
-      pad + (plot.title.empty() ? textHeight(tickSize) / 2 : textHeight(titleSize) + gap);
-  const int bottom = tickLen + gap + textHeight(tickSize) +
-                     (plot.xLabel.empty() ? 0 : gap + textHeight(labelSize)) + pad;
+      pad + (plot.title.empty() ? textLineHeight(tickSize) / 2 : textLineHeight(titleSize) + gap);
+  const int bottom = tickLen + gap + textLineHeight(tickSize) +
+                     (plot.xLabel.empty() ? 0 : gap + textLineHeight(labelSize)) + pad;
   const int plotH = std::max(1, height - top - bottom);
   const double yStep = niceStep(yMax, std::clamp(plotH / (tickSize * 3), 2, 10));
   const std::vector<double> yTicks = ticks(yMax, yStep);
   int yTickWidth = 0;
   for (const double v : yTicks)
     yTickWidth = std::max(yTickWidth, text.measure(tickLabel(v, yStep), tickSize));
-  const int left =
-      pad + (plot.yLabel.empty() ? 0 : textHeight(labelSize) + gap) + yTickWidth + gap + tickLen;
+  const int left = pad + (plot.yLabel.empty() ? 0 : textLineHeight(labelSize) + gap) + yTickWidth +
+                   gap + tickLen;
   const int provisionalW = std::max(1, width - left - pad);
   const double xStep = niceStep(xMax, std::clamp(provisionalW / (tickSize * 4), 2, 10));
   const std::vector<double> xTicks = ticks(xMax, xStep);
@@ -333,8 +281,8 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   }
   if (!plot.xLabel.empty()) {
     const int tw = text.measure(plot.xLabel, labelSize);
-    const int base =
-        top + plotH + frame + tickLen + gap + textHeight(tickSize) + gap + textAscent(labelSize);
+    const int base = top + plotH + frame + tickLen + gap + textLineHeight(tickSize) + gap +
+                     textAscent(labelSize);
     text.draw(image, plot.xLabel, left + (plotW - tw) / 2, base, labelSize, kInk);
   }
   if (!plot.yLabel.empty()) {

@@ -1,5 +1,7 @@
 #include "fleet/render/sweep_plot.hpp"
 
+#include "plot_canvas.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +12,13 @@
 namespace fleet {
 namespace {
 
+using plot::blend;
+using plot::fillRect;
+using plot::niceStep;
+using plot::textAscent;
+using plot::textLineHeight;
+using plot::tickLabel;
+
 const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};
 const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};
 const Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};
@@ -17,33 +26,6 @@ const Rgba kLine{0.10f, 0.36f, 0.78f, 1.0f};
 const Rgba kIneligible{0.55f, 0.55f, 0.58f, 1.0f};
 const Rgba kBest{0.85f, 0.33f, 0.10f, 1.0f};
 const Rgba kHatchBack{0.80f, 0.80f, 0.82f, 1.0f};
-
-std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
-void blend(Image& image, int x, int y, const Rgba& c, float coverage) {
-  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-  const float a = std::clamp(c.a * coverage, 0.0f, 1.0f);
-  if (a <= 0.0f) return;
-  std::uint8_t* p = image.at(x, y);
-  p[0] = toByte(p[0] / 255.0f * (1 - a) + c.r * a);
-  p[1] = toByte(p[1] / 255.0f * (1 - a) + c.g * a);
-  p[2] = toByte(p[2] / 255.0f * (1 - a) + c.b * a);
-  p[3] = 255;
-}
-
-void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& c) {
-  for (int y = std::max(0, static_cast<int>(std::floor(y0)));
-       y < std::min(image.height, static_cast<int>(std::ceil(y1))); ++y) {
-    const double cy = std::max(0.0, std::min(y1, y + 1.0) - std::max(y0, double(y)));
-    for (int x = std::max(0, static_cast<int>(std::floor(x0)));
-         x < std::min(image.width, static_cast<int>(std::ceil(x1))); ++x) {
-      const double cx = std::max(0.0, std::min(x1, x + 1.0) - std::max(x0, double(x)));
-      blend(image, x, y, c, static_cast<float>(cx * cy));
-    }
-  }
-}
 
 // anti-aliased segment of half width hw (round caps), drawn by distance
 void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
@@ -70,23 +52,6 @@ void ring(Image& image, double cx, double cy, double r, double hw, const Rgba& c
     }
 }
 
-double niceStep(double range, int target) {
-  const double raw = range / std::max(1, target);
-  if (!(raw > 0) || !std::isfinite(raw)) return 1.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= raw * (1 - 1e-9)) return m * p;
-  return 10.0 * p;
-}
-
-std::string tickLabel(double value, double step) {
-  const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 12);
-  if (std::fabs(value) < step * 1e-9) value = 0.0;  // no "-0.0"
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
-
 std::vector<double> ticksBetween(double lo, double hi, double step) {
   std::vector<double> out;
   for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1)
@@ -100,20 +65,13 @@ bool asNumber(const std::string& s, double& v) {
   return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
 }
 
-int ascent(int size) {
-  return static_cast<int>(std::ceil(0.93 * size));
-}
-int lineHeight(int size) {
-  return static_cast<int>(std::ceil(1.17 * size));
-}
-
 // text rotated 90 degrees counter-clockwise, centred vertically on cy, left edge at x
 void drawVertical(Image& image, const std::string& s, int x, int cy, int size,
                   const TextPainter& text, const Rgba& color) {
   const int w = text.measure(s, size) + 2;
-  const int h = lineHeight(size) + 1;
+  const int h = textLineHeight(size) + 1;
   Image tmp = Image::filled(w, h, 0, 0, 0, 0);
-  text.draw(tmp, s, 1, ascent(size), size, Rgba{1, 1, 1, 1});
+  text.draw(tmp, s, 1, textAscent(size), size, Rgba{1, 1, 1, 1});
   for (int ty = 0; ty < h; ++ty)
     for (int tx = 0; tx < w; ++tx) {
       const float a = tmp.at(tx, ty)[3] / 255.0f;
@@ -167,7 +125,7 @@ void drawFrame(Image& image, const Frame& f, int t) {
 void drawTitleAndLabels(Image& image, const SweepPlot& plot, const Frame& f, int titleSize,
                         int labelSize, int xLabelBaseline, int pad, const TextPainter& text) {
   const int tw = text.measure(plot.title, titleSize);
-  text.draw(image, plot.title, f.left + (f.width - tw) / 2, pad + ascent(titleSize), titleSize,
+  text.draw(image, plot.title, f.left + (f.width - tw) / 2, pad + textAscent(titleSize), titleSize,
             kInk);
   const int xw = text.measure(plot.xLabel, labelSize);
   text.draw(image, plot.xLabel, f.left + (f.width - xw) / 2, xLabelBaseline, labelSize, kInk);
@@ -212,12 +170,12 @@ Image plotSweepLine(const SweepPlot& plot, int width, int height, const TextPain
   for (const double v : yTicks)
     yTickW = std::max(yTickW, text.measure(tickLabel(v, yStep), tickSize));
   Frame f{};
-  f.left = pad + lineHeight(labelSize) + gap + yTickW + gap + tickLen;
-  f.top = pad + lineHeight(titleSize) + gap + lineHeight(tickSize) + gap;  // title, legend
+  f.left = pad + textLineHeight(labelSize) + gap + yTickW + gap + tickLen;
+  f.top = pad + textLineHeight(titleSize) + gap + textLineHeight(tickSize) + gap;  // title, legend
   f.width = std::max(1, image.width - f.left - 2 * pad);
-  f.height =
-      std::max(1, image.height - f.top -
-                      (tickLen + gap + lineHeight(tickSize) + gap + lineHeight(labelSize) + pad));
+  f.height = std::max(
+      1, image.height - f.top -
+             (tickLen + gap + textLineHeight(tickSize) + gap + textLineHeight(labelSize) + pad));
   auto [xLo, xHi] = valueRange(xs, false);
   if (!numeric || n == 1) {
     xLo -= 0.5;
@@ -231,14 +189,14 @@ Image plotSweepLine(const SweepPlot& plot, int width, int height, const TextPain
     return f.left + (x - xLo) / (xHi - xLo) * f.width;
   };
   auto mapY = [&](double y) { return f.top + f.height - (y - yLo) / (yHi - yLo) * f.height; };
-  const int tickBaseline = f.top + f.height + frame + tickLen + gap + ascent(tickSize);
+  const int tickBaseline = f.top + f.height + frame + tickLen + gap + textAscent(tickSize);
   for (const double v : yTicks) {
     const double r = std::floor(mapY(v));
     fillRect(image, f.left, r, f.left + f.width, r + 1, kGrid);
     fillRect(image, f.left - frame - tickLen, r, f.left - frame, r + frame, kFrame);
     const std::string label = tickLabel(v, yStep);
     text.draw(image, label, f.left - frame - tickLen - gap - text.measure(label, tickSize),
-              static_cast<int>(r) + ascent(tickSize) / 2, tickSize, kInk);
+              static_cast<int>(r) + textAscent(tickSize) / 2, tickSize, kInk);
   }
   if (numeric) {
     const double xStep = niceStep(xHi - xLo, std::clamp(f.width / (tickSize * 5), 2, 10));
@@ -287,7 +245,8 @@ Image plotSweepLine(const SweepPlot& plot, int width, int height, const TextPain
             kIneligible);
   drawTitleAndLabels(
       image, plot, f, titleSize, labelSize,
-      tickBaseline + gap + lineHeight(tickSize) - ascent(tickSize) + ascent(labelSize), pad, text);
+      tickBaseline + gap + textLineHeight(tickSize) - textAscent(tickSize) + textAscent(labelSize),
+      pad, text);
   return image;
 }
 
@@ -310,14 +269,15 @@ Image plotSweepHeatMap(const SweepPlot& plot, int width, int height, const TextP
     cTickW = std::max(cTickW, text.measure(tickLabel(v, cStep), tickSize));
   for (const std::string& v : plot.yValues) yTickW = std::max(yTickW, text.measure(v, tickSize));
   const int barW = std::max(12, s / 32);
-  const int barBlock = gap * 3 + barW + tickLen + gap + cTickW + gap + lineHeight(labelSize) + pad;
+  const int barBlock =
+      gap * 3 + barW + tickLen + gap + cTickW + gap + textLineHeight(labelSize) + pad;
   Frame f{};
-  f.left = pad + lineHeight(labelSize) + gap + yTickW + gap + tickLen;
-  f.top = pad + lineHeight(titleSize) + gap + lineHeight(tickSize) + gap;  // title, legend
+  f.left = pad + textLineHeight(labelSize) + gap + yTickW + gap + tickLen;
+  f.top = pad + textLineHeight(titleSize) + gap + textLineHeight(tickSize) + gap;  // title, legend
   f.width = std::max(1, image.width - f.left - barBlock);
-  f.height =
-      std::max(1, image.height - f.top -
-                      (tickLen + gap + lineHeight(tickSize) + gap + lineHeight(labelSize) + pad));
+  f.height = std::max(
+      1, image.height - f.top -
+             (tickLen + gap + textLineHeight(tickSize) + gap + textLineHeight(labelSize) + pad));
   const double cw = static_cast<double>(f.width) / nx, ch = static_cast<double>(f.height) / ny;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
@@ -348,17 +308,17 @@ Image plotSweepHeatMap(const SweepPlot& plot, int width, int height, const TextP
     fillRect(image, x0 + cw - t, y0, x0 + cw, y0 + ch, kBest);
   }
   drawFrame(image, f, frame);
-  const int tickBaseline = f.top + f.height + frame + tickLen + gap + ascent(tickSize);
+  const int tickBaseline = f.top + f.height + frame + tickLen + gap + textAscent(tickSize);
   std::vector<double> centres;
   for (int i = 0; i < nx; ++i) centres.push_back(f.left + (i + 0.5) * cw);
   categoryLabels(image, plot.xValues, centres, tickBaseline, tickSize, text);
   const int everyY =
-      std::max(1, static_cast<int>(std::ceil(lineHeight(tickSize) / std::max(1.0, ch))));
+      std::max(1, static_cast<int>(std::ceil(textLineHeight(tickSize) / std::max(1.0, ch))));
   for (int j = 0; j < static_cast<int>(plot.yValues.size()); j += everyY) {
     const int cy = static_cast<int>(f.top + f.height - (j + 0.5) * ch);
     const std::string& label = plot.yValues[static_cast<std::size_t>(j)];
     text.draw(image, label, f.left - frame - tickLen - gap - text.measure(label, tickSize),
-              cy + ascent(tickSize) / 2, tickSize, kInk);
+              cy + textAscent(tickSize) / 2, tickSize, kInk);
   }
   // colour bar: low at the bottom
   const int bx = f.left + f.width + gap * 3;
@@ -369,7 +329,7 @@ Image plotSweepHeatMap(const SweepPlot& plot, int width, int height, const TextP
     const double r = std::floor(f.top + f.height - (v - lo) / (hi - lo) * f.height);
     fillRect(image, bx + barW + frame, r, bx + barW + frame + tickLen, r + frame, kFrame);
     text.draw(image, tickLabel(v, cStep), bx + barW + frame + tickLen + gap,
-              static_cast<int>(r) + ascent(tickSize) / 2, tickSize, kInk);
+              static_cast<int>(r) + textAscent(tickSize) / 2, tickSize, kInk);
   }
   drawVertical(image, plot.valueLabel, bx + barW + frame + tickLen + gap + cTickW + gap,
                f.top + f.height / 2, labelSize, text, kInk);
@@ -378,7 +338,8 @@ Image plotSweepHeatMap(const SweepPlot& plot, int width, int height, const TextP
             kIneligible);
   drawTitleAndLabels(
       image, plot, f, titleSize, labelSize,
-      tickBaseline + gap + lineHeight(tickSize) - ascent(tickSize) + ascent(labelSize), pad, text);
+      tickBaseline + gap + textLineHeight(tickSize) - textAscent(tickSize) + textAscent(labelSize),
+      pad, text);
   return image;
 }
 

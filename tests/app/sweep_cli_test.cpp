@@ -2,8 +2,10 @@
 // any --jobs, shards merged equal the whole sweep, resuming after a kill, bad input exits 2.
 
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "support/run_fleet.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -15,32 +17,8 @@
 namespace fleet {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun runFleet(const std::string& args) {
-  static int calls = 0;
-  const std::string errFile = ::testing::TempDir() + "sweep_cli_stderr_" +
-                              std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
-  const std::string command = std::string(FLEET_BINARY) + " " + args + " 2>" + errFile;
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  if (FILE* f = fopen(errFile.c_str(), "r")) {
-    while ((n = fread(buffer, 1, sizeof buffer, f)) > 0) r.err.append(buffer, n);
-    fclose(f);
-  }
-  std::remove(errFile.c_str());
-  return r;
-}
+using testing::CliRun;
+using testing::runFleet;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,0 +1,68 @@
+#include "plot_canvas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace fleet::plot {
+
+std::uint8_t toByte(float v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+void blend(Image& image, int x, int y, const Rgba& color, float coverage) {
+  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+  const float a = std::clamp(color.a * coverage, 0.0f, 1.0f);
+  if (a <= 0.0f) return;
+  const float keep = 1.0f - a;
+  std::uint8_t* p = image.at(x, y);
+  p[0] = toByte(p[0] / 255.0f * keep + color.r * a);
+  p[1] = toByte(p[1] / 255.0f * keep + color.g * a);
+  p[2] = toByte(p[2] / 255.0f * keep + color.b * a);
+  p[3] = toByte(a + p[3] / 255.0f * keep);
+}
+
+double overlap(int i, double a, double b) {
+  return std::max(0.0, std::min(b, i + 1.0) - std::max(a, static_cast<double>(i)));
+}
+
+void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& color) {
+  const int i0 = std::max(0, static_cast<int>(std::floor(x0)));
+  const int i1 = std::min(image.width, static_cast<int>(std::ceil(x1)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(y0)));
+  const int j1 = std::min(image.height, static_cast<int>(std::ceil(y1)));
+  for (int j = j0; j < j1; ++j) {
+    const double cy = overlap(j, y0, y1);
+    for (int i = i0; i < i1; ++i) {
+      blend(image, i, j, color, static_cast<float>(cy * overlap(i, x0, x1)));
+    }
+  }
+}
+
+double niceStep(double range, int target) {
+  const double raw = range / std::max(1, target);
+  if (!(raw > 0) || !std::isfinite(raw)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= raw * (1 - 1e-9)) return m * p;
+  }
+  return 10.0 * p;
+}
+
+std::string tickLabel(double value, double step) {
+  const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 12);
+  if (std::fabs(value) < step * 1e-9) value = 0.0;  // no "-0.0"
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+int textAscent(int size) {
+  return static_cast<int>(std::ceil(0.93 * size));
+}
+
+int textLineHeight(int size) {
+  return static_cast<int>(std::ceil(1.17 * size));
+}
+
+}  // namespace fleet::plot

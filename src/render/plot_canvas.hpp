@@ -1,0 +1,31 @@
+#pragma once
+
+// Drawing helpers shared by the CPU-drawn plots (coordination diagrams, sweep plots): pixel
+// blending, anti-aliased rectangles, axis ticks and the text metrics of the HUD font.
+
+#include <cstdint>
+#include <string>
+
+#include "fleet/render/image.hpp"
+#include "fleet/render/text.hpp"
+
+namespace fleet::plot {
+
+/// A colour channel in [0, 1] as a byte (rounded, clamped).
+std::uint8_t toByte(float v);
+/// Source-over blend of `color` with opacity color.a * coverage onto pixel (x, y), if inside.
+void blend(Image& image, int x, int y, const Rgba& color, float coverage);
+/// Overlap of the pixel span [i, i+1) with [a, b) (0 when they do not meet).
+double overlap(int i, double a, double b);
+/// Fills the real rectangle [x0, x1) x [y0, y1) with area coverage at its edges.
+void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& color);
+/// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
+double niceStep(double range, int target);
+/// A tick's text with as many decimals as `step` needs (never "-0").
+std::string tickLabel(double value, double step);
+/// Pixels from the top of a line of text of `size` to its baseline.
+int textAscent(int size);
+/// Pixels a line of text of `size` takes.
+int textLineHeight(int size);
+
+}  // namespace fleet::plot
