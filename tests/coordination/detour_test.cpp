@@ -4,18 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_tracks.hpp"
+
 #include <cmath>
 #include <vector>
 
 namespace fleet {
 namespace {
 
-std::vector<Vec2> line(Vec2 a, Vec2 b) {
-  std::vector<Vec2> pts;
-  const int n = static_cast<int>(std::lround((b - a).cwiseAbs().maxCoeff()));
-  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
-  return pts;
-}
+using testing::straightLine;
 
 CoordinationSpec spec(CoordinationSpec::Strategy strategy) {
   CoordinationSpec w;
@@ -25,8 +22,8 @@ CoordinationSpec spec(CoordinationSpec::Strategy strategy) {
 
 // Ana and Ben head-on along one row: no profile
 std::vector<RobotTrack> headOn(double anaPriority = 1.0, double benPriority = 1.0) {
-  return {makeTrack(0, line(Vec2(0, 0), Vec2(8, 0)), 1.0, 0.8, anaPriority),
-          makeTrack(1, line(Vec2(8, 0), Vec2(0, 0)), 1.0, 0.8, benPriority)};
+  return {makeTrack(0, straightLine(Vec2(0, 0), Vec2(8, 0)), 1.0, 0.8, anaPriority),
+          makeTrack(1, straightLine(Vec2(8, 0), Vec2(0, 0)), 1.0, 0.8, benPriority)};
 }
 
 TEST(ChooseDetour, TheLowerPriorityGivesWayThenTheOther) {
@@ -50,8 +47,9 @@ TEST(ChooseDetour, TheLowerPriorityGivesWayThenTheOther) {
 
 TEST(ChooseDetour, StrategiesDecideWhatCallsForADetour) {
   // the report's crossing: a one-step wait, well inside the default wait bound
-  const std::vector<RobotTrack> crossing = {makeTrack(0, line(Vec2(0, 0), Vec2(20, 20)), 1.0, 0.8),
-                                            makeTrack(1, line(Vec2(20, 0), Vec2(0, 20)), 1.0, 0.8)};
+  const std::vector<RobotTrack> crossing = {
+      makeTrack(0, straightLine(Vec2(0, 0), Vec2(20, 20)), 1.0, 0.8),
+      makeTrack(1, straightLine(Vec2(20, 0), Vec2(0, 20)), 1.0, 0.8)};
   const CoordinationSpec combined = spec(CoordinationSpec::Strategy::Combined);
   EXPECT_FALSE(chooseDetour(coordinateTeam(crossing, combined), crossing, combined, {}));
   CoordinationSpec always = combined;
@@ -72,7 +70,7 @@ TEST(AcceptDetour, FewerBlockedRobotsThenLowerCost) {
   const TeamPlan blocked = coordinateTeam(headOn(), w);
   // Ben on a parallel row two cells up: no conflict, a little longer
   const std::vector<RobotTrack> apart = {
-      makeTrack(0, line(Vec2(0, 0), Vec2(8, 0)), 1.0, 0.8),
+      makeTrack(0, straightLine(Vec2(0, 0), Vec2(8, 0)), 1.0, 0.8),
       makeTrack(1, {Vec2(8, 0), Vec2(7, 1), Vec2(6, 2), Vec2(2, 2), Vec2(1, 1), Vec2(0, 0)}, 1.0,
                 0.8)};
   const TeamPlan free = coordinateTeam(apart, w);
@@ -86,8 +84,8 @@ TEST(ParkDeadlocks, BlockedRobotsAreParkedAndTheRestPlannedAroundThem) {
   // Ana and Ben head-on; Cleo's path runs through Ben's start, where he is parked for good,
   // so she is blocked too (a cascade); Dan is far away and unaffected
   std::vector<RobotTrack> tracks = headOn();
-  tracks.push_back(makeTrack(2, line(Vec2(8, -4), Vec2(8, 4)), 1.0, 0.8));
-  tracks.push_back(makeTrack(3, line(Vec2(50, 0), Vec2(60, 0)), 1.0, 0.8));
+  tracks.push_back(makeTrack(2, straightLine(Vec2(8, -4), Vec2(8, 4)), 1.0, 0.8));
+  tracks.push_back(makeTrack(3, straightLine(Vec2(50, 0), Vec2(60, 0)), 1.0, 0.8));
   std::vector<TeamGroup> blocked;
   const TeamPlan plan =
       planWithDeadlocksParked(tracks, spec(CoordinationSpec::Strategy::Combined), blocked);

@@ -27,12 +27,7 @@ CoordinationSpec weights(double obstacle, double distance, double idle, double g
   return w;
 }
 
-std::vector<Vec2> line(Vec2 a, Vec2 b) {
-  std::vector<Vec2> pts;
-  const int n = static_cast<int>(std::lround((b - a).cwiseAbs().maxCoeff()));
-  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
-  return pts;
-}
+using testing::straightLine;
 
 // Independent check: positions every 1/20 step (linear between step samples), no two
 // footprints overlapping at any sample.
@@ -116,8 +111,8 @@ TEST(Prioritised, TheMoreImportantRobotGoesFirst) {
   // the report's crossing: Jay (0,0)->(20,20), Stella (20,0)->(0,20), meeting at (10,10)
   for (const double stellaPriority : {0.5, 2.0}) {
     const std::vector<RobotTrack> tracks = {
-        makeTrack(0, line(Vec2(0, 0), Vec2(20, 20)), 1.0, 0.8, 1.0),
-        makeTrack(1, line(Vec2(20, 0), Vec2(0, 20)), 1.0, 0.8, stellaPriority)};
+        makeTrack(0, straightLine(Vec2(0, 0), Vec2(20, 20)), 1.0, 0.8, 1.0),
+        makeTrack(1, straightLine(Vec2(20, 0), Vec2(0, 20)), 1.0, 0.8, stellaPriority)};
     const VelocityProfile p = planPrioritisedProfile(tracks, weights(0, 1, 1, 0), 1.0);
     ASSERT_TRUE(p.found);
     const std::size_t waiter = stellaPriority < 1.0 ? 1 : 0;
@@ -132,9 +127,10 @@ TEST(Prioritised, TwelveRobotsThroughALattice) {
   // horizontal path crosses every vertical one, so all twelve form one group
   std::vector<RobotTrack> tracks;
   for (int i = 0; i < 6; ++i)
-    tracks.push_back(makeTrack(i, line(Vec2(-2, 4.0 * i), Vec2(22, 4.0 * i)), 1.0, 0.8));
+    tracks.push_back(makeTrack(i, straightLine(Vec2(-2, 4.0 * i), Vec2(22, 4.0 * i)), 1.0, 0.8));
   for (int i = 0; i < 6; ++i)
-    tracks.push_back(makeTrack(6 + i, line(Vec2(4.0 * i, -2), Vec2(4.0 * i, 22)), 1.0, 0.8));
+    tracks.push_back(
+        makeTrack(6 + i, straightLine(Vec2(4.0 * i, -2), Vec2(4.0 * i, 22)), 1.0, 0.8));
   const CoordinationSpec w = weights(0, 1, 1, 0);
   const VelocityProfile p = planPrioritisedProfile(tracks, w, 1.0);
   ASSERT_TRUE(p.found);
@@ -151,8 +147,8 @@ TEST(Prioritised, ARobotParkedOnAnothersPathIsPlannedFirst) {
   // robot 0 (more important) ends on the middle of robot 1's path: with 0 first robot 1
   // could never pass, so 1 is moved to the front and 0 waits for it
   const std::vector<RobotTrack> tracks = {
-      makeTrack(0, line(Vec2(5, 6), Vec2(5, 0)), 1.0, 0.8, 2.0),
-      makeTrack(1, line(Vec2(0, 0), Vec2(10, 0)), 1.0, 0.8, 1.0)};
+      makeTrack(0, straightLine(Vec2(5, 6), Vec2(5, 0)), 1.0, 0.8, 2.0),
+      makeTrack(1, straightLine(Vec2(0, 0), Vec2(10, 0)), 1.0, 0.8, 1.0)};
   const VelocityProfile p = planPrioritisedProfile(tracks, weights(0, 1, 1, 0), 1.0);
   ASSERT_TRUE(p.found);
   EXPECT_TRUE(p.haltedSteps[1].empty());
@@ -165,7 +161,7 @@ TEST(CoordinateGroup, ExactUpToTheLimitThenPrioritised) {
   const double pi = std::acos(-1.0);
   for (int i = 0; i < 5; ++i) {
     const Vec2 dir(std::cos(pi * i / 5), std::sin(pi * i / 5));
-    tracks.push_back(makeTrack(i, line(-8.0 * dir, 8.0 * dir), 1.0, 0.8));
+    tracks.push_back(makeTrack(i, straightLine(-8.0 * dir, 8.0 * dir), 1.0, 0.8));
   }
   CoordinationSpec w = weights(0, 1, 1, 0);
   const GroupProfile five = coordinateGroup(tracks, w, 1.0);

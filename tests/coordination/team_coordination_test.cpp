@@ -13,12 +13,7 @@
 namespace fleet {
 namespace {
 
-std::vector<Vec2> line(Vec2 a, Vec2 b) {
-  std::vector<Vec2> pts;
-  const int n = static_cast<int>(std::lround((b - a).cwiseAbs().maxCoeff()));
-  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
-  return pts;
-}
+using testing::straightLine;
 
 CoordinationSpec unitWeights() {
   CoordinationSpec w;
@@ -57,11 +52,12 @@ bool teamCollisionFree(const std::vector<RobotTrack>& tracks, const TeamPlan& pl
 }
 
 TEST(TeamCoordination, FarApartPairsAreCoordinatedSeparately) {
-  const std::vector<RobotTrack> tracks = {makeTrack(0, line(Vec2(0, 0), Vec2(10, 10)), 1.0, 0.8),
-                                          makeTrack(1, line(Vec2(10, 0), Vec2(0, 10)), 1.0, 0.8),
-                                          makeTrack(2, line(Vec2(100, 0), Vec2(110, 10)), 1.0, 0.8),
-                                          makeTrack(3, line(Vec2(110, 0), Vec2(100, 10)), 1.0, 0.8),
-                                          makeTrack(4, line(Vec2(50, 50), Vec2(60, 50)), 1.0, 0.8)};
+  const std::vector<RobotTrack> tracks = {
+      makeTrack(0, straightLine(Vec2(0, 0), Vec2(10, 10)), 1.0, 0.8),
+      makeTrack(1, straightLine(Vec2(10, 0), Vec2(0, 10)), 1.0, 0.8),
+      makeTrack(2, straightLine(Vec2(100, 0), Vec2(110, 10)), 1.0, 0.8),
+      makeTrack(3, straightLine(Vec2(110, 0), Vec2(100, 10)), 1.0, 0.8),
+      makeTrack(4, straightLine(Vec2(50, 50), Vec2(60, 50)), 1.0, 0.8)};
   const TeamPlan plan = coordinateTeam(tracks, unitWeights());
   ASSERT_EQ(plan.groups.size(), 3u);
   EXPECT_EQ(plan.groups[0].robots, (std::vector<int>{0, 1}));
@@ -77,7 +73,7 @@ TEST(TeamCoordination, StepIgnoresThePartialFirstSegment) {
   // a robot caught 0.05 cells before a waypoint: the step is its full cells' 1/speed
   const std::vector<RobotTrack> tracks = {
       makeTrack(0, {Vec2(0.95, 0), Vec2(1, 0), Vec2(2, 0), Vec2(3, 0)}, 2.0, 0.8),
-      makeTrack(1, line(Vec2(0, 5), Vec2(5, 5)), 1.0, 0.8)};
+      makeTrack(1, straightLine(Vec2(0, 5), Vec2(5, 5)), 1.0, 0.8)};
   EXPECT_DOUBLE_EQ(teamStep(tracks), 0.5);
   EXPECT_DOUBLE_EQ(teamStep({makeTrack(0, {Vec2(0, 0), Vec2(0.1, 0)}, 1.0, 0.8)}), 1.0);
 }
@@ -86,9 +82,10 @@ TEST(TeamCoordination, GroupsWhoseSchedulesMeetAreMerged) {
   // Ada (0) and Ben (1) meet at (5, 0) at t = 5; Ben waits below Ada's row. Cleo (2) comes
   // along y = -1 from the right and passes x = 5 at t = 7: long after Ben if nobody waited,
   // but right where Ben waits if he does. So Cleo first forms a group of one, then is merged.
-  const std::vector<RobotTrack> tracks = {makeTrack(0, line(Vec2(0, 0), Vec2(10, 0)), 1.0, 0.8),
-                                          makeTrack(1, line(Vec2(5, -5), Vec2(5, 5)), 1.0, 0.8),
-                                          makeTrack(2, line(Vec2(12, -1), Vec2(0, -1)), 1.0, 0.8)};
+  const std::vector<RobotTrack> tracks = {
+      makeTrack(0, straightLine(Vec2(0, 0), Vec2(10, 0)), 1.0, 0.8),
+      makeTrack(1, straightLine(Vec2(5, -5), Vec2(5, 5)), 1.0, 0.8),
+      makeTrack(2, straightLine(Vec2(12, -1), Vec2(0, -1)), 1.0, 0.8)};
   const std::vector<CollisionFinding> noWait = findCollisions(tracks, 0.1);
   for (const CollisionFinding& f : noWait) EXPECT_NE(f.robotB, 2);  // Cleo meets nobody
   const TeamPlan plan = coordinateTeam(tracks, unitWeights());

@@ -1,8 +1,9 @@
 #pragma once
 
-// Random small robot paths for coordination tests.
+// Small robot paths for coordination tests: random crossings and straight lines.
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -30,6 +31,15 @@ inline std::vector<Vec2> randomCrossingPath(std::mt19937& rng, Vec2 centre) {
   std::reverse(head.begin(), head.end());
   head.insert(head.end(), tail.begin() + 1, tail.end());
   return head;
+}
+
+/// Points every cell-length step (Chebyshev) along the straight segment a -> b, both ends
+/// included.
+inline std::vector<Vec2> straightLine(Vec2 a, Vec2 b) {
+  std::vector<Vec2> pts;
+  const int n = static_cast<int>(std::lround((b - a).cwiseAbs().maxCoeff()));
+  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return pts;
 }
 
 }  // namespace fleet::testing
