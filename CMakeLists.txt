@@ -53,6 +53,7 @@ fleet_module(core
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
           src/world/yaml_reader.cpp src/world/world_overrides.cpp
+          src/world/movingai_scenario.cpp
   DEPS fleet::core)
 target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning
@@ -63,11 +64,15 @@ fleet_module(coordination
           src/coordination/coordination_diagram.cpp src/coordination/velocity_profile.cpp
           src/coordination/schedule_cost.cpp src/coordination/prioritised.cpp
           src/coordination/group_coordination.cpp src/coordination/team_coordination.cpp
-          src/coordination/detour.cpp
+          src/coordination/detour.cpp src/coordination/timed_path.cpp
+          src/coordination/reservation_table.cpp src/coordination/spacetime_planner.cpp
+          src/coordination/spacetime_team.cpp src/coordination/grid_fallback.cpp
+          src/coordination/grid_fallback_search.cpp
+          src/coordination/schedule_check.cpp
   DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms
   SOURCES src/comms/message_bus.cpp
-  DEPS fleet::core)
+  DEPS fleet::core fleet::planning fleet::coordination)
 fleet_module(sensing
   SOURCES src/sensing/sensor.cpp
   DEPS fleet::core)
@@ -80,7 +85,7 @@ fleet_module(control
   DEPS fleet::core)
 fleet_module(sim
   SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
-          src/sim/expectations.cpp
+          src/sim/expectations.cpp src/sim/schedule_recorder.cpp
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
@@ -100,7 +105,7 @@ target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
                      src/app/validate_command.cpp src/app/run_command.cpp
-                     src/app/sweep_command.cpp)
+                     src/app/sweep_command.cpp src/app/check_schedule_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fleet PRIVATE fleet::render fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json)

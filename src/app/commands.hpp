@@ -30,5 +30,7 @@ Command addRunCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 /// Registers `fleet sweep-merge DIR... --out DIR`.
 Command addSweepMergeCommand(CLI::App& app);
+/// Registers `fleet check-schedule (--map FILE.map | WORLD.yaml) SCHEDULE.json [--margin M]`.
+Command addCheckScheduleCommand(CLI::App& app);
 
 }  // namespace fleet::app

@@ -13,8 +13,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Fleet: multi-robot planning with Stentz's D* and coordination diagrams", "fleet"};
   app.set_version_flag("--version", "fleet 0.1.0");
   app.require_subcommand(1);
-  const Command commands[] = {addValidateCommand(app), addPlanCommand(app), addRunCommand(app),
-                              addSweepCommand(app), addSweepMergeCommand(app)};
+  const Command commands[] = {addValidateCommand(app),   addPlanCommand(app),
+                              addRunCommand(app),        addSweepCommand(app),
+                              addSweepMergeCommand(app), addCheckScheduleCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

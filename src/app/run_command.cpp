@@ -23,6 +23,7 @@
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
+#include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet::app {
@@ -37,7 +38,36 @@ struct RunOptions {
   std::string size;  // WxH, default the world's render size
   std::string view;  // perspective | top, default the world's
   bool video = false;
+  std::string map;  // --map/--scen/--agents/--offset: a MovingAI instance instead of worlds
+  std::string scen;
+  int agents = 0;
+  int offset = 0;
+  bool instance = false;  // any of the four was given
 };
+
+// the worlds to run: the files given, or the MovingAI instance of --map/--scen/--agents
+std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::string>& sources) {
+  if (!o.instance) {
+    if (o.worlds.empty()) argumentError("run", "give WORLD.yaml... or --map, --scen and --agents");
+    std::vector<WorldSpec> worlds;
+    for (const std::string& path : o.worlds) worlds.push_back(loadWorldFile(path));
+    sources = o.worlds;
+    return worlds;
+  }
+  if (!o.worlds.empty())
+    argumentError("--map", "give either world files or --map/--scen, not both");
+  if (o.map.empty())
+    argumentError("--map", "--scen and --agents need a MovingAI map --map FILE.map");
+  if (o.scen.empty())
+    argumentError("--scen", "--map and --agents need a scenario --scen FILE.scen");
+  if (o.agents < 1 || o.agents > 1000)
+    argumentError("--agents",
+                  "expected a number of robots in 1..1000, got " + std::to_string(o.agents));
+  if (o.offset < 0)
+    argumentError("--offset", "expected a row number >= 0, got " + std::to_string(o.offset));
+  sources = {o.scen};
+  return {loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)};
+}
 
 // "WxH" -> (w, h); throws an InputError naming --size
 std::pair<int, int> parseSize(const std::string& text) {
@@ -118,14 +148,15 @@ void printSummary(const RunSummary& s, double wallSeconds, const std::string& di
       std::printf("%s\n", d.offered ? "offered, not better" : "none found");
   }
   if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
-  std::printf("  outputs: %s/summary.json, trace.csv, paths.json, coordination.json\n",
-              dir.c_str());
+  std::printf(
+      "  outputs: %s/summary.json, trace.csv, paths.json, coordination.json, schedule.json\n",
+      dir.c_str());
 }
 
 int runWorlds(const RunOptions& o) {
   // load every world first: a bad file stops the batch before anything runs
-  std::vector<WorldSpec> worlds;
-  for (const std::string& path : o.worlds) worlds.push_back(loadWorldFile(path));
+  std::vector<std::string> sources;
+  const std::vector<WorldSpec> worlds = loadRunWorlds(o, sources);
   std::vector<CheckedRun> checked;
   bool allHold = true;
   for (std::size_t i = 0; i < worlds.size(); ++i) {
@@ -159,7 +190,7 @@ int runWorlds(const RunOptions& o) {
       std::printf("  coordination diagram: %s/coordination.png\n", dir.c_str());
     if (o.video && frames) writeVideo(dir, frameOptions.fps);
     if (o.check) {
-      CheckedRun run{world.name, o.worlds[i], sim.summary(), {}, world.expect.present};
+      CheckedRun run{world.name, sources[i], sim.summary(), {}, world.expect.present};
       if (world.expect.present) run.failures = checkExpectations(world.expect, sim.summary());
       if (!world.expect.present) {
         std::printf("  check: no expect: block in the world\n");
@@ -183,10 +214,17 @@ int runWorlds(const RunOptions& o) {
 
 Command addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run",
-                                 "Simulate worlds headless; write summary.json, "
-                                 "trace.csv and paths.json");
+                                 "Simulate worlds (or a MovingAI instance) headless; write "
+                                 "summary.json, trace.csv, paths.json and schedule.json");
   auto o = std::make_shared<RunOptions>();
-  cmd->add_option("worlds", o->worlds, "World files (.yaml)")->required();
+  cmd->add_option("worlds", o->worlds, "World files (.yaml)");
+  const CLI::Option* instance[] = {
+      cmd->add_option("--map", o->map, "A MovingAI .map to run instead of world files"),
+      cmd->add_option("--scen", o->scen, "The MovingAI .scen whose rows become the robots"),
+      cmd->add_option("--agents", o->agents,
+                      "Robots: that many rows of --scen (distinct starts and goals)"),
+      cmd->add_option("--offset", o->offset,
+                      "First --scen row used (0: the row after `version 1`; default 0)")};
   cmd->add_option("--out", o->out,
                   "Output directory (default renders/<world>; with several worlds, "
                   "DIR/<world>)");
@@ -198,7 +236,8 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--view", o->view, "Camera: perspective (3/4, default) or top")
       ->check(CLI::IsMember({"perspective", "top"}));
   cmd->add_flag("--video", o->video, "Also write run.mp4 with ffmpeg (if installed)");
-  return {cmd, [o] {
+  return {cmd, [o, instance] {
+            for (const CLI::Option* option : instance) o->instance = o->instance || option->count();
             if (!o->junit.empty()) o->check = true;
             if (o->noFrames && o->video)
               argumentError("--video", "needs frames (drop --no-frames)");

@@ -30,10 +30,11 @@ void PathFollower::setPath(std::vector<Vec2> waypoints) {
   progress_ = 0.0;
 }
 
-Vec2 PathFollower::command(const Vec2& position, double dt, bool halted) {
+Vec2 PathFollower::command(const Vec2& position, double dt, bool halted, double stopAt) {
   if (halted || done() || dt <= 0.0) return Vec2::Zero();  // dt <= 0: nothing to command
   double next = progress_ + speed_ * dt;
   if (next >= length_ - kEndSnap) next = length_;
+  if (next > stopAt) next = std::max(progress_, stopAt);
   const Vec2 offset = pointAt(next) - position;
   if (offset.norm() > speed_ * dt + kTrackingMargin) {
     // pushed off the path (a contact): head back to where it should be, at the fixed speed,

@@ -31,11 +31,25 @@ GridPlan GridPlanner::plan(Cell from, int heading, std::uint64_t limit) {
   return result;
 }
 
+std::shared_ptr<const CostToGo> GridPlanner::costToGo() {
+  if (costToGo_) return costToGo_;
+  if (graph_.contains(goal_))
+    while (dstar_.minKey() >= 0 && dstar_.minKey() < GridGraph::kInfinity) dstar_.processState();
+  auto snapshot = std::make_shared<CostToGo>(CostToGo{graph_, goal_, {}});
+  snapshot->h.resize(graph_.stateCount(), GridGraph::kInfinity);
+  for (std::size_t s = 0; s < snapshot->h.size(); ++s)
+    snapshot->h[s] = dstar_.h(static_cast<GridGraph::State>(s));
+  costToGo_ = std::move(snapshot);
+  return costToGo_;
+}
+
 void GridPlanner::setBlocked(std::span<const Cell> cells, bool blocked) {
+  costToGo_.reset();
   for (auto s : graph_.setBlocked(cells, blocked)) dstar_.modifyCost(s);
 }
 
 void GridPlanner::setExtraCost(std::span<const Cell> cells, double cost) {
+  costToGo_.reset();
   for (auto s : graph_.setExtraCost(cells, cost)) dstar_.modifyCost(s);
 }
 

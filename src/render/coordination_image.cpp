@@ -38,6 +38,7 @@ std::vector<DiagramPlot> coordinationPlots(const Simulation& sim, int raster) {
     const ProposalMessage& p = agent->adopted();
     // one agent per group draws it: the lowest id, whose tracks are the group's
     if (p.group.size() < 2 || p.group.front() != agent->id() || !p.found) continue;
+    if (!(p.stepSeconds > 0.0)) continue;  // planned in space-time: no diagram to draw
     const auto& tracks = agent->groupTracks();
     if (tracks.size() != p.group.size()) continue;
     const auto progress = progressPerMove(tracks, p);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/detour.hpp"
@@ -33,7 +34,9 @@ RobotAgent::RobotAgent(int id, const WorldSpec& world)
       belief_(world.blocked),
       planner_(std::make_unique<GridPlanner>(
           GridGraph(world.blocked, world.elevation, world.cellSize, world.weights), spec_.goal)),
-      follower_(spec_.speed) {}
+      follower_(spec_.speed),
+      coordination_(world.coordination),
+      pad_(1.5 * world.sim.dt) {}
 
 void RobotAgent::planInitial(double time, MessageBus& bus) {
   const GridPlan plan = planner_->plan(spec_.start);
@@ -128,7 +131,10 @@ void RobotAgent::receive(MessageBus& bus) {
 }
 
 std::vector<Vec2> RobotAgent::remaining(const Vec2& position) const {
-  const bool underway = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted;
+  // a deadlocked robot still wants its goal: space-time planning may find it a way
+  const bool underway = mode_ == RobotMode::Moving || mode_ == RobotMode::Halted ||
+                        (mode_ == RobotMode::Deadlocked &&
+                         coordination_.strategy != CoordinationSpec::Strategy::VelocityOnly);
   return underway ? follower_.remainingFrom(position) : std::vector<Vec2>{position};
 }
 
@@ -144,7 +150,22 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
     if (i > 0) distance += (points[i] - points[i - 1]).norm();
     message.path.push_back({points[i], time + distance / spec_.speed});
   }
+  if (coordination_.strategy != CoordinationSpec::Strategy::VelocityOnly) {
+    const auto [cell, heading] = spaceTimeAnchor(position);
+    message.anchor = cell;
+    message.heading = heading;
+    message.movable = mode_ != RobotMode::Unreachable && !belief_[cell];
+    if (message.movable) message.model = planner_->costToGo();
+  }
   bus.broadcast(id_, time, std::move(message));
+}
+
+std::pair<Cell, int> RobotAgent::spaceTimeAnchor(const Vec2& position) const {
+  const Cell here = cellContaining(position);
+  if ((centreOf(here) - position).norm() < 1e-6 || follower_.done() ||
+      mode_ == RobotMode::Arrived)
+    return {here, GridGraph::kNoHeading};
+  return anchor(position);
 }
 
 std::vector<RobotTrack> RobotAgent::tracks(const Vec2& position, bool withCandidate) const {
@@ -277,15 +298,56 @@ void RobotAgent::settleDetour(const Vec2& position, double time, MessageBus& bus
 
 void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights) {
   proposals_.clear();
-  const std::vector<RobotTrack> all = tracks(position, false);
-  predicted_ = findCollisions(all, weights.safetyMargin);
-  // the whole team's coordination as this agent sees it, robots of groups that have no
-  // profile even after detours parked where they stand; it proposes its own group's part
-  std::vector<TeamGroup> blocked;
-  const TeamPlan plan = currentPlan_ && currentPlan_->blockedRobots() == 0
-                            ? *currentPlan_  // what the detour phase ended with
-                            : planWithDeadlocksParked(all, weights, blocked, &groupCache_);
-  currentPlan_.reset();
+  spacetimeGroup_.clear();
+  split_.reset();
+  roundTracks_ = tracks(position, false);
+  const std::vector<RobotTrack>& all = roundTracks_;
+  if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
+    // the report's method: waits only; robots of groups without a profile parked
+    predicted_ = findCollisions(all, weights.safetyMargin);
+    std::vector<TeamGroup> blocked;
+    const TeamPlan plan = currentPlan_ && currentPlan_->blockedRobots() == 0
+                              ? *currentPlan_
+                              : planWithDeadlocksParked(all, weights, blocked, &groupCache_);
+    currentPlan_.reset();
+    proposeWaitsOnly(plan, blocked, all, time);
+    return;
+  }
+  // every agent splits the same team from the same messages: computed once
+  std::vector<int> immovable;
+  std::string key;
+  const auto put = [&key](const auto& value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  for (const RobotTrack& t : all) {
+    const bool movable = t.robot == id_ ? mode_ != RobotMode::Unreachable
+                                        : othersPaths_.at(t.robot).movable;
+    if (!movable) immovable.push_back(t.robot);
+    put(t.robot);
+    put(movable);
+    put(t.speed);
+    put(t.size);
+    put(t.priority);
+    put(t.points.size());
+    for (const Vec2& p : t.points) {
+      put(p.x());
+      put(p.y());
+    }
+  }
+  split_ = memos().splits.get(key, [&] { return splitTeam(all, weights, immovable); });
+  predicted_ = split_->diagram.predicted;
+  spacetimeGroup_ = split_->spacetime;
+  const bool mine =
+      std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
+  if (!mine) {
+    proposeWaitsOnly(split_->diagram, {}, all, time);
+    return;
+  }
+  proposeSpaceTime(all, time, weights);
+}
+
+void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGroup>& blocked,
+                                  const std::vector<RobotTrack>& all, double time) {
   ProposalMessage proposal;
   deadlocked_ = false;
   for (const TeamGroup& g : blocked)
@@ -318,18 +380,148 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
   proposals_[id_] = proposal;
 }
 
+void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
+                                  const CoordinationSpec& weights) {
+  const std::vector<int>& group = spacetimeGroup_;
+  ProposalMessage proposal;
+  proposal.group = group;
+  proposal.startTime = time;
+  proposal.method = "spacetime";
+  deadlocked_ = false;
+  groupTracks_.clear();
+  for (int r : group)
+    for (const RobotTrack& t : all)
+      if (t.robot == r) groupTracks_.push_back(t);
+  const auto rank = static_cast<int>(std::find(group.begin(), group.end(), id_) - group.begin());
+  if (rank >= weights.proposers) {
+    proposal.abstained = true;  // enough agents propose for this group
+    ownProposal_ = proposal;
+    proposals_[id_] = proposal;
+    return;
+  }
+  // the robots to plan, as their messages (and its own memory) describe them
+  std::vector<SpaceTimeRobot> robots;
+  std::vector<double> priorities;
+  for (int r : group) {
+    SpaceTimeRobot robot;
+    robot.robot = r;
+    const RobotTrack& track = groupTracks_[robots.size()];
+    robot.position = track.points.front();
+    robot.speed = track.speed;
+    robot.size = track.size;
+    robot.priority = track.priority;
+    if (r == id_) {
+      const auto [cell, heading] = spaceTimeAnchor(track.points.front());
+      robot.anchor = cell;
+      robot.heading = heading;
+      robot.model = planner_->costToGo();
+    } else {
+      const PathMessage& m = othersPaths_.at(r);
+      robot.anchor = m.anchor;
+      robot.heading = m.heading;
+      robot.model = m.model;
+    }
+    priorities.push_back(robot.priority);
+    robots.push_back(std::move(robot));
+  }
+  // everyone else keeps the schedule the waits-only plan gives it
+  std::vector<TimedPath> fixed;
+  const TeamPlan& diagram = split_->diagram;
+  for (const TeamGroup& g : diagram.groups)
+    for (std::size_t k = 0; k < g.robots.size(); ++k) {
+      if (std::find(group.begin(), group.end(), g.robots[k]) != group.end()) continue;
+      for (const RobotTrack& t : all)
+        if (t.robot == g.robots[k]) {
+          const auto& halted = g.profile.profile.haltedSteps;
+          fixed.push_back(timedPathOf(t, k < halted.size() ? halted[k] : std::vector<int>{},
+                                      time, diagram.stepSeconds));
+        }
+    }
+  SpaceTimeTeamOptions options;
+  options.startTime = time;
+  options.margin = weights.safetyMargin;
+  options.pad = pad_;
+  options.maxOrders = weights.maxOrders;
+  // proposer 0 plans in priority order (ties by id), the others in orders of their own
+  const std::vector<int> order =
+      shuffledOrder(robots, rank == 0 ? 0u : static_cast<unsigned>(id_) + 1u);
+  const SpaceTimeTeamPlan plan =
+      planTeamSpaceTime(robots, fixed, order, belief_.width(), belief_.height(), options);
+  proposal.ordersTried = plan.ordersTried;
+  double best = std::numeric_limits<double>::infinity();
+  if (plan.found) {
+    best = scheduleCostOf(plan.paths, priorities, weights);
+    proposal.schedules = plan.paths;
+    proposal.found = true;
+  } else {
+    proposal.reason = plan.reason;
+  }
+  if (split_->diagramFound) {
+    // the waits-only plan of these groups, if it is cheaper (the better J wins)
+    std::vector<TimedPath> waits;
+    for (int r : group)
+      for (const TeamGroup& g : diagram.groups)
+        for (std::size_t k = 0; k < g.robots.size(); ++k)
+          if (g.robots[k] == r)
+            waits.push_back(timedPathOf(groupTracks_[waits.size()],
+                                        g.profile.profile.haltedSteps[k], time,
+                                        diagram.stepSeconds));
+    const double j = scheduleCostOf(waits, priorities, weights);
+    if (j < best) {
+      best = j;
+      proposal.schedules = std::move(waits);
+      proposal.found = true;
+      proposal.method = "diagram";
+    }
+  }
+  proposal.performanceIndex = proposal.found ? best : 0.0;
+  ownProposal_ = proposal;
+  proposals_[id_] = proposal;
+}
+
 void RobotAgent::sendProposal(MessageBus& bus) {
   bus.broadcast(id_, ownProposal_.startTime, ownProposal_);
 }
 
 double RobotAgent::adopt() {
-  // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
-  const ProposalMessage* best = nullptr;
-  for (const auto& [sender, p] : proposals_) {
-    if (p.group != ownProposal_.group || !p.found) continue;
-    if (best == nullptr || p.performanceIndex < best->performanceIndex) best = &p;
+  const bool inSpaceTime =
+      std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
+  // the space-time group's proposals (every agent heard them): minimum J, ties lowest proposer
+  const ProposalMessage* bestSpaceTime = nullptr;
+  if (!spacetimeGroup_.empty())
+    for (const auto& [sender, p] : proposals_) {
+      if (p.group != spacetimeGroup_ || !p.found || p.abstained) continue;
+      if (bestSpaceTime == nullptr || p.performanceIndex < bestSpaceTime->performanceIndex)
+        bestSpaceTime = &p;
+    }
+  if (!spacetimeGroup_.empty() && bestSpaceTime == nullptr) {
+    adoptFallback(coordination_);
+  } else if (inSpaceTime) {
+    adopted_ = *bestSpaceTime;
+    const auto k = static_cast<std::size_t>(
+        std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
+    followSchedule(adopted_.schedules[k], adopted_.method == "diagram" ? "waits" : "spacetime");
+    if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+    deadlocked_ = false;
+  } else {
+    // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
+    const ProposalMessage* best = nullptr;
+    for (const auto& [sender, p] : proposals_) {
+      if (p.group != ownProposal_.group || !p.found) continue;
+      if (best == nullptr || p.performanceIndex < best->performanceIndex) best = &p;
+    }
+    adoptWaitsOnly(best);
   }
+  // the team's J counts each group once (by its lowest id); a robot alone adds its path's cost
+  return !adopted_.group.empty() && adopted_.group.front() == id_ && adopted_.found
+             ? adopted_.performanceIndex
+             : 0.0;
+}
+
+void RobotAgent::adoptWaitsOnly(const ProposalMessage* best) {
   plannedHalts_.clear();
+  onSchedule_ = false;
+  holds_.clear();
   adopted_ = best != nullptr ? *best : ownProposal_;
   if (deadlocked_ && (mode_ == RobotMode::Moving || mode_ == RobotMode::Halted)) {
     mode_ = RobotMode::Deadlocked;  // halted until a later round finds it a way
@@ -348,14 +540,160 @@ double RobotAgent::adopt() {
         plannedHalts_.push_back({from, to});
     }
   }
-  // the team's J counts each group once (by its lowest id); a robot alone adds its path's cost
-  return !adopted_.group.empty() && adopted_.group.front() == id_ && adopted_.found
-             ? adopted_.performanceIndex
-             : 0.0;
+}
+
+void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
+  // every agent asks the same question of the same messages: the whole team on the grid
+  std::vector<FallbackRobot> robots;
+  Grid<std::uint8_t> blocked = belief_;
+  std::string key;
+  const auto put = [&key](const auto& value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  for (const RobotTrack& t : roundTracks_) {
+    const PathMessage* m = t.robot == id_ ? nullptr : &othersPaths_.at(t.robot);
+    const bool movable = m == nullptr ? mode_ != RobotMode::Unreachable : m->movable;
+    const std::shared_ptr<const CostToGo> model =
+        m == nullptr ? (movable ? planner_->costToGo() : nullptr) : m->model;
+    if (!movable || model == nullptr) {
+      blocked[cellContaining(t.points.front())] = 1;  // halted for good: an obstacle
+      put(t.robot);
+      continue;
+    }
+    for (int y = 0; y < blocked.height(); ++y)
+      for (int x = 0; x < blocked.width(); ++x)
+        if (model->graph.isBlocked({x, y})) blocked.at(x, y) = 1;
+    FallbackRobot r;
+    r.robot = t.robot;
+    r.position = t.points.front();
+    r.start = m == nullptr ? spaceTimeAnchor(r.position).first : m->anchor;
+    r.goal = model->goal;
+    r.speed = t.speed;
+    r.size = t.size;
+    put(r.robot);
+    put(r.position.x());
+    put(r.position.y());
+    put(r.start);
+    put(r.goal);
+    put(r.speed);
+    put(r.size);
+    robots.push_back(r);
+  }
+  const double start = ownProposal_.startTime;
+  put(start);
+  for (std::uint8_t b : blocked.data()) put(b);
+  const auto plan = memos().fallbacks.get(
+      key, [&] { return planGridFallback(blocked, robots, weights.safetyMargin, start); });
+  ProposalMessage adopted;
+  adopted.startTime = start;
+  adopted.method = "fallback";
+  adopted.found = plan->found;
+  adopted.reason = plan->reason;
+  for (const FallbackRobot& r : robots) adopted.group.push_back(r.robot);
+  if (plan->found) {
+    std::vector<double> priorities;
+    for (const RobotTrack& t : roundTracks_)
+      for (const FallbackRobot& r : robots)
+        if (r.robot == t.robot) priorities.push_back(t.priority);
+    adopted.performanceIndex = scheduleCostOf(plan->paths, priorities, weights);
+    adopted.schedules = plan->paths;
+    for (std::size_t k = 0; k < robots.size(); ++k)
+      if (robots[k].robot == id_) {
+        adopted_ = adopted;
+        followSchedule(plan->paths[k], "fallback");
+        if (mode_ == RobotMode::Deadlocked)
+          mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+        deadlocked_ = false;
+        return;
+      }
+    adopted_ = adopted;  // it stands still for good; nothing to follow
+    return;
+  }
+  // no plan exists for the group: it halts where it stands; the others wait around it
+  const bool inGroup =
+      std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
+  if (inGroup) {
+    deadlocked_ = true;
+    adopted = ownProposal_;
+    adopted.found = false;
+    adopted.method = "fallback";
+    adopted.reason = plan->reason;
+    adopted.deadlocked = true;
+    adopted_ = adopted;
+    plannedHalts_.clear();
+    holds_.clear();
+    onSchedule_ = false;
+    if (mode_ == RobotMode::Moving || mode_ == RobotMode::Halted) mode_ = RobotMode::Deadlocked;
+    return;
+  }
+  std::vector<RobotTrack> parkedTracks = roundTracks_;
+  for (RobotTrack& t : parkedTracks)
+    if (std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), t.robot) !=
+        spacetimeGroup_.end())
+      t = makeTrack(t.robot, {t.points.front()}, t.speed, t.size, t.priority);
+  const auto parked = memos().parked.get(key, [&] {
+    std::vector<TeamGroup> blockedGroups;
+    return planWithDeadlocksParked(parkedTracks, weights, blockedGroups, nullptr);
+  });
+  proposeWaitsOnly(*parked, {}, parkedTracks, start);
+  adoptWaitsOnly(&ownProposal_);
+}
+
+void RobotAgent::followSchedule(const TimedPath& schedule, const char* reason) {
+  plannedHalts_.clear();
+  holds_.clear();
+  nextHold_ = 0;
+  onSchedule_ = true;
+  std::vector<Vec2> waypoints;
+  double s = 0.0;
+  for (std::size_t i = 0; i < schedule.points.size(); ++i) {
+    const TimedPoint& p = schedule.points[i];
+    if (waypoints.empty()) {
+      waypoints.push_back(p.position);
+    } else if ((p.position - waypoints.back()).norm() > 1e-12) {
+      s += (p.position - waypoints.back()).norm();
+      waypoints.push_back(p.position);
+    } else if (i > 0) {
+      // a halt here until p.time
+      holds_.push_back({s, p.time});
+      const double from = schedule.points[i - 1].time;
+      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < 1e-9)
+        plannedHalts_.back().second = p.time;
+      else
+        plannedHalts_.push_back({from, p.time});
+    }
+  }
+  const std::vector<Vec2> before = follower_.remainingFrom(waypoints.front());
+  const bool changed = before != waypoints;
+  follower_.setPath(waypoints);
+  if (changed && waypoints.size() > 1) {
+    PathRecord record;
+    record.time = schedule.points.front().time;
+    record.reason = reason;
+    for (std::size_t i = 1; i < waypoints.size(); ++i) record.cells.push_back(cellContaining(waypoints[i]));
+    record.cost = s;
+    paths_.push_back(std::move(record));
+  }
+  if (mode_ == RobotMode::Arrived && !follower_.done()) mode_ = RobotMode::Moving;
 }
 
 Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
   if (mode_ != RobotMode::Moving && mode_ != RobotMode::Halted) return Vec2::Zero();
+  if (onSchedule_) {
+    // halts of a schedule are tied to where they happen: it walks to the halt point, waits
+    // there until the halt ends (a late robot does not wait)
+    while (nextHold_ < holds_.size() && time + 1e-9 >= holds_[nextHold_].until) ++nextHold_;
+    const double stopAt = nextHold_ < holds_.size() ? holds_[nextHold_].s
+                                                    : std::numeric_limits<double>::infinity();
+    if (follower_.progress() >= stopAt - 1e-9) {
+      mode_ = RobotMode::Halted;
+      return Vec2::Zero();
+    }
+    mode_ = RobotMode::Moving;
+    const Vec2 v = follower_.command(position, dt, false, stopAt);
+    if (follower_.done()) mode_ = RobotMode::Arrived;
+    return v;
+  }
   for (const auto& [from, to] : plannedHalts_)
     if (time + 1e-9 >= from && time + 1e-9 < to) {
       mode_ = RobotMode::Halted;

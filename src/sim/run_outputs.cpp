@@ -140,6 +140,17 @@ std::string coordinationJson(const Simulation& sim) {
       names.push_back(name);
       halts[name] = i < p.haltedSteps.size() ? Json(p.haltedSteps[i]) : Json::array();
     }
+    if (!(p.stepSeconds > 0.0)) {
+      // planned in space-time (or by the fallback): schedules, no diagram
+      Json group = {{"robots", names}, {"method", p.method}};
+      if (!p.reason.empty()) group["reason"] = p.reason;
+      group.update(Json{{"found", p.found},
+                        {"start_time", p.startTime},
+                        {"orders_tried", p.ordersTried},
+                        {"performance_index", p.performanceIndex}});
+      groups.push_back(group);
+      continue;
+    }
     for (const RobotTrack& t : agent->groupTracks())
       axisSteps.push_back(stepsToArrive(t, p.stepSeconds));
     // prioritised: one two-dimensional diagram (own progress x time) per robot
@@ -161,6 +172,36 @@ std::string coordinationJson(const Simulation& sim) {
                     {"detours", detoursJson(sim.summary().detours)},
                     {"deadlocked", sim.summary().deadlocked}};
   return out.dump(2) + "\n";
+}
+
+std::string scheduleJson(const std::vector<TimedPath>& robots,
+                         const std::vector<std::string>& names) {
+  // one waypoint a line: a long run stays readable and diffable
+  std::string out = "{\n  \"robots\": [";
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const TimedPath& p = robots[i];
+    const std::string name = static_cast<std::size_t>(p.robot) < names.size()
+                                 ? names[static_cast<std::size_t>(p.robot)]
+                                 : "robot" + std::to_string(p.robot);
+    out += i == 0 ? "\n" : ",\n";
+    out += "    {\"name\": " + Json(name).dump() + ", \"size\": " + Json(p.size).dump() +
+           ", \"waypoints\": [";
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const TimedPoint& q = p.points[k];
+      out += k == 0 ? "\n" : ",\n";
+      out += "      {\"x\": " + Json(q.position.x()).dump() +
+             ", \"y\": " + Json(q.position.y()).dump() + ", \"t\": " + Json(q.time).dump() + "}";
+    }
+    out += p.points.empty() ? "]}" : "\n    ]}";
+  }
+  out += robots.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+std::string scheduleJson(const Simulation& sim) {
+  std::vector<std::string> names;
+  for (const RobotSpec& r : sim.world().robots) names.push_back(r.name);
+  return scheduleJson(sim.schedule(), names);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
@@ -189,6 +230,7 @@ void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std
   writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
   writeFileAtomically(dir + "/paths.json", pathsJson(sim));
   writeFileAtomically(dir + "/coordination.json", coordinationJson(sim));
+  writeFileAtomically(dir + "/schedule.json", scheduleJson(sim));
   writeFileAtomically(dir + "/summary.json", summaryJson(summary));
 }
 

@@ -49,6 +49,7 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
   haltStart_.assign(world_.robots.size(), -1.0);
   for (std::size_t i = 0; i < world_.robots.size(); ++i) {
     agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_));
+    agents_.back()->setMemos(&memos_);
     RobotSummary r;
     r.name = world_.robots[i].name;
     summary_.robots.push_back(r);
@@ -88,33 +89,15 @@ void Simulation::coordinate() {
     bus_.flush();
     for (auto& agent : agents_) agent->receive(bus_);
   };
+  memos_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     agents_[i]->beginCoordination();
     agents_[i]->broadcastRemainingPath(positions[i], now, bus_);
   }
   deliver();
-  // detour phase: every agent finds the same next detour in its own team plan; the detourer
-  // offers a repaired path, every agent judges it the same way, the detourer follows it if
-  // the team takes it; bounded rounds. The agents think in parallel (each touches only its
-  // own memory); what they send goes on the bus in id order.
-  for (int round = 0; round < weights.maxDetourRounds; ++round) {
-    std::vector<std::optional<DetourChoice>> choices(agents_.size());
-    forEachAgent(
-        [&](std::size_t i) { choices[i] = agents_[i]->nextDetour(positions[i], weights); });
-    if (!choices.front()) break;  // all agents agree; robot 0 speaks for the loop
-    for (std::size_t i = 0; i < agents_.size(); ++i)
-      if (choices[i]) agents_[i]->offerDetour(*choices[i], positions[i], now, weights, bus_);
-    deliver();
-    std::vector<DetourRecord> records(agents_.size());
-    forEachAgent([&](std::size_t i) {
-      if (choices[i]) records[i] = agents_[i]->judgeDetour(*choices[i], positions[i], now, weights);
-    });
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      agents_[i]->settleDetour(positions[i], now, bus_);
-      if (choices[i] && records[i].robot == static_cast<int>(i)) recordDetour(records[i]);
-    }
-    deliver();
-  }
+  // seed steps 3-5: every agent finds the collisions, splits the team into what waiting
+  // settles and what must be planned in space-time, and proposes; the agents think in
+  // parallel (each touches only its own memory and the shared memo of identical answers)
   forEachAgent([&](std::size_t i) { agents_[i]->propose(positions[i], now, weights); });
   for (auto& agent : agents_) agent->sendProposal(bus_);
   deliver();
@@ -157,7 +140,7 @@ void Simulation::coordinate() {
     if (agent->deadlocked()) {
       summary_.deadlocked.push_back(world_.robots[agent->id()].name);
       if (summary_.deadlockReason.empty())
-        summary_.deadlockReason = withNames(agent->ownProposal().reason);
+        summary_.deadlockReason = withNames(agent->adopted().reason);
     }
 }
 
@@ -237,6 +220,7 @@ void Simulation::step() {
     before[i] = physics_->position(id);
     commands[i] = agents_[i]->command(before[i], now, dt);
     physics_->setVelocity(id, commands[i]);
+    schedule_.record(now, id, before[i], commands[i]);
   }
   physics_->step(dt);
   ++steps_;
@@ -302,6 +286,16 @@ void Simulation::finish(const std::string& status) {
     else
       ++summary_.robotObstacleContacts;
   }
+}
+
+std::vector<TimedPath> Simulation::schedule() const {
+  std::vector<Vec2> positions;
+  std::vector<double> sizes;
+  for (std::size_t i = 0; i < world_.robots.size(); ++i) {
+    positions.push_back(physics_->position(static_cast<int>(i)));
+    sizes.push_back(world_.robots[i].size);
+  }
+  return schedule_.paths(time(), positions, sizes);
 }
 
 const RunSummary& Simulation::run() {

@@ -10,6 +10,7 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/movingai.hpp"
+#include "fleet/world/movingai_scenario.hpp"
 #include "world/yaml_reader.hpp"
 
 namespace fleet {
@@ -379,6 +380,34 @@ void checkRobotCells(const WorldSpec& spec, const std::vector<RobotFields>& fiel
   }
 }
 
+// scenario: {movingai, agents, offset}: the robots are rows of a MovingAI .scen on the map
+void readScenario(const FieldNode& node, const MapReader& top, const std::string& worldPath,
+                  WorldSpec& spec) {
+  const MapReader s(node, {"movingai", "agents", "offset"});
+  if (top.has("robots")) node.fail("give either \"robots\" or \"scenario\", not both");
+  if (spec.mapPath.empty()) node.fail("needs a MovingAI map: give map: {movingai: FILE.map} too");
+  const FieldNode file = s.required("movingai");
+  const std::string given = file.asString();
+  if (given.empty()) file.fail("expected the path of a MovingAI .scen file, found \"\"");
+  const std::string path = resolveMapPath(worldPath, given);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec) || !std::ifstream(path))
+    file.fail("cannot open scenario file \"" + path + "\"");
+  const FieldNode agentsNode = s.required("agents");
+  const int agents = agentsNode.asInt(1, static_cast<int>(kMaxRobots));
+  const int offset = s.integer("offset", 0, 0, kMaxCount);
+  const MovingAiScenarioFile scen = loadMovingAiScenarioFile(path);
+  spec.robots = selectScenarioRobots(scen, spec.blocked, agents, offset);
+  if (spec.robots.size() < static_cast<std::size_t>(agents))
+    agentsNode.fail("\"" + path + "\" " +
+                    scenarioShortage(scen, agents, offset, spec.robots.size()));
+  for (const RobotSpec& robot : spec.robots)
+    if (const std::optional<std::size_t> k = obstacleAt(spec.hiddenObstacles, robot.start))
+      node.fail("start cell " + cellText(robot.start) + " of " + robot.name +
+                " is inside hidden_obstacles[" + std::to_string(*k) +
+                "]; a robot cannot start inside an obstacle");
+}
+
 void readWeights(const FieldNode& node, GridWeights& w) {
   const MapReader m(node, {"distance", "slope", "obstacle", "obstacle_radius", "turn"});
   const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
@@ -393,7 +422,8 @@ void readWeights(const FieldNode& node, GridWeights& w) {
 void readCoordination(const FieldNode& node, CoordinationSpec& c) {
   const MapReader m(
       node, {"obstacle", "distance", "idle", "giveway", "safety_margin", "max_exact_robots",
-             "max_expansions", "strategy", "wait_bound", "detour_penalty", "max_detour_rounds"});
+             "max_expansions", "strategy", "wait_bound", "detour_penalty", "max_detour_rounds",
+             "max_orders", "proposers"});
   const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
   c.obstacle = m.number("obstacle", c.obstacle, weight);
   c.distance = m.number("distance", c.distance, weight);
@@ -419,6 +449,8 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
   c.detourPenalty =
       m.number("detour_penalty", c.detourPenalty, NumberRange::nonNegative(kMaxWeight));
   c.maxDetourRounds = m.integer("max_detour_rounds", c.maxDetourRounds, 0, kMaxDetourRounds);
+  c.maxOrders = m.integer("max_orders", c.maxOrders, 1, kMaxDetourRounds);
+  c.proposers = m.integer("proposers", c.proposers, 1, kMaxDetourRounds);
 }
 
 void readSim(const FieldNode& node, SimSpec& sim) {
@@ -540,7 +572,7 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
     top.fail("expected a map of world settings at the top level, found " + top.describe());
   const MapReader m(
       top, {"name", "grid", "map", "obstacles", "hidden_obstacles", "events", "terrain", "robots",
-            "weights", "coordination", "sim", "render", "expect"});
+            "scenario", "weights", "coordination", "sim", "render", "expect"});
   WorldSpec spec;
   spec.sourcePath = path;
   spec.name = std::filesystem::path(path).stem().string();
@@ -560,8 +592,11 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
       readObstacleList(m.find("hidden_obstacles"), spec.blocked, kHiddenColor, listed);
   spec.events = readEvents(m.find("events"), spec.blocked, listed);
 
-  const std::vector<RobotFields> robotFields = readRobots(m.required("robots"), spec);
-  checkRobotCells(spec, robotFields);
+  if (const std::optional<FieldNode> scenario = m.find("scenario")) {
+    readScenario(*scenario, m, path, spec);
+  } else {
+    checkRobotCells(spec, readRobots(m.required("robots"), spec));
+  }
 
   if (const std::optional<FieldNode> n = m.find("weights")) readWeights(*n, spec.weights);
   if (const std::optional<FieldNode> n = m.find("coordination"))

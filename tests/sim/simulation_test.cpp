@@ -174,16 +174,17 @@ sim: {max_time: 20}
     EXPECT_EQ(s.status, "deadlock");
     EXPECT_EQ(s.robotRobotContacts, 0);
     EXPECT_EQ(s.deadlocked, (std::vector<std::string>{"Ana", "Ben"}));
-    EXPECT_NE(s.deadlockReason.find("cannot pass each other"), std::string::npos)
+    // waiting only: no monotone path; planned together: the complete search is exhausted
+    EXPECT_NE(s.deadlockReason.find(std::string(strategy) == "velocity" ? "cannot pass each other"
+                                                                        : "no solution"),
+              std::string::npos)
         << s.deadlockReason;
     EXPECT_LT(s.time, 0.1);  // decided at t = 0, not at max_time
     for (const RobotSummary& r : s.robots) EXPECT_TRUE(r.deadlocked);
-    // a detour was looked for (none exists) unless waiting was forced
     if (std::string(strategy) != "velocity") {
-      EXPECT_FALSE(s.detours.empty());
-      for (const DetourSummary& d : s.detours) EXPECT_FALSE(d.accepted);
-    } else {
-      EXPECT_TRUE(s.detours.empty());
+      ASSERT_EQ(s.groups.size(), 1u);
+      EXPECT_EQ(s.groups[0].method, "fallback");
+      EXPECT_FALSE(s.groups[0].found);
     }
   }
 }
@@ -254,7 +255,7 @@ robots:
   EXPECT_EQ(s.robotObstacleContacts, 0);
 }
 
-TEST(Simulation, WarehouseIsCoordinatedByPriorityWithoutContacts) {
+TEST(Simulation, WarehouseIsPlannedInSpaceTimeWithoutContacts) {
   const WorldSpec world = scenario("warehouse");
   ASSERT_GE(world.robots.size(), 12u);
   ASSERT_EQ(world.blocked.width(), 64);
@@ -264,21 +265,17 @@ TEST(Simulation, WarehouseIsCoordinatedByPriorityWithoutContacts) {
   EXPECT_EQ(s.robotRobotContacts, 0);
   EXPECT_EQ(s.robotObstacleContacts, 0);
   ASSERT_FALSE(s.groups.empty());
-  bool prioritised = false;
-  double waited = 0.0;
+  bool large = false;
   for (const GroupSummary& g : s.groups) {
     EXPECT_TRUE(g.found);
     if (g.robots.size() > 4) {
-      EXPECT_EQ(g.method, "prioritised");
+      // above max_exact_robots: space-time, or the prioritised diagram's waits when cheaper
+      EXPECT_TRUE(g.method == "spacetime" || g.method == "diagram") << g.method;
+      large = true;
     }
-    prioritised = prioritised || g.method == "prioritised";
   }
-  for (const RobotSummary& r : s.robots) {
-    EXPECT_TRUE(r.reachedGoal) << r.name;
-    waited += r.idleTime;
-  }
-  EXPECT_TRUE(prioritised);
-  EXPECT_GT(waited, 0.0);  // without waiting they would collide
+  for (const RobotSummary& r : s.robots) EXPECT_TRUE(r.reachedGoal) << r.name;
+  EXPECT_TRUE(large);  // without coordination they would collide
 }
 
 TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
@@ -286,6 +283,7 @@ TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
   // summary names the method and why
   WorldSpec world = scenario("three_robots");
   world.coordination.maxExactRobots = 2;
+  world.coordination.strategy = CoordinationSpec::Strategy::VelocityOnly;  // waits only
   Simulation sim(world);
   const RunSummary& s = sim.run();
   EXPECT_EQ(s.status, "ok");

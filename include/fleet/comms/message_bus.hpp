@@ -3,11 +3,14 @@
 // Reliable broadcast between agents: the only thing agents share.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "fleet/coordination/timed_path.hpp"
 #include "fleet/core/vec2.hpp"
+#include "fleet/planning/grid_planner.hpp"
 
 namespace fleet {
 
@@ -26,6 +29,11 @@ struct PathMessage {
   double priority = 1.0;            ///< importance (give-way weight)
   bool replanned = false;           ///< true when it repairs an earlier path
   bool detourCandidate = false;     ///< an offered detour, not yet adopted
+  // what a space-time planner needs to plan the sender (seed step 2, extended)
+  Cell anchor;                          ///< the cell it plans from
+  int heading = GridGraph::kNoHeading;  ///< the heading it enters `anchor` with
+  bool movable = true;                  ///< false when it is halted for good (unreachable)
+  std::shared_ptr<const CostToGo> model;  ///< its map and exact cost to go (immutable)
 };
 
 /// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.
@@ -39,6 +47,9 @@ struct ProposalMessage {
   std::string method;                         ///< "exact", "prioritised" or "none"
   std::string reason;                         ///< why the fallback was taken (else empty)
   bool deadlocked = false;  ///< the sender's group has no profile even after detours
+  std::vector<TimedPath> schedules;  ///< space-time proposals: per group member, its schedule
+  int ordersTried = 0;               ///< priority orders its space-time search tried
+  bool abstained = false;            ///< the sender computed no proposal (not a proposer)
 };
 
 /// Any message on the bus.

@@ -3,6 +3,7 @@
 // The velocity layer: a robot moves along its path at its fixed speed or halts, switching
 // instantly (the report's assumptions 6 and 7).
 
+#include <limits>
 #include <vector>
 
 #include "fleet/core/vec2.hpp"
@@ -22,7 +23,9 @@ class PathFollower {
   /// `progress() + speed * dt` along it (never past the last waypoint, so no overshoot).
   /// Advances progress() unless halted. Small drift is corrected within the step; a robot
   /// pushed more than 0.05 cells off its path point returns to it at the fixed speed first.
-  Vec2 command(const Vec2& position, double dt, bool halted);
+  /// It never walks past `stopAt` (cells along the path): a halt planned there.
+  Vec2 command(const Vec2& position, double dt, bool halted,
+               double stopAt = std::numeric_limits<double>::infinity());
 
   /// Distance walked along the current path (cells).
   double progress() const { return progress_; }

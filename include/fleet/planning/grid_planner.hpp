@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,18 @@ struct GridPlan {
   double cost = std::numeric_limits<double>::infinity();  ///< sum of arc costs; inf if none
   std::vector<Cell> path;                                 ///< start .. goal, empty unless Found
   std::uint64_t expansions = 0;                           ///< PROCESS-STATE calls made by this call
+};
+
+/// A robot's map and its exact cost to go from every state (what a space-time planner needs
+/// to plan that robot: its graph and a consistent heuristic). Immutable once made.
+struct CostToGo {
+  GridGraph graph;        ///< the robot's belief graph when it was made
+  Cell goal;              ///< the goal cell
+  std::vector<double> h;  ///< cost from each state to the goal (+infinity when unreachable)
+  /// Cost to go from state s (+infinity outside the table).
+  double at(GridGraph::State s) const {
+    return s < h.size() ? h[s] : std::numeric_limits<double>::infinity();
+  }
 };
 
 /// One robot's D* on a grid graph towards a fixed goal: plan, learn of changed cells, repair.
@@ -40,6 +53,10 @@ class GridPlanner {
   /// on every affected state; the next plan() repairs.
   void setExtraCost(std::span<const Cell> cells, double cost);
 
+  /// Runs D* until OPEN is empty (every state's h is then its exact cost to the goal) and
+  /// returns a snapshot of the graph and those costs; the same snapshot while nothing changed.
+  std::shared_ptr<const CostToGo> costToGo();
+
   /// The graph searched.
   const GridGraph& graph() const { return graph_; }
   /// The goal cell.
@@ -51,6 +68,7 @@ class GridPlanner {
   GridGraph graph_;
   Cell goal_;
   DStar<GridGraph> dstar_;
+  std::shared_ptr<const CostToGo> costToGo_;  // cleared by every change
 };
 
 /// Sum of arc costs along a cell path, entering the first cell with `heading`; infinity if a

@@ -15,8 +15,11 @@
 #include "fleet/control/path_follower.hpp"
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/detour.hpp"
+#include "fleet/coordination/grid_fallback.hpp"
+#include "fleet/coordination/spacetime_team.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/core/grid.hpp"
+#include "fleet/core/memo.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"
 #include "fleet/sensing/sensor.hpp"
@@ -60,12 +63,28 @@ struct PathRecord {
   std::uint64_t expansions = 0;  ///< D* expansions spent making it
 };
 
+/// Answers every agent computes from the same messages, computed once per round (a pure
+/// function of its key: sharing it changes no result, only the work).
+struct TeamMemos {
+  SharedMemo<TeamSplit> splits;        ///< the waits-only plan and the space-time group
+  SharedMemo<FallbackPlan> fallbacks;  ///< the complete fallback for the whole team
+  SharedMemo<TeamPlan> parked;         ///< the waits-only plan with a deadlocked group parked
+  /// Forgets every answer (at the start of a round).
+  void clear() {
+    splits.clear();
+    fallbacks.clear();
+    parked.clear();
+  }
+};
+
 /// One robot's planner, belief and velocity layer.
 class RobotAgent {
  public:
   /// The agent of robot `id` of `world`, believing the prior map.
   RobotAgent(int id, const WorldSpec& world);
 
+  /// Shares `memos` with the other agents of the run (they must outlive it).
+  void setMemos(TeamMemos* memos) { memos_ = memos; }
   /// Robot id (index in WorldSpec::robots).
   int id() const { return id_; }
   /// Plans from the start cell and broadcasts the timed path (seed steps 1-2).
@@ -145,6 +164,21 @@ class RobotAgent {
   // the cell it plans from (the one it is heading for, or the one it left when that is now
   // blocked) and the heading it enters it with
   std::pair<Cell, int> anchor(const Vec2& position) const;
+  // the same for a space-time plan: the cell whose centre it stands on, else anchor()
+  std::pair<Cell, int> spaceTimeAnchor(const Vec2& position) const;
+  // waits-only proposal (the report's method) from a team plan
+  void proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGroup>& blocked,
+                        const std::vector<RobotTrack>& all, double time);
+  // space-time proposal for the group `spacetimeGroup_`
+  void proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
+                        const CoordinationSpec& weights);
+  // the whole team's fallback plan (memo), adopted when no space-time proposal was found
+  void adoptFallback(const CoordinationSpec& weights);
+  // follows a schedule: its positions as the path, its halts as holds
+  void followSchedule(const TimedPath& schedule, const char* reason);
+  // the adopted waits-only profile of its group turned into halt intervals
+  void adoptWaitsOnly(const ProposalMessage* best);
+  TeamMemos& memos() { return memos_ != nullptr ? *memos_ : ownMemos_; }
   // every robot's remaining path as a track
   std::vector<RobotTrack> tracks(const Vec2& position, bool withCandidate) const;
   // adopts a planned path: follower from `position`, record, broadcast
@@ -176,6 +210,21 @@ class RobotAgent {
   bool deadlocked_ = false;                               // in a blocked group, parked
   std::optional<TeamPlan> currentPlan_;                   // the plan the detour was chosen on
   mutable GroupCache groupCache_;  // a memo: group profiles of this round, by their tracks
+  CoordinationSpec coordination_;  // the world's coordination settings
+  double pad_ = 0.0;               // seconds of slack around others' schedules (execution)
+  TeamMemos* memos_ = nullptr;     // shared with the other agents of the run
+  TeamMemos ownMemos_;             // used when nobody shares
+  std::shared_ptr<const TeamSplit> split_;  // this round's split of the team
+  std::vector<int> spacetimeGroup_;         // robots planned in space-time this round
+  std::vector<RobotTrack> roundTracks_;     // every robot's track this round
+  // space-time execution: halt at `s` (cells along the path) until `until` (s)
+  struct Hold {
+    double s;
+    double until;
+  };
+  std::vector<Hold> holds_;
+  std::size_t nextHold_ = 0;
+  bool onSchedule_ = false;  // following a space-time schedule (holds), not halt intervals
 };
 
 }  // namespace fleet

@@ -1,9 +1,11 @@
 #pragma once
 
-// Writing a run's outputs: summary.json, trace.csv, paths.json. Each file is written to a
-// temporary name in the same directory and renamed, so a reader never sees half a file.
+// Writing a run's outputs: summary.json, trace.csv, paths.json, coordination.json,
+// schedule.json. Each file is written to a temporary name in the same directory and renamed,
+// so a reader never sees half a file.
 
 #include <string>
+#include <vector>
 
 #include "fleet/sim/run_summary.hpp"
 #include "fleet/sim/simulation.hpp"
@@ -22,12 +24,20 @@ std::string pathsJson(const Simulation& sim);
 /// (from the latest coordination round).
 std::string coordinationJson(const Simulation& sim);
 
+/// schedule.json text: each robot's executed motion as timed waypoints,
+/// `{"robots": [{"name", "size", "waypoints": [{"x", "y", "t"}, ...]}]}` (cells, y up;
+/// seconds), one waypoint a line; what `fleet check-schedule` reads.
+std::string scheduleJson(const std::vector<TimedPath>& robots,
+                         const std::vector<std::string>& names);
+/// schedule.json text of the simulation's robots (Simulation::schedule()).
+std::string scheduleJson(const Simulation& sim);
+
 /// Writes `text` to `path` atomically (temporary file + rename); throws std::runtime_error
 /// naming the path and the OS error on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 /// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's trace.csv,
-/// paths.json and coordination.json into it.
+/// paths.json, coordination.json and schedule.json into it.
 void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir);
 
 }  // namespace fleet

@@ -13,6 +13,7 @@
 #include "fleet/physics/physics_world.hpp"
 #include "fleet/sim/agent.hpp"
 #include "fleet/sim/run_summary.hpp"
+#include "fleet/sim/schedule_recorder.hpp"
 #include "fleet/world/world_spec.hpp"
 
 namespace fleet {
@@ -68,6 +69,9 @@ class Simulation {
   int coordinationRounds() const { return coordinationRounds_; }
   /// Keep a trace row per robot per step (default on).
   void setRecordTrace(bool on) { recordTrace_ = on; }
+  /// Each robot's executed motion so far as timed waypoints (schedule.json), closed at the
+  /// current time and positions; recorded whether or not the trace is kept.
+  std::vector<TimedPath> schedule() const;
 
  private:
   bool sense(bool force);
@@ -90,10 +94,12 @@ class Simulation {
   std::vector<int> dropsDone_;
   std::vector<TraceRow> trace_;
   bool recordTrace_ = true;
+  ScheduleRecorder schedule_;  // every step, trace or not
   unsigned workerThreads_ = 1;
   bool finished_ = false;
   int coordinationRounds_ = 0;
   RunSummary summary_;
+  TeamMemos memos_;  // answers the agents share within a round
   std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
 };
 

@@ -1,0 +1,85 @@
+#pragma once
+
+// The fixed schedules a space-time planner must keep clear of, indexed by cell: every linear
+// piece of every schedule (and each robot parked at its end for good) is registered in the
+// cells near which its footprint could touch another robot's. Queries answer, for a robot of
+// a given size, when it may not stand at a point and when it may not start a straight move.
+
+#include <cstdint>
+#include <vector>
+
+#include "fleet/coordination/timed_path.hpp"
+#include "fleet/core/cell.hpp"
+#include "fleet/core/vec2.hpp"
+
+namespace fleet {
+
+/// An open time interval (lo, hi); hi may be +infinity.
+struct TimeInterval {
+  double lo = 0.0;  ///< start (s)
+  double hi = 0.0;  ///< end (s)
+};
+
+/// One linear piece of a fixed schedule: from `from` at t0 to `to` at t1 (t1 = +infinity and
+/// from = to for a robot parked for good).
+struct Reservation {
+  int robot = 0;      ///< whose
+  double size = 0.8;  ///< footprint side (cells)
+  Vec2 from;          ///< position at t0
+  Vec2 to;            ///< position at t1
+  double t0 = 0.0;    ///< start (s)
+  double t1 = 0.0;    ///< end (s), +infinity when parked
+};
+
+/// Fixed schedules by cell, with the collision predicate of the collision check (square
+/// footprints plus `margin`, strict) and a time pad on every unsafe interval.
+class ReservationTable {
+ public:
+  /// A table for a width x height grid; `maxSize` bounds every robot's size (the planned
+  /// ones' too); `pad` seconds are added on both sides of every unsafe interval.
+  ReservationTable(int width, int height, double margin, double maxSize, double pad);
+
+  /// Registers a schedule (its pieces from its first waypoint on, and its parking after the
+  /// last waypoint).
+  void add(const TimedPath& path);
+
+  /// Unsafe times (sorted, merged) for a robot of side `size` standing still at `q`.
+  std::vector<TimeInterval> unsafeStanding(const Vec2& q, double size) const;
+  /// Unsafe departure times (sorted, merged) for a robot of side `size` moving in a straight
+  /// line from q0 to q1 in `duration` seconds.
+  std::vector<TimeInterval> unsafeDepartures(const Vec2& q0, const Vec2& q1, double duration,
+                                             double size) const;
+  /// Robots whose schedules made some interval of the last queries unsafe (cleared by
+  /// clearBlockers()).
+  const std::vector<int>& blockers() const { return blockers_; }
+  /// Forgets the recorded blockers.
+  void clearBlockers() const;
+
+  /// Safety margin (cells).
+  double margin() const { return margin_; }
+  /// Number of pieces registered.
+  std::size_t size() const { return pieces_.size(); }
+
+ private:
+  void addPiece(const Reservation& r);
+  void note(int robot) const;
+  int cellIndex(Cell c) const { return c.y * width_ + c.x; }
+  bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+
+  int width_;
+  int height_;
+  double margin_;
+  double maxSize_;
+  double pad_;
+  std::vector<Reservation> pieces_;
+  std::vector<std::vector<std::uint32_t>> byCell_;  // piece indices near each cell
+  mutable std::vector<std::uint32_t> stamp_;        // per piece: query that saw it last
+  mutable std::uint32_t query_ = 0;
+  mutable std::vector<int> blockers_;
+  mutable std::vector<std::uint8_t> isBlocker_;  // per robot id
+};
+
+/// Merges intervals into sorted disjoint ones (touching intervals stay apart).
+void mergeIntervals(std::vector<TimeInterval>& intervals);
+
+}  // namespace fleet
