@@ -125,12 +125,13 @@ void writeVideo(const std::string& dir, double fps) {
   std::printf("  video: %s\n", output.c_str());
 }
 
-void printSummary(const RunSummary& s, double wallSeconds, const std::string& dir) {
+void printSummary(const RunSummary& s, double wallSeconds, double planSeconds,
+                  const std::string& dir) {
   std::printf(
-      "%s: %s at t = %.2f s (makespan %.2f s; %.3f s wall), contacts robot-robot %d, "
-      "robot-obstacle %d\n",
-      s.world.c_str(), s.status.c_str(), s.time, s.makespan, wallSeconds, s.robotRobotContacts,
-      s.robotObstacleContacts);
+      "%s: %s at t = %.2f s (makespan %.2f s; %.3f s wall, %.3f s of it planning at t = 0), "
+      "contacts robot-robot %d, robot-obstacle %d\n",
+      s.world.c_str(), s.status.c_str(), s.time, s.makespan, wallSeconds, planSeconds,
+      s.robotRobotContacts, s.robotObstacleContacts);
   for (const RobotSummary& r : s.robots) {
     const char* state = r.reachedGoal   ? "arrived"
                         : r.unreachable ? "unreachable"
@@ -164,7 +165,9 @@ int runWorlds(const RunOptions& o) {
     std::string dir = o.out.empty() ? "renders/" + world.name : o.out;
     if (worlds.size() > 1 && !o.out.empty()) dir = o.out + "/" + world.name;
     const auto began = std::chrono::steady_clock::now();
-    Simulation sim(world);
+    Simulation sim(world);  // every robot plans and the team coordinates at t = 0
+    const double planned =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     std::unique_ptr<FrameRecorder> frames;
     FrameOptions frameOptions;
     if (!o.noFrames) {
@@ -183,7 +186,7 @@ int runWorlds(const RunOptions& o) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     writeRunOutputs(sim, summary, dir);
-    printSummary(summary, wall, dir);
+    printSummary(summary, wall, planned, dir);
     if (frames)
       std::printf("  frames: %d in %s\n", summary.framesWritten, frameOptions.dir.c_str());
     if (!o.noFrames && writeCoordinationPng(sim, dir + "/coordination.png"))

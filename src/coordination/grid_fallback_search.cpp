@@ -65,6 +65,7 @@ bool validTransition(const StepModel& model, const std::vector<int>& from,
 
 namespace {
 
+constexpr int kFar = 1 << 29;
 constexpr std::uint64_t kSeed = 0x5eed'f1ee'7ba5'e000ull;
 
 // splitmix64: a small deterministic generator for tie-breaks
@@ -333,37 +334,70 @@ class Lacam {
       assign(agent, c.cell);
       return -2;
     }
-    if (!pushChain(q, k, c.dir, agent)) return k;
+    if (prefersSide(q, k, c.dir) || !pushChain(q, k, c.dir, agent)) return k;
     assign(agent, c.cell);
     return -2;
+  }
+
+  // True when undecided `agent`, pushed in direction dir, would rather step into a free cell
+  // to the side (closer to its goal, or as close and drawn by lot): the pusher then waits a
+  // step instead of driving it ahead like a train.
+  bool prefersSide(const int* q, int agent, int dir) {
+    const int ahead = model_.neighbour(q[agent], dir);
+    const int straight = ahead >= 0 ? distance(agent, ahead) : kFar;
+    int ties = ahead >= 0 ? 1 : 0;
+    bool side = false;
+    for (const int d : {(dir + 1) % kMoves, (dir + 3) % kMoves}) {
+      const int c = model_.neighbour(q[agent], d);
+      if (c < 0 || occNow_[c] >= 0 || occNext_[c] >= 0) continue;
+      const int dc = distance(agent, c);
+      if (dc < straight) return true;
+      if (dc == straight) {
+        ++ties;
+        side = true;
+      }
+    }
+    return side && rng_.next() % static_cast<std::uint64_t>(ties) != 0;
   }
 
   // an agent's own turn
   bool pibt(const int* q, int agent) {
     Candidate cs[kMoves + 1];
     const int count = candidates(q, agent, cs);
-    int blocker = -1;
+    int blockers[kMoves];
+    int blocked = 0;
     for (int k = 0; k < count; ++k) {
-      if (cs[k].dir < 0) {  // stay, and ask the first robot in the way to step aside
+      if (cs[k].dir < 0) {  // stay, and ask the robots in better cells to make room
         if (occNext_[cs[k].cell] != -1) return false;
         assign(agent, cs[k].cell);
-        if (blocker >= 0 && next_[blocker] == -1) stepAside(q, blocker);
+        for (int b = 0; b < blocked; ++b)
+          if (next_[blockers[b]] == -1 && stepAside(q, blockers[b])) break;
         return true;
       }
       const int r = tryMove(q, agent, cs[k]);
       if (r == -2) return true;
-      if (r >= 0 && blocker < 0) blocker = r;
+      if (r >= 0) blockers[blocked++] = r;
     }
     return false;
   }
 
-  // a robot asked to leave its cell: its best move other than staying, else it stays
-  void stepAside(const int* q, int agent) {
+  // a robot asked to leave its cell: its best move other than staying; if it cannot move it
+  // stays and passes the request on to the robots in its way. True when some robot moved.
+  bool stepAside(const int* q, int agent) {
     Candidate cs[kMoves + 1];
     const int count = candidates(q, agent, cs);
-    for (int k = 0; k < count; ++k)
-      if (cs[k].dir >= 0 && tryMove(q, agent, cs[k]) == -2) return;
-    if (occNext_[q[agent]] == -1) assign(agent, q[agent]);
+    int blockers[kMoves];
+    int blocked = 0;
+    for (int k = 0; k < count; ++k) {
+      if (cs[k].dir < 0) continue;
+      const int r = tryMove(q, agent, cs[k]);
+      if (r == -2) return true;
+      if (r >= 0) blockers[blocked++] = r;
+    }
+    assign(agent, q[agent]);
+    for (int b = 0; b < blocked; ++b)
+      if (next_[blockers[b]] == -1 && stepAside(q, blockers[b])) return true;
+    return false;
   }
 
   bool generate(int h, int low) {
@@ -398,6 +432,10 @@ class Lacam {
     }
     for (std::size_t k = 0; ok && k < n_; ++k)
       if (next_[order_[k]] == -1) ok = pibt(q, order_[k]);
+    if (getenv("FB_TRACE") && h > 2000 && h < 2012 && lows_[low].depth == 0) {
+      for (int t = 0; t < 3; ++t) { int a = order_[t]; fprintf(stderr, "node %d top%d agent %d prio %.2f at (%d,%d) goal (%d,%d) dist %d -> (%d,%d)\n", h, t, a, priority(h)[a], q[a]%model_.width, q[a]/model_.width, goals_[a]%model_.width, goals_[a]/model_.width, distance(a,q[a]), next_[a]%model_.width, next_[a]/model_.width); 
+        for (int d = 0; d < 4; ++d) { int c = model_.neighbour(q[a], d); if (c < 0) continue; int k = occNow_[c]; fprintf(stderr, "   dir %d cell (%d,%d) dist %d occ %d", d, c%model_.width, c/model_.width, distance(a,c), k); if (k>=0) fprintf(stderr, " (goal (%d,%d) prio %.2f next (%d,%d))", goals_[k]%model_.width, goals_[k]/model_.width, priority(h)[k], next_[k]%model_.width, next_[k]/model_.width); fprintf(stderr, "\n"); } }
+    }
     for (std::size_t i = 0; i < n_; ++i) {
       out_[i] = next_[i];
       occNow_[q[i]] = -1;

@@ -153,7 +153,8 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
 }
 
 std::vector<TimeInterval> ReservationTable::unsafeDepartures(const Vec2& q0, const Vec2& q1,
-                                                             double duration, double size) const {
+                                                             double duration, double size,
+                                                             double from, double until) const {
   std::vector<TimeInterval> out;
   ++query_;
   const Vec2 w = duration > 0.0 ? Vec2((q1 - q0) / duration) : Vec2(Vec2::Zero());
@@ -163,6 +164,8 @@ std::vector<TimeInterval> ReservationTable::unsafeDepartures(const Vec2& q0, con
       if (stamp_[i] == query_) continue;
       stamp_[i] = query_;
       const Reservation& r = pieces_[i];
+      // it can only meet the move while both exist: t in [from, until + duration]
+      if (r.t1 + pad_ < from || r.t0 - pad_ > until + duration) continue;
       const double h = 0.5 * (size + r.size) + margin_;
       double lo = 0.0;
       double hi = 0.0;

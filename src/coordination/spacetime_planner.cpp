@@ -175,7 +175,8 @@ class Search {
         const double hi = std::min(leaveBy, safe[j].hi - duration);
         if (!(lo < hi)) continue;
         if (!queried) {
-          unsafe = table_.unsafeDepartures(centreOf(a), centreOf(b), duration, q_.size);
+          unsafe = table_.unsafeDepartures(centreOf(a), centreOf(b), duration, q_.size, n.t,
+                                           leaveBy);
           queried = true;
         }
         const double tau = earliestOutside(unsafe, lo, hi);

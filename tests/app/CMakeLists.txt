@@ -9,3 +9,6 @@ add_test(NAME scenario_expectations
          COMMAND fleet run --check --no-frames ${FLEET_CHECKED_WORLDS}
                  --out ${CMAKE_BINARY_DIR}/scenario_runs
                  --junit ${CMAKE_BINARY_DIR}/scenario_runs/junit.xml)
+fleet_test(schedule_cli_test SOURCES schedule_cli_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
+target_compile_definitions(schedule_cli_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
+add_dependencies(schedule_cli_test fleet)

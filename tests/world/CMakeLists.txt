@@ -4,3 +4,4 @@ fleet_test(world_test
   DEPS fleet::world fleet::render)  # render: readGrayPng for the worlds with heightmaps
 fleet_test(fuzz_regression_test SOURCES fuzz_regression_test.cpp DEPS fleet::world fleet::render)
 fleet_test(hostile_input_test SOURCES hostile_input_test.cpp DEPS fleet::world)
+fleet_test(movingai_scenario_test SOURCES movingai_scenario_test.cpp DEPS fleet::world)

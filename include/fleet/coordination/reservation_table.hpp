@@ -46,9 +46,11 @@ class ReservationTable {
   /// Unsafe times (sorted, merged) for a robot of side `size` standing still at `q`.
   std::vector<TimeInterval> unsafeStanding(const Vec2& q, double size) const;
   /// Unsafe departure times (sorted, merged) for a robot of side `size` moving in a straight
-  /// line from q0 to q1 in `duration` seconds.
+  /// line from q0 to q1 in `duration` seconds, among departures in [from, until] (outside it
+  /// the answer may be incomplete).
   std::vector<TimeInterval> unsafeDepartures(const Vec2& q0, const Vec2& q1, double duration,
-                                             double size) const;
+                                             double size, double from = -1e300,
+                                             double until = 1e300) const;
   /// Robots whose schedules made some interval of the last queries unsafe (cleared by
   /// clearBlockers()).
   const std::vector<int>& blockers() const { return blockers_; }

@@ -1,0 +1,235 @@
+// MovingAI MAPF instances as teams: row selection, the y flip, offsets, shortages, and the
+// world file's `scenario:` key with located errors.
+
+#include "fleet/world/movingai_scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "fleet/core/diagnostic.hpp"
+#include "fleet/world/color.hpp"
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+namespace {
+
+// a 4x4 map; the file's row 1 (from the top), column 1 is blocked: Fleet cell (1, 2)
+const std::string kMap = "type octile\nheight 4\nwidth 4\nmap\n....\n.@..\n....\n....\n";
+
+// one scenario row for the 4x4 map (file coordinates, y down)
+std::string row(int sx, int sy, int gx, int gy, int width = 4) {
+  return "0\tm.map\t" + std::to_string(width) + "\t4\t" + std::to_string(sx) + "\t" +
+         std::to_string(sy) + "\t" + std::to_string(gx) + "\t" + std::to_string(gy) + "\t1\n";
+}
+
+// rows 1 and 2 repeat row 0's start and goal
+const std::string kScen = "version 1\n" + row(0, 0, 3, 3) + row(0, 0, 2, 3) + row(1, 0, 3, 3) +
+                          row(3, 0, 0, 3) + row(2, 2, 2, 0);
+
+// a scratch directory named after the running test, removed at the end
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            (std::string("fleet_movingai_scenario_") + info->name());
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  std::string path(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+Grid<std::uint8_t> mapGrid() {
+  return parseMovingAiMap(kMap, "m.map").blocked;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(MovingAiScenario, RowsRepeatingAStartOrAGoalAreSkippedAndYIsFlipped) {
+  const MovingAiScenarioFile scen = parseMovingAiScenarioFile(kScen, "s.scen");
+  ASSERT_EQ(scen.queries.size(), 5u);
+  const auto robots = selectScenarioRobots(scen, mapGrid(), 3, 0);
+  ASSERT_EQ(robots.size(), 3u);
+  // rows 0, 3 and 4: file (x, y) becomes Fleet (x, 3 - y)
+  EXPECT_EQ(robots[0].start, (Cell{0, 3}));
+  EXPECT_EQ(robots[0].goal, (Cell{3, 0}));
+  EXPECT_EQ(robots[1].start, (Cell{3, 3}));
+  EXPECT_EQ(robots[1].goal, (Cell{0, 0}));
+  EXPECT_EQ(robots[2].start, (Cell{2, 1}));
+  EXPECT_EQ(robots[2].goal, (Cell{2, 3}));
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    EXPECT_EQ(robots[i].name, "r" + std::to_string(i));
+    EXPECT_EQ(robots[i].color, defaultRobotColor(i));
+    EXPECT_EQ(robots[i].speed, 1.0);
+    EXPECT_EQ(robots[i].size, 0.8);
+  }
+  // fewer wanted: the first rows only
+  EXPECT_EQ(selectScenarioRobots(scen, mapGrid(), 1, 0).size(), 1u);
+}
+
+TEST(MovingAiScenario, OffsetStartsAtThatRow) {
+  const MovingAiScenarioFile scen = parseMovingAiScenarioFile(kScen, "s.scen");
+  // from row 1 on, rows 1 and 2 no longer repeat anything taken
+  const auto robots = selectScenarioRobots(scen, mapGrid(), 3, 1);
+  ASSERT_EQ(robots.size(), 3u);
+  EXPECT_EQ(robots[0].start, (Cell{0, 3}));  // row 1
+  EXPECT_EQ(robots[0].goal, (Cell{2, 0}));
+  EXPECT_EQ(robots[1].start, (Cell{1, 3}));  // row 2
+  EXPECT_EQ(robots[2].start, (Cell{3, 3}));  // row 3
+  EXPECT_EQ(robots[0].name, "r0");
+  EXPECT_TRUE(selectScenarioRobots(scen, mapGrid(), 2, 5).empty());
+}
+
+TEST(MovingAiScenario, TooFewRowsIsAnErrorNamingTheFile) {
+  const TempDir dir;
+  const std::string map = dir.write("m.map", kMap);
+  const std::string scen = dir.write("s.scen", kScen);
+  EXPECT_EQ(selectScenarioRobots(parseMovingAiScenarioFile(kScen, scen), mapGrid(), 4, 0).size(),
+            3u);
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 4, 0); }),
+            scen +
+                ": agents: has 5 rows; from row 0 on they give 3 robots with distinct starts and "
+                "goals, 4 requested");
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 1, 9); }),
+            scen +
+                ": agents: has 5 rows; from row 9 on they give 0 robots with distinct starts and "
+                "goals, 1 requested");
+  const WorldSpec world = loadMovingAiScenarioWorld(map, scen, 3, 1);
+  EXPECT_EQ(world.name, "s_n3_o1");
+  EXPECT_EQ(world.robots.size(), 3u);
+  EXPECT_EQ(world.blocked, mapGrid());
+  EXPECT_EQ(world.elevation.width(), 4);
+}
+
+TEST(MovingAiScenario, ARowUsedThatIsBlockedOrForAnotherMapIsLocatedInTheScenFile) {
+  // row 1 sits on line 4 (after an empty line); its start_x field is at column 13
+  const std::string blocked = "version 1\n" + row(0, 0, 3, 3) + "\n" + row(1, 1, 3, 2);
+  EXPECT_EQ(errorOf([&] {
+              selectScenarioRobots(parseMovingAiScenarioFile(blocked, "b.scen"), mapGrid(), 2, 0);
+            }),
+            "b.scen:4:13: start: cell (1,1) of row 1 (file coordinates, y down) is blocked");
+  // a blocked row after the robots needed is never looked at
+  EXPECT_EQ(
+      selectScenarioRobots(parseMovingAiScenarioFile(blocked, "b.scen"), mapGrid(), 1, 0).size(),
+      1u);
+  const std::string outside = "version 1\n" + row(0, 0, 4, 3);
+  EXPECT_EQ(errorOf([&] {
+              selectScenarioRobots(parseMovingAiScenarioFile(outside, "o.scen"), mapGrid(), 1, 0);
+            }),
+            "o.scen:2:17: goal: cell (4,3) of row 0 is outside the 4x4 map");
+  const std::string wide = "version 1\n" + row(0, 0, 3, 3, 5);
+  EXPECT_EQ(errorOf([&] {
+              selectScenarioRobots(parseMovingAiScenarioFile(wide, "w.scen"), mapGrid(), 1, 0);
+            }),
+            "w.scen:2:9: width: row 0 is for a 5x4 map, the map is 4x4");
+}
+
+TEST(MovingAiScenario, WorldNameAndTheShippedBenchmark) {
+  EXPECT_EQ(scenarioWorldName("a/b/random-32-32-10-random-1.scen", 5, 100),
+            "random-32-32-10-random-1_n5_o100");
+  const std::string data = FLEET_TEST_DATA_DIR "/movingai/";
+  const WorldSpec world = loadMovingAiScenarioWorld(data + "random-32-32-10.map",
+                                                    data + "random-32-32-10-random-1.scen", 5, 0);
+  EXPECT_EQ(world.name, "random-32-32-10-random-1_n5_o0");
+  ASSERT_EQ(world.robots.size(), 5u);
+  // the first row: 11 6 -> 7 18 in the file's y-down rows of a 32-row map
+  EXPECT_EQ(world.robots[0].start, (Cell{11, 25}));
+  EXPECT_EQ(world.robots[0].goal, (Cell{7, 13}));
+  for (const RobotSpec& r : world.robots) {
+    EXPECT_FALSE(world.blocked[r.start]);
+    EXPECT_FALSE(world.blocked[r.goal]);
+  }
+}
+
+// ---- the world file's `scenario:` key ----------------------------------------------------------
+
+class ScenarioKey : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_.write("m.map", kMap);
+    dir_.write("s.scen", kScen);
+  }
+  WorldSpec parse(const std::string& text) const { return parseWorld(text, dir_.path("w.yaml")); }
+  std::string errorOfWorld(const std::string& text) const {
+    return errorOf([&] { parse(text); });
+  }
+  std::string where() const { return dir_.path("w.yaml"); }
+  TempDir dir_;
+};
+
+TEST_F(ScenarioKey, RobotsComeFromTheRowsRelativeToTheWorldFile) {
+  const WorldSpec w = parse(
+      "map: {movingai: m.map}\n"
+      "scenario: {movingai: s.scen, agents: 3, offset: 1}\n"
+      "expect: {robots: {r2: {reaches_goal: true}}}\n");
+  ASSERT_EQ(w.robots.size(), 3u);
+  EXPECT_EQ(w.robots[0].name, "r0");
+  EXPECT_EQ(w.robots[0].start, (Cell{0, 3}));
+  EXPECT_EQ(w.robots[2].start, (Cell{3, 3}));
+  EXPECT_EQ(w.name, "w");
+  ASSERT_EQ(w.expect.robots.size(), 1u);
+  // offset defaults to 0
+  const WorldSpec first =
+      parse("map: {movingai: m.map}\nscenario: {movingai: s.scen, agents: 2}\n");
+  EXPECT_EQ(first.robots[1].start, (Cell{3, 3}));  // row 3: rows 1 and 2 repeat row 0
+}
+
+TEST_F(ScenarioKey, LocatedErrors) {
+  const std::string w = where();
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\n"
+                         "scenario: {movingai: s.scen, agents: 2}\n"
+                         "robots:\n  - {name: Jay, start: [0, 0], goal: [3, 3]}\n"),
+            w + ":2:11: scenario: give either \"robots\" or \"scenario\", not both");
+  EXPECT_EQ(errorOfWorld("grid: {width: 4, height: 4}\n"
+                         "scenario: {movingai: s.scen, agents: 2}\n"),
+            w + ":2:11: scenario: needs a MovingAI map: give map: {movingai: FILE.map} too");
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: s.scen, agent: 2}\n"),
+            w + ":2:30: scenario: unknown key \"agent\" (did you mean \"agents\"?)");
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: s.scen}\n"),
+            w + ":2:11: scenario: missing required key \"agents\"");
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: s.scen, agents: 0}\n"),
+            w + ":2:38: scenario.agents: must be an integer in 1..1000, found 0");
+  EXPECT_EQ(
+      errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: s.scen, agents: 2, offset: -1}\n"),
+      w + ":2:49: scenario.offset: must be an integer in 0..1000000000, found -1");
+  EXPECT_EQ(
+      errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: x.scen, agents: 2}\n"),
+      w + ":2:22: scenario.movingai: cannot open scenario file \"" + dir_.path("x.scen") + "\"");
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nscenario: {movingai: s.scen, agents: 4}\n"),
+            w + ":2:38: scenario.agents: \"" + dir_.path("s.scen") +
+                "\" has 5 rows; from row 0 on they give 3 robots with distinct starts and goals, "
+                "4 requested");
+  // a start inside a hidden obstacle (row 0 starts on Fleet cell (0, 3))
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nhidden_obstacles: [{cells: [[0, 3]]}]\n"
+                         "scenario: {movingai: s.scen, agents: 1}\n"),
+            w + ":3:11: scenario: start cell (0,3) of r0 is inside hidden_obstacles[0]; a robot "
+                "cannot start inside an obstacle");
+  // a row blocked by an obstacle of the world is reported in the .scen file
+  EXPECT_EQ(errorOfWorld("map: {movingai: m.map}\nobstacles: [{cells: [[3, 0]]}]\n"
+                         "scenario: {movingai: s.scen, agents: 1}\n"),
+            dir_.path("s.scen") +
+                ":2:17: goal: cell (3,3) of row 0 (file coordinates, y down) is blocked");
+}
+
+}  // namespace
+}  // namespace fleet
