@@ -26,3 +26,15 @@ target_link_libraries(coordination_bench PRIVATE fleet::coordination fleet::sim 
   benchmark::benchmark)
 target_compile_definitions(coordination_bench PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fleet_warnings(coordination_bench)
+
+add_executable(fallback_bench fallback_bench.cpp)
+target_link_libraries(fallback_bench PRIVATE fleet::coordination fleet::world benchmark::benchmark)
+target_compile_definitions(fallback_bench PRIVATE
+  FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+fleet_warnings(fallback_bench)
+
+add_executable(team_bench team_bench.cpp)
+target_link_libraries(team_bench PRIVATE fleet::sim fleet::world benchmark::benchmark)
+target_compile_definitions(team_bench PRIVATE
+  FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+fleet_warnings(team_bench)

@@ -76,7 +76,9 @@ ReservationTable::ReservationTable(int width, int height, double margin, double 
       margin_(margin),
       maxSize_(maxSize),
       pad_(pad),
-      byCell_(static_cast<std::size_t>(std::max(0, width * height))) {}
+      byCell_(static_cast<std::size_t>(std::max(0, width * height))),
+      parkedByCell_(byCell_.size()),
+      longest_(byCell_.size(), 0.0) {}
 
 void ReservationTable::add(const TimedPath& path) {
   if (path.points.empty()) return;
@@ -105,8 +107,19 @@ void ReservationTable::addPiece(const Reservation& r) {
   const int y1 =
       std::min(height_ - 1, static_cast<int>(std::floor(std::max(r.from.y(), r.to.y()) + reach)));
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      byCell_[static_cast<std::size_t>(cellIndex({x, y}))].push_back(index);
+    for (int x = x0; x <= x1; ++x) {
+      const auto c = static_cast<std::size_t>(cellIndex({x, y}));
+      if (r.t1 == kInfinity) {
+        parkedByCell_[c].push_back(index);
+        continue;
+      }
+      std::vector<CellEntry>& list = byCell_[c];
+      const CellEntry e{r.t0, r.t1, index};
+      list.insert(std::upper_bound(list.begin(), list.end(), e,
+                                   [](const CellEntry& a, const CellEntry& b) { return a.t0 < b.t0; }),
+                  e);
+      longest_[c] = std::max(longest_[c], r.t1 - r.t0);
+    }
 }
 
 void ReservationTable::note(int robot) const {
@@ -125,8 +138,11 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
   std::vector<TimeInterval> out;
   const Cell c = cellContaining(q);
   if (!inside(c)) return out;
-  for (const std::uint32_t i : byCell_[static_cast<std::size_t>(cellIndex(c))]) {
-    const Reservation& r = pieces_[i];
+  const auto index = static_cast<std::size_t>(cellIndex(c));
+  std::vector<std::uint32_t> near = parkedByCell_[index];
+  for (const CellEntry& e : byCell_[index]) near.push_back(e.piece);
+  for (const std::uint32_t piece : near) {
+    const Reservation& r = pieces_[piece];
     const double h = 0.5 * (size + r.size) + margin_;
     double lo = 0.0;
     double hi = 0.0;
@@ -152,55 +168,74 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
   return out;
 }
 
+bool ReservationTable::unsafeFor(const Reservation& r, const Vec2& q0, const Vec2& w,
+                                 double duration, double size, double& lo, double& hi) const {
+  const double h = 0.5 * (size + r.size) + margin_;
+  const Vec2 q1 = q0 + w * duration;
+  // only where both are: the boxes of the two segments, h apart
+  if (std::max(r.from.x(), r.to.x()) + h <= std::min(q0.x(), q1.x()) ||
+      std::min(r.from.x(), r.to.x()) - h >= std::max(q0.x(), q1.x()) ||
+      std::max(r.from.y(), r.to.y()) + h <= std::min(q0.y(), q1.y()) ||
+      std::min(r.from.y(), r.to.y()) - h >= std::max(q0.y(), q1.y()))
+    return false;
+  if (r.from == r.to) {
+    // relative position q0 - P + w sigma, sigma in [0, duration]: unsafe while sigma is in
+    // (sa, sb), i.e. for departures tau with tau + sigma in [t0, t1]
+    const Vec2 c0 = q0 - r.from;
+    double lx = 0.0, hx = 0.0, ly = 0.0, hy = 0.0;
+    if (!window(c0.x(), w.x(), h, 0.0, duration, lx, hx)) return false;
+    if (!window(c0.y(), w.y(), h, 0.0, duration, ly, hy)) return false;
+    const double sa = std::max(lx, ly);
+    const double sb = std::min(hx, hy);
+    if (!(sa < sb)) return false;
+    lo = r.t0 - sb;
+    hi = r.t1 - sa;
+  } else {
+    // r(sigma, tau) = c + (w - u) sigma - u tau with c = q0 - from + u t0, over
+    // 0 <= sigma <= duration, t0 <= tau + sigma <= t1: a convex polygon in (sigma, tau)
+    const Vec2 u = (r.to - r.from) / (r.t1 - r.t0);
+    const Vec2 c0 = q0 - r.from + u * r.t0;
+    const Vec2 k = w - u;
+    const HalfPlane hp[8] = {
+        {-1.0, 0.0, 0.0},
+        {1.0, 0.0, duration},
+        {-1.0, -1.0, -r.t0},
+        {1.0, 1.0, r.t1},
+        {k.x(), -u.x(), h - c0.x()},
+        {-k.x(), u.x(), h + c0.x()},
+        {k.y(), -u.y(), h - c0.y()},
+        {-k.y(), u.y(), h + c0.y()},
+    };
+    if (!tauRange(hp, 8, lo, hi)) return false;
+  }
+  lo -= pad_;
+  hi += pad_;
+  return true;
+}
+
 std::vector<TimeInterval> ReservationTable::unsafeDepartures(const Vec2& q0, const Vec2& q1,
                                                              double duration, double size,
                                                              double from, double until) const {
   std::vector<TimeInterval> out;
   ++query_;
   const Vec2 w = duration > 0.0 ? Vec2((q1 - q0) / duration) : Vec2(Vec2::Zero());
+  const auto consider = [&](std::uint32_t i) {
+    if (stamp_[i] == query_) return;
+    stamp_[i] = query_;
+    double lo = 0.0;
+    double hi = 0.0;
+    if (!unsafeFor(pieces_[i], q0, w, duration, size, lo, hi)) return;
+    out.push_back({lo, hi});
+    note(pieces_[i].robot);
+  };
   const auto visit = [&](Cell c) {
     if (!inside(c)) return;
-    for (const std::uint32_t i : byCell_[static_cast<std::size_t>(cellIndex(c))]) {
-      if (stamp_[i] == query_) continue;
-      stamp_[i] = query_;
-      const Reservation& r = pieces_[i];
+    const auto index = static_cast<std::size_t>(cellIndex(c));
+    for (const std::uint32_t i : parkedByCell_[index]) consider(i);
+    for (const CellEntry& e : byCell_[index]) {
       // it can only meet the move while both exist: t in [from, until + duration]
-      if (r.t1 + pad_ < from || r.t0 - pad_ > until + duration) continue;
-      const double h = 0.5 * (size + r.size) + margin_;
-      double lo = 0.0;
-      double hi = 0.0;
-      if (r.from == r.to) {
-        // relative position q0 - P + w sigma, sigma in [0, duration]: unsafe while sigma is in
-        // (sa, sb), i.e. for departures tau with tau + sigma in [t0, t1]
-        const Vec2 c0 = q0 - r.from;
-        double lx = 0.0, hx = 0.0, ly = 0.0, hy = 0.0;
-        if (!window(c0.x(), w.x(), h, 0.0, duration, lx, hx)) continue;
-        if (!window(c0.y(), w.y(), h, 0.0, duration, ly, hy)) continue;
-        const double sa = std::max(lx, ly);
-        const double sb = std::min(hx, hy);
-        if (!(sa < sb)) continue;
-        lo = r.t0 - sb;
-        hi = r.t1 - sa;
-      } else {
-        // r(sigma, tau) = c + (w - u) sigma - u tau with c = q0 - from + u t0, over
-        // 0 <= sigma <= duration, t0 <= tau + sigma <= t1: a convex polygon in (sigma, tau)
-        const Vec2 u = (r.to - r.from) / (r.t1 - r.t0);
-        const Vec2 c0 = q0 - r.from + u * r.t0;
-        const Vec2 k = w - u;
-        const HalfPlane hp[8] = {
-            {-1.0, 0.0, 0.0},
-            {1.0, 0.0, duration},
-            {-1.0, -1.0, -r.t0},
-            {1.0, 1.0, r.t1},
-            {k.x(), -u.x(), h - c0.x()},
-            {-k.x(), u.x(), h + c0.x()},
-            {k.y(), -u.y(), h - c0.y()},
-            {-k.y(), u.y(), h + c0.y()},
-        };
-        if (!tauRange(hp, 8, lo, hi)) continue;
-      }
-      out.push_back({lo - pad_, hi + pad_});
-      note(r.robot);
+      if (e.t1 + pad_ < from || e.t0 - pad_ > until + duration) continue;
+      consider(e.piece);
     }
   };
   const Cell a = cellContaining(q0);
@@ -211,6 +246,71 @@ std::vector<TimeInterval> ReservationTable::unsafeDepartures(const Vec2& q0, con
   if (m != a && m != b) visit(m);
   mergeIntervals(out);
   return out;
+}
+
+double ReservationTable::earliestDeparture(const Vec2& q0, const Vec2& q1, double duration,
+                                           double size, double lo, double hi) const {
+  ++query_;
+  const Vec2 w = duration > 0.0 ? Vec2((q1 - q0) / duration) : Vec2(Vec2::Zero());
+  std::size_t cells[3];
+  int count = 0;
+  for (const Cell c : {cellContaining(q0), cellContaining(q1), cellContaining(0.5 * (q0 + q1))}) {
+    if (!inside(c)) continue;
+    const auto index = static_cast<std::size_t>(cellIndex(c));
+    if (std::find(cells, cells + count, index) == cells + count) cells[count++] = index;
+  }
+  std::vector<TimeInterval> unsafe;
+  double tau = lo;
+  // walks tau past every interval found so far that covers it
+  const auto settle = [&] {
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const TimeInterval& u : unsafe)
+        if (u.lo < tau && tau < u.hi) {
+          tau = u.hi;
+          moved = true;
+        }
+    }
+  };
+  const auto consider = [&](std::uint32_t i) {
+    if (stamp_[i] == query_) return;
+    stamp_[i] = query_;
+    double ulo = 0.0;
+    double uhi = 0.0;
+    if (!unsafeFor(pieces_[i], q0, w, duration, size, ulo, uhi)) return;
+    note(pieces_[i].robot);
+    if (uhi <= lo) return;
+    unsafe.push_back({ulo, uhi});
+    settle();
+  };
+  for (int k = 0; k < count; ++k)
+    for (const std::uint32_t i : parkedByCell_[cells[k]]) consider(i);
+  if (!(tau < hi)) return kInfinity;
+  // the finite pieces in order of their start, from the first that can still matter
+  std::size_t next[3];
+  for (int k = 0; k < count; ++k) {
+    const std::vector<CellEntry>& list = byCell_[cells[k]];
+    const double from = lo - longest_[cells[k]] - pad_;
+    next[k] = static_cast<std::size_t>(
+        std::lower_bound(list.begin(), list.end(), from,
+                         [](const CellEntry& e, double t) { return e.t0 < t; }) -
+        list.begin());
+  }
+  for (;;) {
+    int best = -1;
+    for (int k = 0; k < count; ++k)
+      if (next[k] < byCell_[cells[k]].size() &&
+          (best < 0 || byCell_[cells[k]][next[k]].t0 < byCell_[cells[best]][next[best]].t0))
+        best = k;
+    if (best < 0) break;
+    const CellEntry& e = byCell_[cells[best]][next[best]++];
+    // this piece and every later one start too late to touch a departure at tau
+    if (e.t0 - pad_ > tau + duration) break;
+    if (e.t1 + pad_ < lo) continue;
+    consider(e.piece);
+    if (!(tau < hi)) return kInfinity;
+  }
+  return tau < hi ? tau : kInfinity;
 }
 
 }  // namespace fleet

@@ -168,18 +168,12 @@ class Search {
       const double length = (a.x != b.x && a.y != b.y) ? std::sqrt(2.0) : 1.0;
       const double duration = length / q_.speed;
       const auto& safe = intervals(b);
-      std::vector<TimeInterval> unsafe;
-      bool queried = false;
       for (std::size_t j = 0; j < safe.size(); ++j) {
         const double lo = std::max(n.t, safe[j].lo - duration);
         const double hi = std::min(leaveBy, safe[j].hi - duration);
         if (!(lo < hi)) continue;
-        if (!queried) {
-          unsafe = table_.unsafeDepartures(centreOf(a), centreOf(b), duration, q_.size, n.t,
-                                           leaveBy);
-          queried = true;
-        }
-        const double tau = earliestOutside(unsafe, lo, hi);
+        const double tau =
+            table_.earliestDeparture(centreOf(a), centreOf(b), duration, q_.size, lo, hi);
         if (tau == kInfinity) continue;
         push({y, static_cast<int>(j), tau + duration, n.g + cost + q_.waitCost * (tau - n.t), tau,
               index});
