@@ -92,6 +92,14 @@ void ReservationTable::add(const TimedPath& path) {
   addPiece({path.robot, path.size, last.position, last.position, last.time, kInfinity});
 }
 
+void ReservationTable::addUntilEnd(const TimedPath& path) {
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const TimedPoint& a = path.points[i - 1];
+    const TimedPoint& b = path.points[i];
+    if (b.time > a.time) addPiece({path.robot, path.size, a.position, b.position, a.time, b.time});
+  }
+}
+
 void ReservationTable::addPiece(const Reservation& r) {
   const auto index = static_cast<std::uint32_t>(pieces_.size());
   pieces_.push_back(r);
@@ -143,6 +151,7 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
   for (const CellEntry& e : byCell_[index]) near.push_back(e.piece);
   for (const std::uint32_t piece : near) {
     const Reservation& r = pieces_[piece];
+    if (r.robot == self_) continue;
     const double h = 0.5 * (size + r.size) + margin_;
     double lo = 0.0;
     double hi = 0.0;
@@ -170,6 +179,7 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
 
 bool ReservationTable::unsafeFor(const Reservation& r, const Vec2& q0, const Vec2& w,
                                  double duration, double size, double& lo, double& hi) const {
+  if (r.robot == self_) return false;
   const double h = 0.5 * (size + r.size) + margin_;
   const Vec2 q1 = q0 + w * duration;
   // only where both are: the boxes of the two segments, h apart

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <cstdio>
 
 #include "fleet/coordination/prioritised.hpp"
 #include "fleet/coordination/reservation_table.hpp"
@@ -14,27 +15,27 @@ std::vector<int> priorityOrder(const std::vector<SpaceTimeRobot>& robots) {
 }
 
 std::vector<int> shuffledOrder(const std::vector<SpaceTimeRobot>& robots, unsigned seed) {
+  // shortest remaining cost first (they leave the floor early and block least); with a seed,
+  // each key is stretched by a random factor in [1, 1.5) drawn from a generator seeded with it
+  // (its raw bits, so the order is the same on every standard library)
+  std::vector<double> key(robots.size());
+  std::mt19937 random(seed);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const SpaceTimeRobot& r = robots[i];
+    key[i] = r.model->at(r.model->graph.stateOf(r.anchor, r.heading));
+    if (seed != 0) key[i] *= 1.0 + 0.5 * static_cast<double>(random()) / 4294967296.0;
+  }
   std::vector<int> order(robots.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     const SpaceTimeRobot& ra = robots[static_cast<std::size_t>(a)];
     const SpaceTimeRobot& rb = robots[static_cast<std::size_t>(b)];
-    return ra.priority != rb.priority ? ra.priority > rb.priority : ra.robot < rb.robot;
+    if (ra.priority != rb.priority) return ra.priority > rb.priority;
+    const double ka = key[static_cast<std::size_t>(a)];
+    const double kb = key[static_cast<std::size_t>(b)];
+    if (ka != kb) return ka < kb;
+    return ra.robot < rb.robot;
   });
-  if (seed == 0) return order;
-  std::mt19937 random(seed);
-  // shuffle within each run of equal priority (Fisher-Yates with the generator's own bits,
-  // so the order is the same on every standard library)
-  for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin + 1;
-    const double p = robots[static_cast<std::size_t>(order[begin])].priority;
-    while (end < order.size() && robots[static_cast<std::size_t>(order[end])].priority == p) ++end;
-    for (std::size_t i = end - 1; i > begin; --i) {
-      const std::size_t j = begin + random() % (i - begin + 1);
-      std::swap(order[i], order[j]);
-    }
-    begin = end;
-  }
   return order;
 }
 
@@ -46,17 +47,38 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
   for (const SpaceTimeRobot& r : robots) maxSize = std::max(maxSize, r.size);
   for (const TimedPath& p : fixed) maxSize = std::max(maxSize, p.size);
   std::set<std::vector<int>> tried;
+  std::vector<TimedPath> paths(robots.size());
+  std::vector<char> planned(robots.size(), 0);
+  std::size_t keep = 0;  // robots at the front of the order whose plans still stand
   while (result.ordersTried < options.maxOrders) {
     tried.insert(order);
     ++result.ordersTried;
     result.order.clear();
     for (int i : order) result.order.push_back(robots[static_cast<std::size_t>(i)].robot);
+    // the order's prefix is unchanged since the last try: its plans still stand
     ReservationTable table(width, height, options.margin, maxSize, options.pad);
     for (const TimedPath& p : fixed) table.add(p);
-    std::vector<TimedPath> paths(robots.size());
+    if (options.startHold > 0.0)
+      for (const SpaceTimeRobot& r : robots) {
+        // robots not planned yet stand where they are for a while: those before them in the
+        // order do not run them over at once (each robot ignores its own)
+        TimedPath stay;
+        stay.robot = r.robot;
+        stay.size = r.size;
+        stay.points = {{r.position, options.startTime},
+                       {r.position, options.startTime + options.startHold}};
+        table.addUntilEnd(stay);
+      }
+    std::fill(planned.begin(), planned.end(), 0);
     std::vector<int> position(robots.size(), -1);  // place in this order
+    for (std::size_t k = 0; k < keep; ++k) {
+      const auto i = static_cast<std::size_t>(order[k]);
+      table.add(paths[i]);
+      planned[i] = 1;
+      position[i] = static_cast<int>(k);
+    }
     int failed = -1;
-    for (std::size_t k = 0; k < order.size(); ++k) {
+    for (std::size_t k = keep; k < order.size(); ++k) {
       const SpaceTimeRobot& r = robots[static_cast<std::size_t>(order[k])];
       SpaceTimeQuery q;
       q.robot = r.robot;
@@ -70,6 +92,7 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
       q.waitCost = r.model->graph.weights().distance * r.speed;
       q.maxExpansions = options.maxExpansions;
       table.clearBlockers();
+      table.setSelf(r.robot);
       SpaceTimePlan plan = planSpaceTime(q, table);
       result.expansions += plan.expansions;
       if (!plan.found) {
@@ -97,20 +120,20 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
     next.erase(next.begin() + failed);
     next.insert(next.begin() + target, who);
     if (tried.count(next) != 0) {
+      target = 0;
       next = order;
       next.erase(next.begin() + failed);
       next.insert(next.begin(), who);
     }
     if (failed == 0 || tried.count(next) != 0) {
-      result.reason = "robot id " + std::to_string(result.failedRobot) +
-                      " finds no space-time plan even ahead of the robots that blocked it";
+      result.reason = "a robot finds no space-time plan even ahead of the robots that blocked it";
       return result;
     }
+    keep = static_cast<std::size_t>(target);
     order = std::move(next);
   }
-  result.reason = "no order of the " + std::to_string(options.maxOrders) +
-                  " tried (max_orders) gave every robot a space-time plan; robot id " +
-                  std::to_string(result.failedRobot) + " failed last";
+  result.reason = "no priority order of the " + std::to_string(options.maxOrders) +
+                  " tried (max_orders) gave every robot a space-time plan";
   return result;
 }
 

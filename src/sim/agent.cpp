@@ -10,6 +10,14 @@
 #include "fleet/coordination/team_coordination.hpp"
 
 namespace fleet {
+namespace {
+
+// In a space-time proposal, a robot not planned yet is taken to stand where it is for this
+// long, so those planned before it do not run it over at once (measured on the MAPF
+// instances: at N = 150-200 it turns fallback plans into space-time plans).
+constexpr double kStartHoldSeconds = 1.0;
+
+}  // namespace
 
 const char* toString(RobotMode mode) {
   switch (mode) {
@@ -442,6 +450,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   options.margin = weights.safetyMargin;
   options.pad = pad_;
   options.maxOrders = weights.maxOrders;
+  options.startHold = kStartHoldSeconds;
   // proposer 0 plans in priority order (ties by id), the others in orders of their own
   const std::vector<int> order =
       shuffledOrder(robots, rank == 0 ? 0u : static_cast<unsigned>(id_) + 1u);

@@ -42,6 +42,8 @@ class ReservationTable {
   /// Registers a schedule (its pieces from its first waypoint on, and its parking after the
   /// last waypoint).
   void add(const TimedPath& path);
+  /// Registers a schedule's pieces only (no parking after its last waypoint).
+  void addUntilEnd(const TimedPath& path);
 
   /// Unsafe times (sorted, merged) for a robot of side `size` standing still at `q`.
   std::vector<TimeInterval> unsafeStanding(const Vec2& q, double size) const;
@@ -58,6 +60,8 @@ class ReservationTable {
   /// Robots whose schedules made some interval of the last queries unsafe (cleared by
   /// clearBlockers()).
   const std::vector<int>& blockers() const { return blockers_; }
+  /// Queries from now on ignore the schedules of robot `robot` (its own); -1 ignores none.
+  void setSelf(int robot) const { self_ = robot; }
   /// Forgets the recorded blockers.
   void clearBlockers() const;
 
@@ -92,6 +96,7 @@ class ReservationTable {
   mutable std::vector<std::uint32_t> stamp_;        // per piece: query that saw it last
   mutable std::uint32_t query_ = 0;
   mutable std::vector<int> blockers_;
+  mutable int self_ = -1;
   mutable std::vector<std::uint8_t> isBlocker_;  // per robot id
 };
 

@@ -37,6 +37,7 @@ struct SpaceTimeTeamOptions {
   double pad = 0.0;                      ///< seconds of slack around every unsafe interval
   int maxOrders = 8;                     ///< orders tried before giving up
   std::uint64_t maxExpansions = 200000;  ///< SIPP budget per robot and order
+  double startHold = 0.0;  ///< seconds a robot not planned yet is assumed to stand still
 };
 
 /// A team plan in space-time.
@@ -56,11 +57,12 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
                                     const std::vector<TimedPath>& fixed, std::vector<int> order,
                                     int width, int height, const SpaceTimeTeamOptions& options);
 
-/// The default order: priority descending, ties by robot id (indices into robots).
+/// The default order (indices into robots): priority descending, then the shortest cost to
+/// go first, then robot id.
 std::vector<int> priorityOrder(const std::vector<SpaceTimeRobot>& robots);
 
-/// A different deterministic order per seed: priority descending, robots of equal priority
-/// shuffled by a generator seeded with `seed` (seed 0 gives priorityOrder).
+/// A different deterministic order per seed: as priorityOrder, with each cost to go stretched
+/// by a random factor in [1, 1.5) from a generator seeded with `seed` (0 gives priorityOrder).
 std::vector<int> shuffledOrder(const std::vector<SpaceTimeRobot>& robots, unsigned seed);
 
 /// How a team is planned in one round: the waits-only team plan, and the robots of the groups

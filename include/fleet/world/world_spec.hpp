@@ -38,7 +38,7 @@ struct CoordinationSpec {
   double waitBound = 0.25;      ///< try detours when waits stretch a group's makespan by more
   double detourPenalty = 10.0;  ///< extra cost per cell of another robot's path in a detour
   int maxDetourRounds = 4;      ///< detour attempts per coordination round
-  int maxOrders = 8;            ///< `max_orders`: priority orders a space-time proposer tries
+  int maxOrders = 32;           ///< `max_orders`: priority orders a space-time proposer tries
   int proposers = 2;            ///< `proposers`: agents per group that propose a space-time plan
 };
 
