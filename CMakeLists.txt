@@ -67,7 +67,7 @@ fleet_module(coordination
           src/coordination/detour.cpp src/coordination/timed_path.cpp
           src/coordination/reservation_table.cpp src/coordination/spacetime_planner.cpp
           src/coordination/spacetime_team.cpp src/coordination/grid_fallback.cpp
-          src/coordination/grid_fallback_search.cpp
+          src/coordination/grid_fallback_search.cpp src/coordination/grid_fallback_compact.cpp
           src/coordination/schedule_check.cpp
   DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms

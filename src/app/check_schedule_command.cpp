@@ -41,7 +41,7 @@ struct JsonValue {
   Type type = Type::Null;
   std::size_t offset = 0;
   double number = 0.0;
-  std::string text;  // strings; the raw text of numbers
+  std::string text;  // the value of a string
   std::vector<JsonValue> items;
   std::vector<std::pair<std::string, JsonValue>> members;
   std::vector<std::size_t> keyOffsets;  // where each member's key starts
@@ -124,11 +124,17 @@ class PositionedSax final : public nlohmann::json_sax<nlohmann::json> {
   bool end_array() override { return close(); }
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& e) override {
-    // what() is "[json.exception.parse_error.N] parse error at line L, column C: message"
+    // what() is "[json.exception.parse_error.N] parse error at line L, column C: message" (or
+    // "[json.exception.out_of_range.406] message" for a number too large for a double)
     std::string message = e.what();
     const std::size_t column = message.find(", column ");
     const std::size_t colon = column == std::string::npos ? column : message.find(": ", column);
-    if (colon != std::string::npos) message = message.substr(colon + 2);
+    if (colon != std::string::npos) {
+      message = message.substr(colon + 2);
+    } else if (message.rfind("[json.exception.", 0) == 0 &&
+               message.find("] ") != std::string::npos) {
+      message = message.substr(message.find("] ") + 2);  // e.g. a number overflow
+    }
     error_ = Diagnostic{locate(file_, text_, position == 0 ? 0 : position - 1), "JSON syntax error",
                         message};
     return false;
@@ -248,7 +254,7 @@ class ScheduleReader {
     const double x = v.number;
     if (!std::isfinite(x) || x < min || (minOpen && x == min) || x > max) {
       char range[96];
-      std::snprintf(range, sizeof range, "%s %g and <= %g", minOpen ? "> " : ">= ", min, max);
+      std::snprintf(range, sizeof range, "%s%g and <= %g", minOpen ? "> " : ">= ", min, max);
       fail(v.offset, field, "expected a number " + std::string(range));
     }
     return x;

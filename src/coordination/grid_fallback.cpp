@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <limits>
+#include <string>
+#include <utility>
 
 #include "coordination/grid_fallback_search.hpp"
 
@@ -14,12 +15,12 @@ namespace fleet {
 namespace {
 
 using fallback::kMoves;
+using fallback::kUnreachable;
 using fallback::SearchStatus;
 using fallback::StepModel;
 
 constexpr int kDx[kMoves] = {1, 0, -1, 0};
 constexpr int kDy[kMoves] = {0, 1, 0, -1};
-constexpr int kFar = std::numeric_limits<int>::max() / 4;
 constexpr double kEps = 1e-9;
 
 std::string cellText(Cell c) {
@@ -111,7 +112,7 @@ class IntervalChecker {
 
 // 4-connected BFS distances to `goal` on free cells
 void distancesTo(const StepModel& model, int goal, int* dist) {
-  std::fill(dist, dist + model.cells(), kFar);
+  std::fill(dist, dist + model.cells(), kUnreachable);
   std::deque<int> queue{goal};
   dist[goal] = 0;
   while (!queue.empty()) {
@@ -119,7 +120,7 @@ void distancesTo(const StepModel& model, int goal, int* dist) {
     queue.pop_front();
     for (int d = 0; d < kMoves; ++d) {
       const int w = model.neighbour(c, d);
-      if (w >= 0 && dist[w] == kFar) {
+      if (w >= 0 && dist[w] == kUnreachable) {
         dist[w] = dist[c] + 1;
         queue.push_back(w);
       }
@@ -253,6 +254,10 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
     return plan;
   };
   const std::size_t n = robots.size();
+  if (n == 0) {
+    plan.found = true;
+    return plan;
+  }
   // input
   for (const FallbackRobot& r : robots) {
     if (!(r.speed > 0.0) || !std::isfinite(r.speed) || !(r.size > 0.0))
@@ -267,11 +272,16 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
       return fail("invalid input: " + robotText(r) + " is not within a cell of its start");
     if (r.size > 1.0) return fail("robots too large for the fallback (h >= 1 cell)");
   }
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (0.5 * (robots[i].size + robots[j].size) + safetyMargin >= 1.0)
-        return fail("robots too large for the fallback (h >= 1 cell)");
-    }
+  if (!std::isfinite(safetyMargin) || safetyMargin < 0.0)
+    return fail("invalid input: the safety margin must be finite and >= 0");
+  // the largest clearance between two robots comes from the two largest footprints
+  double largest = 0.0, second = 0.0;
+  for (const FallbackRobot& r : robots) {
+    second = std::max(second, std::min(largest, r.size));
+    largest = std::max(largest, r.size);
+  }
+  if (n >= 2 && 0.5 * (largest + second) + safetyMargin >= 1.0)
+    return fail("robots too large for the fallback (h >= 1 cell)");
   StepModel model;
   model.width = blocked.width();
   model.height = blocked.height();
@@ -305,7 +315,7 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
   for (std::size_t i = 0; i < n; ++i) {
     int* d = &dist[i * static_cast<std::size_t>(model.cells())];
     distancesTo(model, goals[i], d);
-    if (d[starts[i]] == kFar)
+    if (d[starts[i]] == kUnreachable)
       return fail("no solution: " + robotText(robots[i]) + " cannot reach its goal " +
                   cellText(robots[i].goal));
   }
@@ -325,7 +335,7 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
                   " collide while finishing their current moves");
   }
   // search
-  const fallback::SearchResult found = fallback::searchLacam(model, starts, goals, dist, limits);
+  fallback::SearchResult found = fallback::searchLacam(model, starts, goals, dist, limits);
   plan.nodes = found.nodes;
   switch (found.status) {
     case SearchStatus::Found:
@@ -342,6 +352,7 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
                     " bytes reached after " + std::to_string(found.nodes) + " nodes";
       return plan;
   }
+  fallback::compactSteps(model, found.configs);
   plan.steps = static_cast<int>(found.configs.size()) - 1;
   plan.paths = buildPaths(robots, found.configs, model.width, startTime, pre, step);
   const std::string problem = validateFallbackPlan(blocked, robots, safetyMargin, startTime, plan);

@@ -3,12 +3,15 @@
 // robot may only enter a cell another is leaving when both move in the same direction.
 //
 // High level: a depth-first search over configurations; each configuration keeps a queue of
-// low-level constraints ("agent order[0] goes to v0, agent order[1] goes to v1, ...") that is
-// grown breadth-first, one constraint per visit, over every agent and every move (4 neighbours
-// and stay). The generator completes a constraint set into a full successor, or fails; a
-// constraint set that fixes every agent yields exactly that successor when it is a valid
-// transition. So every valid successor of an expanded configuration is generated eventually,
-// and an empty stack means no goal configuration is reachable.
+// low-level constraints ("agent c[0] goes to v0, agent c[1] goes to v1, ...") that is grown
+// breadth-first, one constraint per visit, over every agent and every move (4 neighbours and
+// stay). The constraint order c takes the agents by priority, each followed by the robots on
+// its neighbouring cells, so that shallow constraints reach the robots in a busy agent's way.
+// The generator completes a constraint set into a full successor, or fails; a constraint set
+// that fixes every agent yields exactly that successor when it is a valid transition, and a
+// set no valid step satisfies is not extended (no extension is satisfiable either). So every
+// valid successor of an expanded configuration is generated eventually, and an empty stack
+// means no goal configuration is reachable.
 //
 // Generator: constrained agents first (and the straight chains they push), then the others in
 // priority order. An agent picks the best of its 4 neighbours and its own cell by distance to
@@ -16,56 +19,63 @@
 // cell pushes its occupant straight ahead, and the occupant's occupant, and so on: the chain
 // succeeds only if every member can move one cell in that direction (a robot leaving at an
 // angle would touch the one entering). When the best cell is held by an undecided robot that
-// cannot be pushed straight, the agent stays this step and asks that robot to step aside,
-// which frees the cell for the next step. Every result is re-checked with validTransition.
+// cannot be pushed straight, or that would rather step into a free cell to the side than be
+// driven ahead like a train (closer to its goal that way, or as close and drawn by lot), the
+// agent stays this step and asks that robot to step aside, which frees the cell for the next
+// step; a robot that cannot step aside passes the request on to the robots in its way. Every
+// result is re-checked with validTransition.
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <utility>
-#include <cstdio>
-#include <cstdlib>
 
 #include "coordination/grid_fallback_search.hpp"
 
 namespace fleet::fallback {
 
-bool validTransition(const StepModel& model, const std::vector<int>& from,
-                     const std::vector<int>& to, std::vector<int>& scratch) {
-  const int cells = model.cells();
-  const std::size_t n = from.size();
-  if (to.size() != n) return false;
-  if (scratch.size() != static_cast<std::size_t>(2 * cells)) scratch.assign(2 * cells, -1);
+bool validTransition(const StepModel& model, const int* from, const int* to, std::size_t n,
+                     std::vector<int>& scratch) {
+  const std::size_t cells = static_cast<std::size_t>(model.cells());
   for (std::size_t i = 0; i < n; ++i)
-    if (from[i] < 0 || from[i] >= cells || to[i] < 0 || to[i] >= cells) return false;
+    if (from[i] < 0 || from[i] >= model.cells() || to[i] < 0 || to[i] >= model.cells())
+      return false;
+  // scratch: robot now at each cell, robot next at each cell (both -1 between calls), then
+  // each robot's move direction
+  if (scratch.size() < 2 * cells) scratch.assign(2 * cells, -1);
+  scratch.resize(2 * cells + n);
+  int* now = scratch.data();
+  int* next = now + cells;
+  int* dir = next + cells;
   bool ok = true;
-  std::vector<int> dir(n, -1);
-  for (std::size_t i = 0; i < n; ++i) scratch[from[i]] = static_cast<int>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    now[from[i]] = static_cast<int>(i);
+    dir[i] = -1;
+  }
   for (std::size_t i = 0; i < n && ok; ++i) {
     if (to[i] != from[i]) {
       for (int d = 0; d < kMoves; ++d)
         if (model.neighbour(from[i], d) == to[i]) dir[i] = d;
-      if (dir[i] < 0) ok = false;
+      if (dir[i] < 0) ok = false;  // not a 4-connected move to a free cell
     }
-    if (scratch[cells + to[i]] != -1) ok = false;  // vertex conflict
-    scratch[cells + to[i]] = static_cast<int>(i);
+    if (next[to[i]] != -1) ok = false;  // two robots on one cell
+    next[to[i]] = static_cast<int>(i);
   }
   for (std::size_t i = 0; i < n && ok; ++i) {
     if (dir[i] < 0) continue;
-    const int j = scratch[to[i]];  // the robot leaving the cell i enters
+    const int j = now[to[i]];  // the robot leaving the cell i enters
     if (j < 0 || j == static_cast<int>(i)) continue;
     if (dir[j] != dir[i] || !model.followOk(static_cast<int>(i), j)) ok = false;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    scratch[from[i]] = -1;
-    scratch[cells + to[i]] = -1;
+    now[from[i]] = -1;
+    next[to[i]] = -1;
   }
   return ok;
 }
 
 namespace {
 
-constexpr int kFar = 1 << 29;
 constexpr std::uint64_t kSeed = 0x5eed'f1ee'7ba5'e000ull;
 
 // splitmix64: a small deterministic generator for tie-breaks
@@ -104,7 +114,6 @@ class Lacam {
     occNext_.assign(cells_, -1);
     next_.assign(n_, -1);
     out_.resize(n_);
-    order_.resize(n_);
     // the root: priorities from the distance to go (farther first), as in LaCAM
     std::vector<float> prio(n_);
     for (std::size_t i = 0; i < n_; ++i)
@@ -123,11 +132,6 @@ class Lacam {
         for (int k = h; k >= 0; k = highs_[k].parent)
           result.configs.emplace_back(config(k), config(k) + n_);
         std::reverse(result.configs.begin(), result.configs.end());
-        if (getenv("FB_DEBUG")) { for (std::size_t s = 0; s < result.configs.size(); s += 25) { int g = 0; long sum=0; for (std::size_t i = 0; i < n_; ++i) { g += result.configs[s][i] == goals_[i]; sum += distance(i, result.configs[s][i]);} fprintf(stderr, "[%zu: %d %ld] ", s, g, sum);} fprintf(stderr, "\n");
-          for (std::size_t s : {300ul, 301ul, 302ul, 303ul}) { if (s >= result.configs.size()) break; std::vector<char> pic(cells_, '.'); for (int c = 0; c < cells_; ++c) { bool fr=false; for (int d=0; d<4; ++d) fr |= model_.neighbour(c,d)>=0; if(!fr) pic[c]='#'; }
-            int lbl = 0; for (std::size_t i = 0; i < n_; ++i) { int c = result.configs[s][i]; if (c == goals_[i]) pic[c] = 'o'; else { pic[c] = char('A' + lbl); pic[goals_[i]] = pic[goals_[i]]=='.' ? char('a' + lbl) : pic[goals_[i]]; ++lbl; } }
-            fprintf(stderr, "step %zu\n", s); for (int y = model_.height-1; y >= 0; --y) { for (int x = 0; x < model_.width; ++x) fputc(pic[y*model_.width+x], stderr); fputc('\n', stderr);} }
-        }
         break;
       }
       High& node = highs_[h];
@@ -139,18 +143,19 @@ class Lacam {
         continue;
       }
       const int low = node.queue[node.head++];
-      computeOrder(h);
-      if (lows_[low].depth < static_cast<int>(n_)) expand(h, low);
+      order_ = order(h);
+      const Outcome outcome = generate(h, low);
+      // constraints no valid step satisfies cannot be completed by more constraints either
+      if (outcome != Outcome::Inconsistent && lows_[low].depth < static_cast<int>(n_))
+        expand(h, low);
       if (bytes_ > limits_.maxMemoryBytes) {
         result.status = SearchStatus::MemoryLimit;
         break;
       }
-      ++dbgIter_; if (lows_[low].depth==0) ++dbgRoot_;
-      if (!generate(h, low)) { ++dbgFail_; if (lows_[low].depth==0) ++dbgRootFail_; continue; }
+      if (outcome != Outcome::Ok) continue;
       const std::uint64_t hash = hashConfig(out_.data(), n_);
       const int known = find(out_.data(), hash);
-      if (known >= 0 && !getenv("FB_PIBT")) {
-        ++dbgKnown_; if (lows_[low].depth==0) ++dbgRootKnown_;
+      if (known >= 0) {  // LaCAM: revisit the known configuration
         open_.push_back(known);
         bytes_ += sizeof(int);
         continue;
@@ -168,7 +173,6 @@ class Lacam {
       bytes_ += sizeof(int);
     }
     result.nodes = highs_.size();
-    if (getenv("FB_DEBUG")) fprintf(stderr, "rootfail %ld iter %ld root %ld fail %ld known %ld rootknown %ld nodes %zu lows %zu\n", dbgRootFail_, dbgIter_, dbgRoot_, dbgFail_, dbgKnown_, dbgRootKnown_, highs_.size(), lows_.size());
     return result;
   }
 
@@ -185,6 +189,11 @@ class Lacam {
     std::vector<int> queue;  // low-level constraint nodes, breadth-first
     std::size_t head = 0;    // next constraint to use
   };
+  enum class Outcome {
+    Ok,            // out_ holds a valid successor
+    Failed,        // the generator found none, though one may exist
+    Inconsistent,  // no valid step satisfies the constraints
+  };
   struct Candidate {
     int cell = -1;
     int dir = -1;  // -1: stay
@@ -195,6 +204,10 @@ class Lacam {
 
   const int* config(int h) const { return &configs_[static_cast<std::size_t>(h) * n_]; }
   const float* priority(int h) const { return &prios_[static_cast<std::size_t>(h) * n_]; }
+  const int* order(int h) const { return &orders_[static_cast<std::size_t>(h) * n_]; }
+  const int* constrainOrder(int h) const {
+    return &constrainOrders_[static_cast<std::size_t>(h) * n_];
+  }
   int distance(std::size_t agent, int cell) const {
     return dist_[agent * static_cast<std::size_t>(cells_) + cell];
   }
@@ -207,6 +220,29 @@ class Lacam {
     const int id = static_cast<int>(highs_.size());
     configs_.insert(configs_.end(), q.begin(), q.end());
     prios_.insert(prios_.end(), prio.begin(), prio.end());
+    // the order agents are planned in: highest priority first
+    const std::size_t first = orders_.size();
+    for (std::size_t i = 0; i < n_; ++i) orders_.push_back(static_cast<int>(i));
+    std::sort(orders_.begin() + static_cast<std::ptrdiff_t>(first), orders_.end(),
+              [&prio](int a, int b) { return prio[a] != prio[b] ? prio[a] > prio[b] : a < b; });
+    // the order agents are constrained in: each agent in priority order followed by its
+    // neighbours, so that shallow constraints reach the robots in a busy agent's way
+    for (std::size_t i = 0; i < n_; ++i) occNow_[q[i]] = static_cast<int>(i);
+    placed_.assign(n_, 0);
+    for (std::size_t k = first; k < first + n_; ++k) {
+      const int a = orders_[k];
+      if (!placed_[a]) constrainOrders_.push_back(a);
+      placed_[a] = 1;
+      for (int d = 0; d < kMoves; ++d) {
+        const int c = model_.neighbour(q[a], d);
+        const int b = c >= 0 ? occNow_[c] : -1;
+        if (b >= 0 && !placed_[b]) {
+          constrainOrders_.push_back(b);
+          placed_[b] = 1;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n_; ++i) occNow_[q[i]] = -1;
     High node;
     node.parent = parent;
     node.hash = hashConfig(q.data(), n_);
@@ -214,8 +250,8 @@ class Lacam {
     lows_.push_back(Low{});
     highs_.push_back(std::move(node));
     insert(id);
-    bytes_ += n_ * (sizeof(int) + sizeof(float)) + sizeof(High) + sizeof(Low) + sizeof(int) +
-              2 * sizeof(int);  // configuration, priorities, node, root constraint, table
+    // configuration, priorities, two orders, node, root constraint, table
+    bytes_ += n_ * (3 * sizeof(int) + sizeof(float)) + sizeof(High) + sizeof(Low) + 3 * sizeof(int);
     return id;
   }
 
@@ -245,19 +281,10 @@ class Lacam {
     table_[s] = id;
   }
 
-  void computeOrder(int h) {
-    if (h == orderOf_) return;
-    orderOf_ = h;
-    const float* p = priority(h);
-    for (std::size_t i = 0; i < n_; ++i) order_[i] = static_cast<int>(i);
-    std::sort(order_.begin(), order_.end(),
-              [p](int a, int b) { return p[a] != p[b] ? p[a] > p[b] : a < b; });
-  }
-
   // children of a constraint node: the next agent in the order, every move (shuffled)
   void expand(int h, int low) {
     const int depth = lows_[low].depth;
-    const int who = order_[depth];
+    const int who = constrainOrder(h)[depth];
     const int at = config(h)[who];
     int cellsToTry[kMoves + 1];
     int count = 0;
@@ -312,11 +339,13 @@ class Lacam {
       if (c < 0) continue;
       out[count++] = Candidate{c, d, distance(agent, c), occNow_[c] >= 0 ? 1 : 0, rng_.next()};
     }
-    std::sort(out, out + count, [](const Candidate& a, const Candidate& b) {
+    const auto better = [](const Candidate& a, const Candidate& b) {
       if (a.dist != b.dist) return a.dist < b.dist;
       if (a.occupied != b.occupied) return a.occupied < b.occupied;
       return a.tie < b.tie;
-    });
+    };
+    for (int k = 1; k < count; ++k)  // insertion sort: at most five
+      for (int m = k; m > 0 && better(out[m], out[m - 1]); --m) std::swap(out[m], out[m - 1]);
     return count;
   }
 
@@ -344,7 +373,7 @@ class Lacam {
   // step instead of driving it ahead like a train.
   bool prefersSide(const int* q, int agent, int dir) {
     const int ahead = model_.neighbour(q[agent], dir);
-    const int straight = ahead >= 0 ? distance(agent, ahead) : kFar;
+    const int straight = ahead >= 0 ? distance(agent, ahead) : kUnreachable;
     int ties = ahead >= 0 ? 1 : 0;
     bool side = false;
     for (const int d : {(dir + 1) % kMoves, (dir + 3) % kMoves}) {
@@ -400,7 +429,8 @@ class Lacam {
     return false;
   }
 
-  bool generate(int h, int low) {
+  // a successor of configuration h that satisfies the constraints of `low`, into out_
+  Outcome generate(int h, int low) {
     const int* q = config(h);
     for (std::size_t i = 0; i < n_; ++i) {
       occNow_[q[i]] = static_cast<int>(i);
@@ -417,7 +447,8 @@ class Lacam {
       }
       assign(who, where);
     }
-    // a constrained move into an occupied cell pushes the occupant straight ahead
+    // a constrained move into an occupied cell pushes the occupant straight ahead (the only
+    // way any valid step can have it)
     for (std::size_t c = 0; ok && c < constraints_.size(); ++c) {
       const auto [who, where] = constraints_[c];
       const int j = occNow_[where];
@@ -430,22 +461,19 @@ class Lacam {
       else
         ok = pushChain(q, j, dir, who);
     }
+    const bool consistent = ok;
     for (std::size_t k = 0; ok && k < n_; ++k)
       if (next_[order_[k]] == -1) ok = pibt(q, order_[k]);
-    if (getenv("FB_TRACE") && h > 2000 && h < 2012 && lows_[low].depth == 0) {
-      for (int t = 0; t < 3; ++t) { int a = order_[t]; fprintf(stderr, "node %d top%d agent %d prio %.2f at (%d,%d) goal (%d,%d) dist %d -> (%d,%d)\n", h, t, a, priority(h)[a], q[a]%model_.width, q[a]/model_.width, goals_[a]%model_.width, goals_[a]/model_.width, distance(a,q[a]), next_[a]%model_.width, next_[a]/model_.width); 
-        for (int d = 0; d < 4; ++d) { int c = model_.neighbour(q[a], d); if (c < 0) continue; int k = occNow_[c]; fprintf(stderr, "   dir %d cell (%d,%d) dist %d occ %d", d, c%model_.width, c/model_.width, distance(a,c), k); if (k>=0) fprintf(stderr, " (goal (%d,%d) prio %.2f next (%d,%d))", goals_[k]%model_.width, goals_[k]/model_.width, priority(h)[k], next_[k]%model_.width, next_[k]/model_.width); fprintf(stderr, "\n"); } }
-    }
     for (std::size_t i = 0; i < n_; ++i) {
       out_[i] = next_[i];
       occNow_[q[i]] = -1;
     }
     for (const int c : touched_) occNext_[c] = -1;
     touched_.clear();
-    if (!ok) return false;
+    if (!consistent) return Outcome::Inconsistent;
     // the configuration must be a valid step whatever the generator did
-    const std::vector<int> from(q, q + n_);
-    return validTransition(model_, from, out_, scratch_);
+    if (!ok || !validTransition(model_, q, out_.data(), n_, scratch_)) return Outcome::Failed;
+    return Outcome::Ok;
   }
 
   const StepModel& model_;
@@ -456,8 +484,11 @@ class Lacam {
   int cells_;
   std::uint64_t goalHash_ = 0;
 
-  std::vector<int> configs_;  // n_ per high-level node
-  std::vector<float> prios_;  // n_ per high-level node
+  std::vector<int> configs_;          // n_ per high-level node
+  std::vector<float> prios_;          // n_ per high-level node
+  std::vector<int> orders_;           // n_ per high-level node: planning order
+  std::vector<int> constrainOrders_;  // n_ per high-level node: constraint order
+  std::vector<char> placed_;
   std::vector<High> highs_;
   std::vector<Low> lows_;
   std::vector<int> table_;
@@ -466,10 +497,9 @@ class Lacam {
   Rng rng_;
 
   // generator scratch
-  std::vector<int> occNow_, occNext_, next_, out_, order_, chain_, touched_, scratch_;
+  std::vector<int> occNow_, occNext_, next_, out_, chain_, touched_, scratch_;
   std::vector<std::pair<int, int>> constraints_;
-  int orderOf_ = -1;
-  long dbgRootFail_=0, dbgIter_=0, dbgRoot_=0, dbgFail_=0, dbgKnown_=0, dbgRootKnown_=0;
+  const int* order_ = nullptr;  // of the node being expanded
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 // Internals of the grid fallback (grid_fallback.hpp): the step model on cell indices and the
 // LaCAM search over joint configurations. Not part of the public API.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,8 @@ namespace fleet::fallback {
 
 /// Directions of the 4-connected moves: east, north, west, south.
 inline constexpr int kMoves = 4;
+/// Distance-table entry of a cell from which the goal cannot be reached.
+inline constexpr int kUnreachable = 1 << 29;
 
 /// The synchronised step model on the free cells of a grid (cells as flat indices).
 struct StepModel {
@@ -39,10 +42,10 @@ struct StepModel {
 
 /// True when every agent stays or moves to a free 4-neighbour, no two end on one cell, and an
 /// agent moving into a cell another leaves does so in that one's direction (no swap, no
-/// following at an angle) without catching up. `scratch` is resized to the cell count and
-/// left filled with -1.
-bool validTransition(const StepModel& model, const std::vector<int>& from,
-                     const std::vector<int>& to, std::vector<int>& scratch);
+/// following at an angle) without catching up. `from` and `to` hold n cells each; `scratch`
+/// is working memory kept between calls.
+bool validTransition(const StepModel& model, const int* from, const int* to, std::size_t n,
+                     std::vector<int>& scratch);
 
 /// How the search ended.
 enum class SearchStatus {
@@ -61,9 +64,17 @@ struct SearchResult {
 
 /// LaCAM over joint configurations with a PIBT-style generator that obeys the step model.
 /// `dist` holds, per agent, the 4-connected BFS distance from every cell to its goal
-/// (agent * cells + cell). Deterministic.
+/// (agent * cells + cell; kUnreachable where the goal cannot be reached). Deterministic.
 SearchResult searchLacam(const StepModel& model, const std::vector<int>& starts,
                          const std::vector<int>& goals, const std::vector<int>& dist,
                          const FallbackLimits& limits);
+
+/// Shortens a valid configuration sequence (starts, ..., goals) in place: a robot that waits in
+/// one step and moves in the next makes its move a step earlier whenever both steps stay valid
+/// transitions, repeated while anything changes (at most `passes` sweeps); then steps in which
+/// nobody moves are dropped. The result is re-checked with validTransition; if that ever
+/// failed the input would be kept. Returns the number of moves made earlier.
+std::size_t compactSteps(const StepModel& model, std::vector<std::vector<int>>& configs,
+                         int passes = 64);
 
 }  // namespace fleet::fallback

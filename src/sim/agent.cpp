@@ -376,12 +376,13 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
     proposal.found = mine->profile.profile.found;
     proposal.performanceIndex = mine->profile.profile.performanceIndex;
     proposal.haltedSteps = mine->profile.profile.haltedSteps;
-    proposal.method = toString(mine->profile.method);
+    proposal.method = PlanMethod::Diagram;
+    proposal.search = mine->profile.method;
     if (!deadlocked_) proposal.reason = mine->profile.reason;
   } else {
     proposal.group = {id_};
     proposal.found = true;
-    proposal.method = toString(CoordinationMethod::None);
+    proposal.method = PlanMethod::Alone;
     if (mine != nullptr) proposal.performanceIndex = mine->profile.profile.performanceIndex;
   }
   ownProposal_ = proposal;
@@ -394,7 +395,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   ProposalMessage proposal;
   proposal.group = group;
   proposal.startTime = time;
-  proposal.method = "spacetime";
+  proposal.method = PlanMethod::SpaceTime;
   deadlocked_ = false;
   groupTracks_.clear();
   for (int r : group)
@@ -480,7 +481,11 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
       best = j;
       proposal.schedules = std::move(waits);
       proposal.found = true;
-      proposal.method = "diagram";
+      proposal.method = PlanMethod::Diagram;
+      for (const TeamGroup& g : diagram.groups)
+        if (g.robots.size() > 1 && std::find(group.begin(), group.end(), g.robots.front()) !=
+                                       group.end())
+          proposal.search = std::max(proposal.search, g.profile.method);
     }
   }
   proposal.performanceIndex = proposal.found ? best : 0.0;
@@ -493,6 +498,10 @@ void RobotAgent::sendProposal(MessageBus& bus) {
 }
 
 double RobotAgent::adopt() {
+  heard_.clear();
+  for (const auto& [sender, p] : proposals_)
+    if (p.group == ownProposal_.group && !p.abstained && p.group.size() > 1)
+      heard_.push_back({sender, p.found, p.performanceIndex, p.method, p.ordersTried});
   const bool inSpaceTime =
       std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
   // the space-time group's proposals (every agent heard them): minimum J, ties lowest proposer
@@ -509,7 +518,7 @@ double RobotAgent::adopt() {
     adopted_ = *bestSpaceTime;
     const auto k = static_cast<std::size_t>(
         std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
-    followSchedule(adopted_.schedules[k], adopted_.method == "diagram" ? "waits" : "spacetime");
+    followSchedule(adopted_.schedules[k], adopted_.method == PlanMethod::Diagram ? "waits" : "spacetime");
     if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
     deadlocked_ = false;
   } else {
@@ -592,10 +601,14 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   put(start);
   for (std::uint8_t b : blocked.data()) put(b);
   const auto plan = memos().fallbacks.get(
-      key, [&] { return planGridFallback(blocked, robots, weights.safetyMargin, start); });
+      key, [&] {
+        FallbackLimits limits;
+        limits.maxMemoryBytes = std::size_t{256} << 20;  // a hard instance gives up in seconds
+        return planGridFallback(blocked, robots, weights.safetyMargin, start, limits);
+      });
   ProposalMessage adopted;
   adopted.startTime = start;
-  adopted.method = "fallback";
+  adopted.method = PlanMethod::Fallback;
   adopted.found = plan->found;
   adopted.reason = plan->reason;
   for (const FallbackRobot& r : robots) adopted.group.push_back(r.robot);
@@ -625,7 +638,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
     deadlocked_ = true;
     adopted = ownProposal_;
     adopted.found = false;
-    adopted.method = "fallback";
+    adopted.method = PlanMethod::Fallback;
     adopted.reason = plan->reason;
     adopted.deadlocked = true;
     adopted_ = adopted;

@@ -62,9 +62,21 @@ std::string summaryJson(const RunSummary& s) {
   Json groups = Json::array();
   for (const GroupSummary& g : s.groups) {
     Json group = {{"robots", g.robots}, {"method", g.method}};
+    if (!g.search.empty()) group["search"] = g.search;
     if (!g.reason.empty()) group["reason"] = g.reason;
     group["found"] = g.found;
     group["performance_index"] = g.performanceIndex;
+    if (g.method == "spacetime") group["orders_tried"] = g.ordersTried;
+    if (!g.proposals.empty()) {
+      Json proposals = Json::array();
+      for (const ProposalSummary& p : g.proposals) {
+        Json one = {{"proposer", p.proposer}, {"found", p.found}, {"method", p.method}};
+        if (p.found) one["performance_index"] = p.performanceIndex;
+        if (p.method == "spacetime") one["orders_tried"] = p.ordersTried;
+        proposals.push_back(one);
+      }
+      group["proposals"] = proposals;
+    }
     groups.push_back(group);
   }
   const Json detours = detoursJson(s.detours);
@@ -142,7 +154,7 @@ std::string coordinationJson(const Simulation& sim) {
     }
     if (!(p.stepSeconds > 0.0)) {
       // planned in space-time (or by the fallback): schedules, no diagram
-      Json group = {{"robots", names}, {"method", p.method}};
+      Json group = {{"robots", names}, {"method", toString(p.method)}};
       if (!p.reason.empty()) group["reason"] = p.reason;
       group.update(Json{{"found", p.found},
                         {"start_time", p.startTime},
@@ -154,8 +166,10 @@ std::string coordinationJson(const Simulation& sim) {
     for (const RobotTrack& t : agent->groupTracks())
       axisSteps.push_back(stepsToArrive(t, p.stepSeconds));
     // prioritised: one two-dimensional diagram (own progress x time) per robot
-    const std::size_t dimensions = p.method == "prioritised" ? 2 : p.group.size();
-    Json group = {{"robots", names}, {"method", p.method}};
+    const std::size_t dimensions =
+        p.search == CoordinationMethod::Prioritised ? 2 : p.group.size();
+    Json group = {{"robots", names}, {"method", toString(p.method)}};
+    if (p.method == PlanMethod::Diagram) group["search"] = toString(p.search);
     if (!p.reason.empty()) group["reason"] = p.reason;
     group.update(Json{{"found", p.found},
                       {"start_time", p.startTime},

@@ -113,7 +113,12 @@ void Simulation::coordinate() {
     if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
     GroupSummary g;
     for (int r : p.group) g.robots.push_back(world_.robots[r].name);
-    g.method = p.method;
+    g.method = toString(p.method);
+    if (p.method == PlanMethod::Diagram) g.search = toString(p.search);
+    g.ordersTried = p.ordersTried;
+    for (const HeardProposal& h : agent->heardProposals())
+      g.proposals.push_back({world_.robots[h.proposer].name, h.found, h.performanceIndex,
+                             toString(h.method), h.ordersTried});
     g.reason = withNames(p.reason);
     g.found = p.found;
     g.performanceIndex = p.performanceIndex;

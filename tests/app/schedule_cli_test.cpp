@@ -3,6 +3,7 @@
 // (exit 2, file:line:col).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -40,7 +41,8 @@ std::string writeFile(const std::string& name, const std::string& text) {
 class ScheduleCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = ::testing::TempDir() + "fleet_schedule_cli_n5";
+    // one directory per process: ctest runs each test of this file as a process of its own
+    out_ = ::testing::TempDir() + "fleet_schedule_cli_n5_" + std::to_string(getpid());
     run_ = new CliRun(runFleet("run --map " + kMap + " --scen " + kScen +
                                " --agents 5 --no-frames --out " + out_));
   }
@@ -99,7 +101,8 @@ TEST_F(ScheduleCli, TheWorldKeyRunsTheSameInstance) {
   const std::string world = writeFile(
       "fleet_schedule_cli_world.yaml",
       "map: {movingai: " + kMap + "}\nscenario: {movingai: " + kScen + ", agents: 5, offset: 0}\n");
-  const std::string out = ::testing::TempDir() + "fleet_schedule_cli_world";
+  const std::string out =
+      ::testing::TempDir() + "fleet_schedule_cli_world_" + std::to_string(getpid());
   const CliRun r = runFleet("run " + world + " --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(readFile(out + "/schedule.json"), readFile(schedulePath()));
@@ -169,22 +172,22 @@ TEST(ScheduleCliErrors, MalformedSchedulesExitTwoWithLineAndColumn) {
   EXPECT_EQ(malformed("fleet_bad_size.json",
                       "{\"robots\": [{\"name\": \"r0\", \"size\": -0.8, \"waypoints\": "
                       "[{\"x\": 1, \"y\": 1, \"t\": 0}]}]}"),
-            "1:35: robots[0].size: expected a number > 0 and <= 100\n");
+            "1:36: robots[0].size: expected a number > 0 and <= 100\n");
   EXPECT_EQ(malformed("fleet_bad_time.json",
                       "{\"robots\": [{\"name\": \"r0\", \"size\": 0.8, \"waypoints\": [\n"
                       "  {\"x\": 1, \"y\": 1, \"t\": 2},\n"
                       "  {\"x\": 2, \"y\": 1, \"t\": 2}]}]}"),
-            "3:28: robots[0].waypoints[1].t: times must increase: 2 is not after the previous "
+            "3:25: robots[0].waypoints[1].t: times must increase: 2 is not after the previous "
             "waypoint's 2\n");
   EXPECT_EQ(malformed("fleet_bad_negative_time.json",
                       "{\"robots\": [{\"name\": \"r0\", \"size\": 0.8, \"waypoints\": [\n"
                       "  {\"x\": 1, \"y\": 1, \"t\": -1}]}]}"),
-            "2:28: robots[0].waypoints[0].t: expected a number >= 0 and <= 1e+12\n");
+            "2:25: robots[0].waypoints[0].t: expected a number >= 0 and <= 1e+12\n");
   EXPECT_EQ(malformed("fleet_bad_key.json",
                       "{\"robots\": [{\"name\": \"r0\", \"sise\": 0.8, \"waypoints\": []}]}"),
             "1:28: robots[0].sise: unknown key \"sise\" (did you mean \"size\"?)\n");
   EXPECT_EQ(malformed("fleet_bad_type.json", "{\"robots\": {}}"),
-            "1:13: robots: expected a list of robots, found an object\n");
+            "1:12: robots: expected a list of robots, found an object\n");
   EXPECT_EQ(malformed("fleet_bad_name.json",
                       "{\"robots\": [{\"name\": \"a\", \"size\": 1, \"waypoints\": [{\"x\": 1, "
                       "\"y\": 1, \"t\": 0}]},\n {\"name\": \"a\", \"size\": 1, \"waypoints\": "

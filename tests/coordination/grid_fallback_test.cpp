@@ -74,6 +74,18 @@ testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
         return testing::AssertionFailure()
                << "robot " << r.robot << ": segment " << k << " not at its speed or halted";
     }
+    // compressed: no two pieces in a row with one velocity, no trailing halt
+    for (std::size_t k = 2; k < p.points.size(); ++k) {
+      const Vec2 v0 = (p.points[k - 1].position - p.points[k - 2].position) /
+                      (p.points[k - 1].time - p.points[k - 2].time);
+      const Vec2 v1 = (p.points[k].position - p.points[k - 1].position) /
+                      (p.points[k].time - p.points[k - 1].time);
+      if ((v0 - v1).norm() < 1e-9)
+        return testing::AssertionFailure()
+               << "robot " << r.robot << ": waypoint " << k - 1 << " splits one motion in two";
+    }
+    if (p.points.size() >= 2 && p.points.back().position == p.points[p.points.size() - 2].position)
+      return testing::AssertionFailure() << "robot " << r.robot << ": ends with a halt";
     end = std::max(end, p.endTime());
   }
   const double dt = (plan.stepSeconds > 0 ? plan.stepSeconds : 1.0) / 50.0;
@@ -299,6 +311,36 @@ TEST(GridFallback, MixedSpeedsInACrowd) {
   EXPECT_TRUE(sampledValid(inst.grid, inst.robots, kMargin, 1.5, plan));
 }
 
+TEST(GridFallback, AFastRobotDoesNotRunIntoASlowOneAhead) {
+  const Grid<std::uint8_t> g = gridFromRows({"##########", "..........", "##########"});
+  const std::vector<FallbackRobot> robots = {robotAt(0, {1, 1}, {9, 1}, 0.5),
+                                             robotAt(1, {0, 1}, {8, 1}, 2.0)};
+  const FallbackPlan plan = planGridFallback(g, robots, kMargin, 0.0);
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_TRUE(sampledValid(g, robots, kMargin, 0.0, plan));
+  // the slow one ahead may lead the fast one only with a free cell between them
+  const FallbackPlan swapped = planGridFallback(
+      g, {robotAt(0, {1, 1}, {9, 1}, 2.0), robotAt(1, {0, 1}, {8, 1}, 0.5)}, kMargin, 0.0);
+  ASSERT_TRUE(swapped.found) << swapped.reason;
+  EXPECT_EQ(swapped.steps, 8);  // the fast leader: both can go at once
+}
+
+TEST(GridFallback, FourRobotsCannotRotateOnAFullSquare) {
+  // a rotation is following at an angle all round: the corners would touch
+  const Grid<std::uint8_t> g(2, 2, 0);
+  const std::vector<FallbackRobot> robots = {robotAt(0, {0, 0}, {1, 0}), robotAt(1, {1, 0}, {1, 1}),
+                                             robotAt(2, {1, 1}, {0, 1}),
+                                             robotAt(3, {0, 1}, {0, 0})};
+  const FallbackPlan plan = planGridFallback(g, robots, kMargin, 0.0);
+  EXPECT_FALSE(plan.found);
+  EXPECT_EQ(plan.reason.rfind("no solution", 0), 0u) << plan.reason;
+  // with one robot fewer the hole goes round
+  const std::vector<FallbackRobot> three(robots.begin(), robots.begin() + 3);
+  const FallbackPlan solved = planGridFallback(g, three, kMargin, 0.0);
+  ASSERT_TRUE(solved.found) << solved.reason;
+  EXPECT_TRUE(sampledValid(g, three, kMargin, 0.0, solved));
+}
+
 TEST(GridFallback, MovingAiRandom32With100And200Agents) {
   for (const int count : {100, 200}) {
     const Instance inst =
@@ -393,6 +435,35 @@ TEST(GridFallback, RobotsTooLargeAreRefused) {
   const FallbackPlan plan = planGridFallback(g, robots, kMargin, 0.0);
   EXPECT_FALSE(plan.found);
   EXPECT_EQ(plan.reason, "robots too large for the fallback (h >= 1 cell)");
+}
+
+TEST(GridFallback, ReportsBadInputsAndLimits) {
+  const Grid<std::uint8_t> g = gridFromRows({"....#...", "....#...", "....#..."});
+  const auto reason = [&g](const std::vector<FallbackRobot>& robots,
+                           const FallbackLimits& limits = {}) {
+    const FallbackPlan plan = planGridFallback(g, robots, kMargin, 0.0, limits);
+    EXPECT_FALSE(plan.found);
+    return plan.reason;
+  };
+  EXPECT_EQ(reason({robotAt(4, {0, 0}, {7, 0})}).rfind("no solution: robot 4 cannot reach", 0), 0u);
+  EXPECT_EQ(reason({robotAt(0, {0, 0}, {1, 0}), robotAt(1, {2, 0}, {1, 0})})
+                .rfind("no solution: robots 0 and 1 share the goal", 0),
+            0u);
+  EXPECT_EQ(
+      reason({robotAt(0, {0, 0}, {1, 0}), robotAt(1, {0, 0}, {2, 0})}).rfind("invalid input", 0),
+      0u);
+  EXPECT_EQ(reason({robotAt(0, {4, 0}, {1, 0})}).rfind("invalid input", 0), 0u);
+  // caught mid-move into a robot standing there
+  FallbackRobot moving = robotAt(0, {1, 1}, {0, 1});
+  moving.position = {1.6, 1.0};  // backing out of (2, 1), where robot 1 stands
+  EXPECT_EQ(reason({moving, robotAt(1, {2, 1}, {3, 1})}).rfind("invalid start", 0), 0u);
+  FallbackLimits tight;
+  tight.maxNodes = 3;
+  const Instance inst = randomInstance(12, 12, 0.1, 40, 777u);
+  const FallbackPlan limited = planGridFallback(inst.grid, inst.robots, kMargin, 0.0, tight);
+  EXPECT_FALSE(limited.found);
+  EXPECT_EQ(limited.reason, "node limit 3 reached");
+  EXPECT_TRUE(planGridFallback(g, {}, kMargin, 0.0).found);
 }
 
 TEST(GridFallback, TheCheckCatchesBrokenPlans) {

@@ -289,12 +289,14 @@ TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
   EXPECT_EQ(s.status, "ok");
   EXPECT_EQ(s.robotRobotContacts, 0);
   ASSERT_EQ(s.groups.size(), 1u);
-  EXPECT_EQ(s.groups[0].method, "prioritised");
+  EXPECT_EQ(s.groups[0].method, "diagram");
+  EXPECT_EQ(s.groups[0].search, "prioritised");
   EXPECT_EQ(s.groups[0].reason, "3 robots > max_exact_robots 2");
   EXPECT_TRUE(s.groups[0].found);
   // the exact search of the same world is at least as good
   Simulation exact(scenario("three_robots"));
-  EXPECT_EQ(exact.summary().groups.at(0).method, "exact");
+  EXPECT_EQ(exact.summary().groups.at(0).method, "diagram");
+  EXPECT_EQ(exact.summary().groups.at(0).search, "exact");
   EXPECT_LE(exact.summary().groups[0].performanceIndex, s.groups[0].performanceIndex + 1e-9);
 }
 

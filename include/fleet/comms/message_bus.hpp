@@ -8,6 +8,8 @@
 #include <variant>
 #include <vector>
 
+#include "fleet/coordination/plan_method.hpp"
+#include "fleet/coordination/prioritised.hpp"
 #include "fleet/coordination/timed_path.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"
@@ -44,7 +46,8 @@ struct ProposalMessage {
   double startTime = 0.0;                     ///< when step 0 of the profile begins (s)
   double stepSeconds = 0.0;                   ///< duration of one diagram move (s)
   std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
-  std::string method;                         ///< "exact", "prioritised" or "none"
+  PlanMethod method = PlanMethod::Alone;      ///< which planner made it
+  CoordinationMethod search = CoordinationMethod::None;  ///< the diagram's search (Diagram)
   std::string reason;                         ///< why the fallback was taken (else empty)
   bool deadlocked = false;  ///< the sender's group has no profile even after detours
   std::vector<TimedPath> schedules;  ///< space-time proposals: per group member, its schedule

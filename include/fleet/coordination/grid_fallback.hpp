@@ -1,9 +1,10 @@
 #pragma once
 
 // The complete fallback for a team on a grid (DESIGN.md "Detour + velocity control"): when no
-// priority order succeeds, LaCAM (Okumura, AAAI 2023, doi:10.1609/aaai.v37i10.26377) with a
-// PIBT-style configuration generator (Okumura et al., AIJ 2022,
-// doi:10.1016/j.artint.2022.103752) on synchronised cell steps.
+// priority order succeeds, LaCAM (Okumura, "LaCAM: Search-Based Algorithm for Quick Multi-Agent
+// Pathfinding", AAAI 2023) with a PIBT-style configuration generator (Okumura et al., "Priority
+// Inheritance with Backtracking for Iterative Multi-agent Path Finding", AIJ 2022) on
+// synchronised cell steps.
 //
 // Step model: every step lasts T = max over robots of 1/speed; in a step each robot stays or
 // makes one 4-connected move at its own speed and then halts until the step ends. Two robots

@@ -77,6 +77,15 @@ struct TeamMemos {
   }
 };
 
+/// A proposal an agent heard for its group in the last round.
+struct HeardProposal {
+  int proposer = -1;                      ///< robot id of the proposer
+  bool found = false;                     ///< it has a plan
+  double performanceIndex = 0.0;          ///< its J
+  PlanMethod method = PlanMethod::Alone;  ///< how it was made
+  int ordersTried = 0;                    ///< priority orders its space-time search tried
+};
+
 /// One robot's planner, belief and velocity layer.
 class RobotAgent {
  public:
@@ -132,6 +141,8 @@ class RobotAgent {
   const std::vector<std::pair<double, double>>& plannedHalts() const { return plannedHalts_; }
   /// The proposal it adopted last (empty group when it had nobody to coordinate with).
   const ProposalMessage& adopted() const { return adopted_; }
+  /// The proposals it heard for its group in the last round (proposer order).
+  const std::vector<HeardProposal>& heardProposals() const { return heard_; }
   /// Its own last proposal (for coordination.png/json).
   const ProposalMessage& ownProposal() const { return ownProposal_; }
   /// Collisions its last round predicted if nobody waited (times from that round's start).
@@ -223,6 +234,7 @@ class RobotAgent {
     double until;
   };
   std::vector<Hold> holds_;
+  std::vector<HeardProposal> heard_;  // for the summary
   std::size_t nextHold_ = 0;
   bool onSchedule_ = false;  // following a space-time schedule (holds), not halt intervals
 };

@@ -45,12 +45,25 @@ struct DetourSummary {
 };
 
 /// One coordinated group of the latest coordination round.
+/// A proposal a group received, as the summary reports it.
+struct ProposalSummary {
+  std::string proposer;           ///< robot name
+  bool found = false;             ///< it had a plan
+  double performanceIndex = 0.0;  ///< its J
+  std::string method;             ///< diagram | spacetime
+  int ordersTried = 0;            ///< priority orders its space-time search tried
+};
+
+/// One coordinated group of a round, as adopted.
 struct GroupSummary {
   std::vector<std::string> robots;  ///< member names, by id
-  std::string method;               ///< exact | prioritised
-  std::string reason;               ///< why prioritised was used (empty for exact)
-  bool found = false;               ///< a collision-free profile was adopted
+  std::string method;               ///< diagram | spacetime | fallback
+  std::string search;               ///< for diagram: exact | prioritised (else empty)
+  std::string reason;               ///< why the exact diagram was not enough (may be empty)
+  bool found = false;               ///< a collision-free plan was adopted
   double performanceIndex = 0.0;    ///< the group's J
+  int ordersTried = 0;              ///< orders the adopted space-time proposal tried
+  std::vector<ProposalSummary> proposals;  ///< every proposal received for the group
 };
 
 /// The outcome of a run.
