@@ -64,7 +64,7 @@ fleet_module(coordination
           src/coordination/coordination_diagram.cpp src/coordination/velocity_profile.cpp
           src/coordination/schedule_cost.cpp src/coordination/prioritised.cpp
           src/coordination/group_coordination.cpp src/coordination/team_coordination.cpp
-          src/coordination/detour.cpp src/coordination/timed_path.cpp
+          src/coordination/timed_path.cpp
           src/coordination/reservation_table.cpp src/coordination/spacetime_planner.cpp
           src/coordination/spacetime_team.cpp src/coordination/grid_fallback.cpp
           src/coordination/grid_fallback_search.cpp src/coordination/grid_fallback_compact.cpp

@@ -141,13 +141,6 @@ void printSummary(const RunSummary& s, double wallSeconds, double planSeconds,
                 r.name.c_str(), state, r.arrivalTime, r.pathLength, r.idleTime, r.replans,
                 r.replans == 1 ? "" : "s");
   }
-  for (const DetourSummary& d : s.detours) {
-    std::printf("  detour at %.2f s: %s (%s) ", d.time, d.robot.c_str(), d.reason.c_str());
-    if (d.accepted)
-      std::printf("taken, %+.2f cells\n", d.addedLength);
-    else
-      std::printf("%s\n", d.offered ? "offered, not better" : "none found");
-  }
   if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
   std::printf(
       "  outputs: %s/summary.json, trace.csv, paths.json, coordination.json, schedule.json\n",

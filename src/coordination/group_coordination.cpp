@@ -8,11 +8,15 @@ namespace fleet {
 
 namespace {
 
+// {0} and {1} are robot ids (GroupProfile::reasonRobots), named only when outputs are written
+const char* const kCannotPass =
+    "{0} and {1} cannot pass each other by waiting (no monotone path in their diagram)";
+
 // A group can only have a profile if every colliding pair has one on its own (a robot that
 // cannot get past another by waiting blocks the whole group): two-dimensional diagrams are
 // cheap, and they spare the exact search a hopeless case. Returns the reason, or "".
 std::string blockingPair(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
-                         double dt) {
+                         double dt, std::vector<int>& who) {
   if (tracks.size() <= 2) return "";
   for (const CollisionFinding& f : findCollisions(tracks, weights.safetyMargin)) {
     const auto member = [&](int id) {
@@ -22,8 +26,8 @@ std::string blockingPair(const std::vector<RobotTrack>& tracks, const Coordinati
     };
     const CoordinationDiagram pair({member(f.robotA), member(f.robotB)}, weights, dt);
     if (planVelocityProfile(pair).found) continue;
-    return "robot ids " + std::to_string(f.robotA) + " and " + std::to_string(f.robotB) +
-           " cannot pass each other by waiting (no monotone path in their diagram)";
+    who = {f.robotA, f.robotB};
+    return kCannotPass;
   }
   return "";
 }
@@ -56,7 +60,8 @@ GroupProfile coordinateGroup(const std::vector<RobotTrack>& tracks, const Coordi
                    std::to_string(weights.maxExactRobots);
   } else {
     try {
-      if (std::string blocked = blockingPair(tracks, weights, dt); !blocked.empty()) {
+      if (std::string blocked = blockingPair(tracks, weights, dt, group.reasonRobots);
+          !blocked.empty()) {
         group.method = CoordinationMethod::Exact;
         group.reason = std::move(blocked);
         group.profile.haltedSteps.assign(tracks.size(), {});
@@ -68,12 +73,12 @@ GroupProfile coordinateGroup(const std::vector<RobotTrack>& tracks, const Coordi
       if (!group.profile.limitReached) {
         group.method = CoordinationMethod::Exact;
         if (!group.profile.found) {
-          group.reason =
-              tracks.size() == 2
-                  ? "robot ids " + std::to_string(tracks[0].robot) + " and " +
-                        std::to_string(tracks[1].robot) +
-                        " cannot pass each other by waiting (no monotone path in their diagram)"
-                  : "no schedule by waiting (no monotone path in the diagram)";
+          if (tracks.size() == 2) {
+            group.reason = kCannotPass;
+            group.reasonRobots = {tracks[0].robot, tracks[1].robot};
+          } else {
+            group.reason = "no schedule by waiting (no monotone path in the diagram)";
+          }
         }
         return group;
       }

@@ -185,4 +185,26 @@ TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const Coordinatio
   }
 }
 
+TeamPlan planWithDeadlocksParked(std::vector<RobotTrack> tracks, const CoordinationSpec& weights,
+                                 std::vector<TeamGroup>& blocked, GroupCache* cache) {
+  blocked.clear();
+  for (;;) {
+    TeamPlan plan = coordinateTeam(tracks, weights, cache);
+    bool parked = false;
+    for (const TeamGroup& g : plan.groups) {
+      if (g.profile.profile.found) continue;
+      bool newlyParked = false;
+      for (int id : g.robots)
+        for (RobotTrack& t : tracks)
+          if (t.robot == id && t.points.size() > 1) {
+            t = makeTrack(t.robot, {t.points.front()}, t.speed, t.size, t.priority);
+            newlyParked = true;
+          }
+      if (newlyParked) blocked.push_back(g);
+      parked = parked || newlyParked;  // progress, so the loop ends
+    }
+    if (!parked) return plan;
+  }
+}
+
 }  // namespace fleet

@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/detour.hpp"
 #include "fleet/coordination/team_coordination.hpp"
 
 namespace fleet {
@@ -128,10 +127,7 @@ void RobotAgent::followPath(const GridPlan& plan, const Vec2& position, double t
 void RobotAgent::receive(MessageBus& bus) {
   for (Envelope& e : bus.receive(id_)) {
     if (auto* path = std::get_if<PathMessage>(&e.body)) {
-      if (path->detourCandidate)
-        candidate_ = {e.sender, std::move(*path)};
-      else
-        othersPaths_[e.sender] = std::move(*path);
+      othersPaths_[e.sender] = std::move(*path);
     } else if (auto* proposal = std::get_if<ProposalMessage>(&e.body)) {
       proposals_[e.sender] = std::move(*proposal);
     }
@@ -176,148 +172,35 @@ std::pair<Cell, int> RobotAgent::spaceTimeAnchor(const Vec2& position) const {
   return anchor(position);
 }
 
-std::vector<RobotTrack> RobotAgent::tracks(const Vec2& position, bool withCandidate) const {
+std::vector<RobotTrack> RobotAgent::tracks(const Vec2& position) const {
   // every robot's remaining path as a track: its own from memory, the others' from messages
   std::vector<RobotTrack> out;
   const int robots = static_cast<int>(othersPaths_.size()) + 1;
   for (int r = 0; r < robots; ++r) {
-    const PathMessage* message = nullptr;
-    if (withCandidate && candidate_ && candidate_->first == r) {
-      message = &candidate_->second;
-    } else if (r == id_) {
+    if (r == id_) {
       out.push_back(makeTrack(id_, remaining(position), spec_.speed, spec_.size, spec_.priority));
       continue;
-    } else if (const auto it = othersPaths_.find(r); it != othersPaths_.end()) {
-      message = &it->second;
     }
-    if (message == nullptr) continue;
+    const auto it = othersPaths_.find(r);
+    if (it == othersPaths_.end()) continue;
     std::vector<Vec2> points;
-    for (const TimedWaypoint& w : message->path) points.push_back(w.position);
-    out.push_back(makeTrack(r, points, message->speed, message->size, message->priority));
+    for (const TimedWaypoint& w : it->second.path) points.push_back(w.position);
+    out.push_back(makeTrack(r, points, it->second.speed, it->second.size, it->second.priority));
   }
   return out;
-}
-
-TeamPlan RobotAgent::teamPlan(const Vec2& position, const CoordinationSpec& weights,
-                              bool withCandidate) const {
-  return coordinateTeam(tracks(position, withCandidate), weights, &groupCache_);
-}
-
-std::optional<DetourChoice> RobotAgent::nextDetour(const Vec2& position,
-                                                   const CoordinationSpec& weights) {
-  currentPlan_ = teamPlan(position, weights);
-  return chooseDetour(*currentPlan_, tracks(position, false), weights, detoursTried_);
-}
-
-void RobotAgent::offerDetour(const DetourChoice& choice, const Vec2& position, double time,
-                             const CoordinationSpec& weights, MessageBus& bus) {
-  candidate_.reset();
-  ownCandidate_.reset();
-  if (choice.robot != id_ || (mode_ != RobotMode::Moving && mode_ != RobotMode::Halted)) return;
-  // the avoided robots' path cells and their neighbours (where its footprint would touch
-  // theirs) cost more in its own D*, by MODIFY-COST; then it repairs and restores them
-  const auto [from, heading] = anchor(position);
-  std::vector<Cell> cells;
-  for (int other : choice.avoid) {
-    const auto it = othersPaths_.find(other);
-    if (it == othersPaths_.end()) continue;
-    for (const TimedWaypoint& w : it->second.path) {
-      const Cell c = cellContaining(w.position);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell n{c.x + dx, c.y + dy};
-          if (belief_.contains(n) && n != from && n != spec_.goal) cells.push_back(n);
-        }
-    }
-  }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  planner_->setExtraCost(cells, weights.detourPenalty);
-  GridPlan plan = planner_->plan(from, heading);
-  planner_->setExtraCost(cells, 0.0);
-  if (plan.status != PlanStatus::Found) return;
-  std::vector<Vec2> waypoints{position};
-  for (Cell c : plan.path) waypoints.push_back(centreOf(c));
-  const RobotTrack before = makeTrack(id_, remaining(position), spec_.speed, spec_.size);
-  const RobotTrack after = makeTrack(id_, waypoints, spec_.speed, spec_.size);
-  if (before.points == after.points) return;  // nothing different to offer
-  PathMessage message;
-  message.speed = spec_.speed;
-  message.size = spec_.size;
-  message.priority = spec_.priority;
-  message.replanned = true;
-  message.detourCandidate = true;
-  double distance = 0.0;
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    if (i > 0) distance += (waypoints[i] - waypoints[i - 1]).norm();
-    message.path.push_back({waypoints[i], time + distance / spec_.speed});
-  }
-  ownCandidate_ = std::move(plan);
-  candidate_ = {id_, message};
-  bus.broadcast(id_, time, std::move(message));
-}
-
-DetourRecord RobotAgent::judgeDetour(const DetourChoice& choice, const Vec2& position, double time,
-                                     const CoordinationSpec& weights) {
-  DetourRecord record;
-  record.time = time;
-  record.robot = choice.robot;
-  record.avoid = choice.avoid;
-  record.reason = choice.reason;
-  detoursTried_.insert(choice.robot);
-  const TeamPlan before = currentPlan_ ? *currentPlan_ : teamPlan(position, weights);
-  record.costBefore = before.cost();
-  record.blockedBefore = before.blockedRobots();
-  if (!candidate_ || candidate_->first != choice.robot) {
-    candidate_.reset();
-    return record;
-  }
-  record.offered = true;
-  const TeamPlan after = teamPlan(position, weights, true);
-  record.costAfter = after.cost();
-  record.blockedAfter = after.blockedRobots();
-  const auto lengthOf = [](const std::vector<RobotTrack>& ts, int robot) {
-    for (const RobotTrack& t : ts)
-      if (t.robot == robot) return t.length();
-    return 0.0;
-  };
-  record.addedLength = lengthOf(tracks(position, true), choice.robot) -
-                       lengthOf(tracks(position, false), choice.robot);
-  record.accepted = acceptDetour(after, before, weights);
-  if (record.accepted) {
-    currentPlan_ = after;
-    if (choice.robot == id_) {
-      acceptedDetour_ = std::move(ownCandidate_);  // followed in settleDetour (it broadcasts)
-    } else {
-      candidate_->second.detourCandidate = false;
-      othersPaths_[choice.robot] = candidate_->second;
-    }
-  }
-  candidate_.reset();
-  ownCandidate_.reset();
-  return record;
-}
-
-void RobotAgent::settleDetour(const Vec2& position, double time, MessageBus& bus) {
-  if (!acceptedDetour_) return;
-  followPath(*acceptedDetour_, position, time, "detour", bus);
-  acceptedDetour_.reset();
 }
 
 void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights) {
   proposals_.clear();
   spacetimeGroup_.clear();
   split_.reset();
-  roundTracks_ = tracks(position, false);
+  roundTracks_ = tracks(position);
   const std::vector<RobotTrack>& all = roundTracks_;
   if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
     // the report's method: waits only; robots of groups without a profile parked
     predicted_ = findCollisions(all, weights.safetyMargin);
     std::vector<TeamGroup> blocked;
-    const TeamPlan plan = currentPlan_ && currentPlan_->blockedRobots() == 0
-                              ? *currentPlan_
-                              : planWithDeadlocksParked(all, weights, blocked, &groupCache_);
-    currentPlan_.reset();
+    const TeamPlan plan = planWithDeadlocksParked(all, weights, blocked, &groupCache_);
     proposeWaitsOnly(plan, blocked, all, time);
     return;
   }
@@ -362,6 +245,7 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
     if (std::find(g.robots.begin(), g.robots.end(), id_) != g.robots.end()) {
       deadlocked_ = true;
       proposal.reason = g.profile.reason;
+      proposal.reasonRobots = g.profile.reasonRobots;
     }
   proposal.deadlocked = deadlocked_;
   const TeamGroup* mine = plan.groupOf(id_);
@@ -378,7 +262,10 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
     proposal.haltedSteps = mine->profile.profile.haltedSteps;
     proposal.method = PlanMethod::Diagram;
     proposal.search = mine->profile.method;
-    if (!deadlocked_) proposal.reason = mine->profile.reason;
+    if (!deadlocked_) {
+      proposal.reason = mine->profile.reason;
+      proposal.reasonRobots = mine->profile.reasonRobots;
+    }
   } else {
     proposal.group = {id_};
     proposal.found = true;

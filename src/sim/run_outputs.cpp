@@ -23,24 +23,6 @@ std::string number(double v) {
   return buffer;
 }
 
-Json detoursJson(const std::vector<DetourSummary>& list) {
-  Json detours = Json::array();
-  for (const DetourSummary& d : list) {
-    detours.push_back({{"time", d.time},
-                       {"robot", d.robot},
-                       {"avoid", d.avoid},
-                       {"reason", d.reason},
-                       {"offered", d.offered},
-                       {"accepted", d.accepted},
-                       {"added_length", d.addedLength},
-                       {"cost_before", d.costBefore},
-                       {"cost_after", d.offered ? Json(d.costAfter) : Json(nullptr)},
-                       {"blocked_before", d.blockedBefore},
-                       {"blocked_after", d.offered ? Json(d.blockedAfter) : Json(nullptr)}});
-  }
-  return detours;
-}
-
 }  // namespace
 
 std::string summaryJson(const RunSummary& s) {
@@ -79,7 +61,6 @@ std::string summaryJson(const RunSummary& s) {
     }
     groups.push_back(group);
   }
-  const Json detours = detoursJson(s.detours);
   Json deadlock = nullptr;
   if (!s.deadlocked.empty()) deadlock = {{"robots", s.deadlocked}, {"reason", s.deadlockReason}};
   const Json out = {{"world", s.world},
@@ -92,7 +73,6 @@ std::string summaryJson(const RunSummary& s) {
                     {"frames_written", s.framesWritten},
                     {"coordination_rounds", s.coordinationRounds},
                     {"groups", groups},
-                    {"detours", detours},
                     {"deadlock", deadlock},
                     {"robots", robots}};
   return out.dump(2) + "\n";
@@ -141,6 +121,8 @@ std::string coordinationJson(const Simulation& sim) {
                             {"place", {c.place.x(), c.place.y()}}});
     }
   }
+  std::vector<std::string> allNames;
+  for (const RobotSpec& r : robots) allNames.push_back(r.name);
   for (const auto& agent : sim.agents()) {
     const ProposalMessage& p = agent->adopted();
     if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
@@ -155,7 +137,7 @@ std::string coordinationJson(const Simulation& sim) {
     if (!(p.stepSeconds > 0.0)) {
       // planned in space-time (or by the fallback): schedules, no diagram
       Json group = {{"robots", names}, {"method", toString(p.method)}};
-      if (!p.reason.empty()) group["reason"] = p.reason;
+      if (!p.reason.empty()) group["reason"] = withRobotNames(p.reason, p.reasonRobots, allNames);
       group.update(Json{{"found", p.found},
                         {"start_time", p.startTime},
                         {"orders_tried", p.ordersTried},
@@ -170,7 +152,7 @@ std::string coordinationJson(const Simulation& sim) {
         p.search == CoordinationMethod::Prioritised ? 2 : p.group.size();
     Json group = {{"robots", names}, {"method", toString(p.method)}};
     if (p.method == PlanMethod::Diagram) group["search"] = toString(p.search);
-    if (!p.reason.empty()) group["reason"] = p.reason;
+    if (!p.reason.empty()) group["reason"] = withRobotNames(p.reason, p.reasonRobots, allNames);
     group.update(Json{{"found", p.found},
                       {"start_time", p.startTime},
                       {"step_seconds", p.stepSeconds},
@@ -183,7 +165,6 @@ std::string coordinationJson(const Simulation& sim) {
                     {"rounds", sim.coordinationRounds()},
                     {"collisions_if_nobody_waits", collisions},
                     {"groups", groups},
-                    {"detours", detoursJson(sim.summary().detours)},
                     {"deadlocked", sim.summary().deadlocked}};
   return out.dump(2) + "\n";
 }

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
-#include <regex>
 #include <thread>
 
 namespace fleet {
@@ -119,7 +118,7 @@ void Simulation::coordinate() {
     for (const HeardProposal& h : agent->heardProposals())
       g.proposals.push_back({world_.robots[h.proposer].name, h.found, h.performanceIndex,
                              toString(h.method), h.ordersTried});
-    g.reason = withNames(p.reason);
+    g.reason = withNames(p.reason, p.reasonRobots);
     g.found = p.found;
     g.performanceIndex = p.performanceIndex;
     summary_.groups.push_back(std::move(g));
@@ -145,20 +144,29 @@ void Simulation::coordinate() {
     if (agent->deadlocked()) {
       summary_.deadlocked.push_back(world_.robots[agent->id()].name);
       if (summary_.deadlockReason.empty())
-        summary_.deadlockReason = withNames(agent->adopted().reason);
+        summary_.deadlockReason =
+            withNames(agent->adopted().reason, agent->adopted().reasonRobots);
     }
 }
 
-std::string Simulation::withNames(const std::string& text) const {
-  // "robot ids 0 and 1" (coordination knows ids) -> "Ana and Ben"
-  static const std::regex ids("robot ids ([0-9]+) and ([0-9]+)");
-  std::smatch m;
-  if (!std::regex_search(text, m, ids)) return text;
-  const auto name = [&](const std::string& id) {
-    const std::size_t i = std::stoul(id);
-    return i < world_.robots.size() ? world_.robots[i].name : id;
-  };
-  return m.prefix().str() + name(m[1].str()) + " and " + name(m[2].str()) + m.suffix().str();
+std::string withRobotNames(const std::string& text, const std::vector<int>& ids,
+                           const std::vector<std::string>& names) {
+  std::string out = text;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::string mark = "{" + std::to_string(k) + "}";
+    const auto id = static_cast<std::size_t>(ids[k]);
+    const std::string name = id < names.size() ? names[id] : mark;
+    for (std::size_t at = out.find(mark); at != std::string::npos;
+         at = out.find(mark, at + name.size()))
+      out.replace(at, mark.size(), name);
+  }
+  return out;
+}
+
+std::string Simulation::withNames(const std::string& text, const std::vector<int>& ids) const {
+  std::vector<std::string> names;
+  for (const RobotSpec& r : world_.robots) names.push_back(r.name);
+  return withRobotNames(text, ids, names);
 }
 
 void Simulation::forEachAgent(const std::function<void(std::size_t)>& f) const {
@@ -183,22 +191,6 @@ void Simulation::forEachAgent(const std::function<void(std::size_t)>& f) const {
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-}
-
-void Simulation::recordDetour(const DetourRecord& r) {
-  DetourSummary d;
-  d.time = r.time;
-  d.robot = world_.robots[r.robot].name;
-  for (int id : r.avoid) d.avoid.push_back(world_.robots[id].name);
-  d.reason = r.reason;
-  d.offered = r.offered;
-  d.accepted = r.accepted;
-  d.addedLength = r.addedLength;
-  d.costBefore = r.costBefore;
-  d.costAfter = r.costAfter;
-  d.blockedBefore = r.blockedBefore;
-  d.blockedAfter = r.blockedAfter;
-  summary_.detours.push_back(std::move(d));
 }
 
 void Simulation::step() {

@@ -38,7 +38,7 @@ constexpr std::size_t kMaxNameLength = 64;
 constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
 constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
 constexpr int kMaxExactRobots = 8;         // dimensions of an exact coordination diagram
-constexpr int kMaxDetourRounds = 1000;     // detour attempts per coordination round
+constexpr int kMaxOrders = 1000;           // priority orders / proposers per group
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
@@ -446,11 +446,12 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
     }
   }
   c.waitBound = m.number("wait_bound", c.waitBound, NumberRange::nonNegative(kMaxWeight));
-  c.detourPenalty =
-      m.number("detour_penalty", c.detourPenalty, NumberRange::nonNegative(kMaxWeight));
-  c.maxDetourRounds = m.integer("max_detour_rounds", c.maxDetourRounds, 0, kMaxDetourRounds);
-  c.maxOrders = m.integer("max_orders", c.maxOrders, 1, kMaxDetourRounds);
-  c.proposers = m.integer("proposers", c.proposers, 1, kMaxDetourRounds);
+  // the pairwise detours these tuned were replaced by space-time planning
+  for (const char* retired : {"detour_penalty", "max_detour_rounds"})
+    if (const std::optional<FieldNode> f = m.find(retired))
+      f->fail("no longer used: detours are planned in space-time (see max_orders, proposers)");
+  c.maxOrders = m.integer("max_orders", c.maxOrders, 1, kMaxOrders);
+  c.proposers = m.integer("proposers", c.proposers, 1, kMaxOrders);
 }
 
 void readSim(const FieldNode& node, SimSpec& sim) {

@@ -2,7 +2,7 @@ fleet_test(collision_test SOURCES track_test.cpp collision_check_test.cpp DEPS f
 fleet_test(diagram_test SOURCES diagram_test.cpp DEPS fleet::coordination)
 fleet_test(prioritised_test SOURCES prioritised_test.cpp DEPS fleet::coordination)
 fleet_test(team_test SOURCES team_coordination_test.cpp DEPS fleet::coordination)
-fleet_test(detour_choice_test SOURCES detour_test.cpp DEPS fleet::coordination)
+fleet_test(deadlock_parking_test SOURCES deadlock_parking_test.cpp DEPS fleet::coordination)
 fleet_test(spacetime_planner_test SOURCES spacetime_planner_test.cpp DEPS fleet::coordination)
 fleet_test(grid_fallback_test SOURCES grid_fallback_test.cpp DEPS fleet::coordination)
 fleet_test(schedule_check_test SOURCES schedule_check_test.cpp DEPS fleet::coordination)

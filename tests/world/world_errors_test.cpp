@@ -301,16 +301,21 @@ TEST(WorldErrors, CoordinationStrategyAndLimits) {
   EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {wait_bound: -1}\n")),
             "inline.yaml:4:28: coordination.wait_bound: must be a finite number >= 0 and <= "
             "1000000, found -1");
-  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_detour_rounds: 1.5}\n")),
-            "inline.yaml:4:35: coordination.max_detour_rounds: expected an integer, found 1.5");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_orders: 1.5}\n")),
+            "inline.yaml:4:28: coordination.max_orders: expected an integer, found 1.5");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {proposers: 0}\n")),
+            "inline.yaml:4:27: coordination.proposers: must be an integer in 1..1000, found 0");
+  EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_detour_rounds: 4}\n")),
+            "inline.yaml:4:35: coordination.max_detour_rounds: no longer used: detours are "
+            "planned in space-time (see max_orders, proposers)");
   const WorldSpec w = parseWorld("grid: {width: 21, height: 21}\nrobots:\n  - " + kJay +
                                      "\ncoordination: {strategy: velocity, max_expansions: 7, "
-                                     "detour_penalty: 3, max_detour_rounds: 0}\n",
+                                     "max_orders: 3, proposers: 5}\n",
                                  "inline.yaml");
   EXPECT_EQ(w.coordination.strategy, CoordinationSpec::Strategy::VelocityOnly);
   EXPECT_EQ(w.coordination.maxExpansions, 7);
-  EXPECT_EQ(w.coordination.detourPenalty, 3.0);
-  EXPECT_EQ(w.coordination.maxDetourRounds, 0);
+  EXPECT_EQ(w.coordination.maxOrders, 3);
+  EXPECT_EQ(w.coordination.proposers, 5);
 }
 
 TEST(WorldErrors, TooManyRobots) {

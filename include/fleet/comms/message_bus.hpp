@@ -48,7 +48,8 @@ struct ProposalMessage {
   std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
   PlanMethod method = PlanMethod::Alone;      ///< which planner made it
   CoordinationMethod search = CoordinationMethod::None;  ///< the diagram's search (Diagram)
-  std::string reason;                         ///< why the fallback was taken (else empty)
+  std::string reason;               ///< why the fallback was taken (else empty); {k} = reasonRobots[k]
+  std::vector<int> reasonRobots;    ///< robot ids the reason names (named only in outputs)
   bool deadlocked = false;  ///< the sender's group has no profile even after detours
   std::vector<TimedPath> schedules;  ///< space-time proposals: per group member, its schedule
   int ordersTried = 0;               ///< priority orders its space-time search tried

@@ -45,7 +45,8 @@ const char* toString(CoordinationMethod method);
 struct GroupProfile {
   VelocityProfile profile;                               ///< halted steps and J
   CoordinationMethod method = CoordinationMethod::None;  ///< which search produced it
-  std::string reason;  ///< why the fallback was taken (empty for exact)
+  std::string reason;  ///< why the fallback was taken (empty for exact); {k} = reasonRobots[k]
+  std::vector<int> reasonRobots;  ///< robot ids the reason names
 };
 
 /// Coordinates a group: the exact diagram when it has at most weights.maxExactRobots robots

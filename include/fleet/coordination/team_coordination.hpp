@@ -58,4 +58,11 @@ using GroupCache = std::map<std::string, GroupProfile>;
 TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
                         GroupCache* cache = nullptr);
 
+/// The team plan with the robots of blocked groups parked where they stand (tracks of one
+/// point), repeated until every group has a profile (or nothing more can be parked);
+/// `blocked` receives the groups that had no profile, as they were before parking; `cache`
+/// as for coordinateTeam.
+TeamPlan planWithDeadlocksParked(std::vector<RobotTrack> tracks, const CoordinationSpec& weights,
+                                 std::vector<TeamGroup>& blocked, GroupCache* cache = nullptr);
+
 }  // namespace fleet

@@ -14,7 +14,6 @@
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/control/path_follower.hpp"
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/detour.hpp"
 #include "fleet/coordination/grid_fallback.hpp"
 #include "fleet/coordination/spacetime_team.hpp"
 #include "fleet/coordination/track.hpp"
@@ -39,25 +38,10 @@ enum class RobotMode : std::uint8_t {
 /// Lower-case name of a mode as written in trace.csv (`moving`, `halted`, ...).
 const char* toString(RobotMode mode);
 
-/// One detour attempt of a coordination round.
-struct DetourRecord {
-  double time = 0.0;         ///< simulated seconds
-  int robot = -1;            ///< who tried it
-  std::vector<int> avoid;    ///< whose paths it avoided
-  std::string reason;        ///< `no_profile`, `long_wait` or `conflict`
-  bool offered = false;      ///< a different path was found
-  bool accepted = false;     ///< the team took it (better plan)
-  double addedLength = 0.0;  ///< candidate minus previous remaining length (cells)
-  double costBefore = 0.0;   ///< team J without the detour
-  double costAfter = 0.0;    ///< team J with it (when offered)
-  int blockedBefore = 0;     ///< robots without a profile before
-  int blockedAfter = 0;      ///< and with the detour
-};
-
 /// A path an agent adopted, and why.
 struct PathRecord {
   double time = 0.0;             ///< simulated seconds when it was made
-  std::string reason;            ///< `initial`, `sensed` or `detour`
+  std::string reason;            ///< `initial`, `sensed`, `spacetime`, `waits` or `fallback`
   std::vector<Cell> cells;       ///< from the cell it planned from to the goal
   double cost = 0.0;             ///< D* cost of the path
   std::uint64_t expansions = 0;  ///< D* expansions spent making it
@@ -106,27 +90,10 @@ class RobotAgent {
   void receive(MessageBus& bus);
   /// Coordination round 1: broadcasts its remaining path from `position` at `time`.
   void broadcastRemainingPath(const Vec2& position, double time, MessageBus& bus);
-  /// Detour phase: the team plan as it sees it (its own remaining path from memory, the
-  /// others' from messages, its own detour candidate or the one it heard in place of the
-  /// detourer's path when `withCandidate`).
-  TeamPlan teamPlan(const Vec2& position, const CoordinationSpec& weights,
-                    bool withCandidate = false) const;
-  /// Detour phase: the next detour its team plan calls for (every agent computes the same).
-  std::optional<DetourChoice> nextDetour(const Vec2& position, const CoordinationSpec& weights);
-  /// Detour phase: if `choice` names it, re-plans with the avoided robots' path cells (and
-  /// their neighbours) made costlier by MODIFY-COST and broadcasts the candidate path.
-  void offerDetour(const DetourChoice& choice, const Vec2& position, double time,
-                   const CoordinationSpec& weights, MessageBus& bus);
-  /// Detour phase: judges the candidate (if one was offered) against the plan without it and
-  /// takes an accepted one into its picture of the team. Returns the record of this attempt.
-  /// Touches only its own memory (agents may judge in parallel).
-  DetourRecord judgeDetour(const DetourChoice& choice, const Vec2& position, double time,
-                           const CoordinationSpec& weights);
-  /// Detour phase: the detourer follows its accepted candidate and broadcasts it.
-  void settleDetour(const Vec2& position, double time, MessageBus& bus);
-  /// Coordination round 2 (seed steps 2-5): from the paths it heard, finds collisions, builds
-  /// its group's coordination diagram and searches it with D* (the team plan; robots that
-  /// cannot be helped are parked as deadlocked). Touches only its own memory.
+  /// Coordination round 2 (seed steps 2-5): from the paths it heard, splits the team (shared
+  /// memo): its group's coordination diagram searched by D*, or, for a group waiting does not
+  /// settle, a space-time team plan in its own priority order (the first `proposers` agents
+  /// of the group). Touches only its own memory.
   void propose(const Vec2& position, double time, const CoordinationSpec& weights);
   /// Broadcasts the proposal propose() made.
   void sendProposal(MessageBus& bus);
@@ -154,12 +121,8 @@ class RobotAgent {
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
-  /// Starts a coordination round's detour phase (forgets the robots tried so far).
-  void beginCoordination() {
-    detoursTried_.clear();
-    groupCache_.clear();
-    currentPlan_.reset();
-  }
+  /// Starts a coordination round (forgets the group profiles of the last one).
+  void beginCoordination() { groupCache_.clear(); }
   /// Every path it adopted, oldest first.
   const std::vector<PathRecord>& paths() const { return paths_; }
   /// Its belief map (1 = blocked).
@@ -191,7 +154,7 @@ class RobotAgent {
   void adoptWaitsOnly(const ProposalMessage* best);
   TeamMemos& memos() { return memos_ != nullptr ? *memos_ : ownMemos_; }
   // every robot's remaining path as a track
-  std::vector<RobotTrack> tracks(const Vec2& position, bool withCandidate) const;
+  std::vector<RobotTrack> tracks(const Vec2& position) const;
   // adopts a planned path: follower from `position`, record, broadcast
   // the path still ahead (just `position` once arrived or stuck)
   std::vector<Vec2> remaining(const Vec2& position) const;
@@ -214,12 +177,7 @@ class RobotAgent {
   ProposalMessage adopted_;
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
-  std::set<int> detoursTried_;                            // robots that detoured this round
-  std::optional<std::pair<int, PathMessage>> candidate_;  // a detour on offer, by its robot
-  std::optional<GridPlan> ownCandidate_;                  // its own offered detour
-  std::optional<GridPlan> acceptedDetour_;                // taken, to follow in settleDetour
   bool deadlocked_ = false;                               // in a blocked group, parked
-  std::optional<TeamPlan> currentPlan_;                   // the plan the detour was chosen on
   mutable GroupCache groupCache_;  // a memo: group profiles of this round, by their tracks
   CoordinationSpec coordination_;  // the world's coordination settings
   double pad_ = 0.0;               // seconds of slack around others' schedules (execution)

@@ -29,21 +29,6 @@ struct RobotSummary {
   std::vector<std::string> waitsFor;
 };
 
-/// One detour attempt (DESIGN.md "Detour + velocity control").
-struct DetourSummary {
-  double time = 0.0;               ///< simulated seconds of the coordination round
-  std::string robot;               ///< who tried it
-  std::vector<std::string> avoid;  ///< whose paths it avoided
-  std::string reason;              ///< no_profile | long_wait | conflict
-  bool offered = false;            ///< its D* found a different path
-  bool accepted = false;           ///< the team took it
-  double addedLength = 0.0;        ///< path length added (cells; negative if shorter)
-  double costBefore = 0.0;         ///< team J without it
-  double costAfter = 0.0;          ///< team J with it (when offered)
-  int blockedBefore = 0;           ///< robots with no profile, before
-  int blockedAfter = 0;            ///< and after
-};
-
 /// One coordinated group of the latest coordination round.
 /// A proposal a group received, as the summary reports it.
 struct ProposalSummary {
@@ -78,7 +63,6 @@ struct RunSummary {
   int framesWritten = 0;                ///< PNG frames written
   int coordinationRounds = 0;           ///< times the team coordinated (t = 0 and after repairs)
   std::vector<GroupSummary> groups;     ///< the latest round's groups of two or more robots
-  std::vector<DetourSummary> detours;   ///< every detour tried, in order
   std::vector<std::string> deadlocked;  ///< robots halted in a deadlock (latest round)
   std::string deadlockReason;           ///< why (the first deadlocked robot's group)
   std::vector<RobotSummary> robots;     ///< in robot id order
@@ -90,5 +74,10 @@ struct ExpectationFailure {
   std::string expected;  ///< e.g. `<= 40`
   std::string got;       ///< e.g. `41.25`
 };
+
+/// `text` with each `{k}` replaced by the name of robot ids[k] (coordination names robots
+/// by id; outputs by name).
+std::string withRobotNames(const std::string& text, const std::vector<int>& ids,
+                           const std::vector<std::string>& names);
 
 }  // namespace fleet

@@ -77,10 +77,9 @@ class Simulation {
   bool sense(bool force);
   void coordinate();
   void finish(const std::string& status);
-  void recordDetour(const DetourRecord& record);
   // runs f(i) for every agent index on up to workerThreads_ threads
   void forEachAgent(const std::function<void(std::size_t)>& f) const;
-  std::string withNames(const std::string& text) const;
+  std::string withNames(const std::string& text, const std::vector<int>& ids) const;
 
   WorldSpec world_;  // its own copy: the caller's may be a temporary
   std::unique_ptr<PhysicsWorld> physics_;

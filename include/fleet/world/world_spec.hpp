@@ -35,9 +35,7 @@ struct CoordinationSpec {
   /// How conflicts are resolved: waiting, detouring, or whichever is cheaper.
   enum class Strategy { Combined, VelocityOnly, DetourOnly };
   Strategy strategy = Strategy::Combined;  ///< `strategy`: combined | velocity | detour
-  double waitBound = 0.25;      ///< try detours when waits stretch a group's makespan by more
-  double detourPenalty = 10.0;  ///< extra cost per cell of another robot's path in a detour
-  int maxDetourRounds = 4;      ///< detour attempts per coordination round
+  double waitBound = 0.25;  ///< plan in space-time when waits stretch a group's makespan more
   int maxOrders = 32;           ///< `max_orders`: priority orders a space-time proposer tries
   int proposers = 2;            ///< `proposers`: agents per group that propose a space-time plan
 };
