@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -161,6 +162,63 @@ TEST(TeamPlanning, CombinedIsNeverWorseThanWaitingOnRandomInstances) {
   }
   EXPECT_GT(compared, 15);
   EXPECT_GT(planned, 0);
+}
+
+TEST(TeamPlanning, ReplanningAfterADropKeepsTheTeamApart) {
+  // seeded teams of 12 on a 16 x 16 floor with 20 random obstacles; a 2 x 2 block dropped at
+  // t = 3 makes robots repair, and the team is re-planned in space-time from where everyone
+  // stands: never a robot-robot contact, never a hang
+  int replanned = 0;
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    std::vector<Cell> blocked;
+    std::vector<Cell> used;
+    const auto taken = [](const std::vector<Cell>& v, Cell c) {
+      return std::find(v.begin(), v.end(), c) != v.end();
+    };
+    while (blocked.size() < 20) {
+      const Cell c{static_cast<int>(rng() % 16), static_cast<int>(rng() % 16)};
+      if (!taken(blocked, c)) blocked.push_back(c);
+    }
+    std::string yaml = "name: drop\ngrid: {width: 16, height: 16}\nobstacles:\n";
+    for (Cell c : blocked)
+      yaml += "  - {cells: [[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]]}\n";
+    yaml += "robots:\n";
+    const auto freeCell = [&] {
+      for (;;) {
+        const Cell c{static_cast<int>(rng() % 16), static_cast<int>(rng() % 16)};
+        if (!taken(blocked, c) && !taken(used, c)) {
+          used.push_back(c);
+          return c;
+        }
+      }
+    };
+    for (int k = 0; k < 12; ++k) {
+      const Cell a = freeCell();
+      const Cell b = freeCell();
+      yaml += "  - {name: r" + std::to_string(k) + ", start: [" + std::to_string(a.x) + ", " +
+              std::to_string(a.y) + "], goal: [" + std::to_string(b.x) + ", " +
+              std::to_string(b.y) + "]}\n";
+    }
+    const int dx = 2 + static_cast<int>(rng() % 11);
+    const int dy = 2 + static_cast<int>(rng() % 11);
+    yaml += "events:\n  - {at: 3.0, drop: {rect: [" + std::to_string(dx) + ", " +
+            std::to_string(dy) + ", " + std::to_string(dx + 1) + ", " + std::to_string(dy + 1) +
+            "]}}\nsim: {max_time: 120}\n";
+    WorldSpec world;
+    try {
+      world = parseWorld(yaml, "drop.yaml");
+    } catch (const std::exception&) {
+      continue;  // a goal cut off from its start
+    }
+    Simulation sim(world);
+    const RunSummary& s = sim.run();
+    EXPECT_EQ(s.robotRobotContacts, 0);
+    EXPECT_NE(s.status, "timeout");
+    replanned += s.coordinationRounds > 1 ? 1 : 0;
+  }
+  EXPECT_GT(replanned, 2);
 }
 
 }  // namespace
