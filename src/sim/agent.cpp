@@ -62,6 +62,7 @@ bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, d
   planner_->setBlocked(found.nowBlocked, true);
   planner_->setBlocked(found.nowFree, false);
   ++replans_;
+  repairedSinceRound_ = true;
   const auto [anchor, heading] = this->anchor(position);
   if (belief_[anchor]) {
     mode_ = RobotMode::Unreachable;  // standing in what it now believes is an obstacle
@@ -160,8 +161,65 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
     message.heading = heading;
     message.movable = mode_ != RobotMode::Unreachable && !belief_[cell];
     if (message.movable) message.model = planner_->costToGo();
+    message.schedule = scheduleFrom(position, time);
+    message.repaired = repairedSinceRound_;
   }
+  repairedNow_ = repairedSinceRound_;
+  repairedSinceRound_ = false;
   bus.broadcast(id_, time, std::move(message));
+}
+
+TimedPath RobotAgent::scheduleFrom(const Vec2& position, double time) const {
+  TimedPath out;
+  out.robot = id_;
+  out.size = spec_.size;
+  out.points.push_back({position, time});
+  const std::vector<Vec2> points = remaining(position);
+  // halts ahead: where (distance from `position`) and until when, or when and how long
+  struct Halt {
+    double s;      // for schedule holds: distance along the remaining path
+    double from;   // for halt intervals: start time
+    double until;  // end time
+  };
+  std::vector<Halt> halts;
+  const double at = follower_.progress();
+  if (onSchedule_) {
+    for (std::size_t k = nextHold_; k < holds_.size(); ++k)
+      if (holds_[k].until > time) halts.push_back({holds_[k].s - at, -1.0, holds_[k].until});
+  } else {
+    for (const auto& [from, to] : plannedHalts_)
+      if (to > time) halts.push_back({-1.0, std::max(from, time), to});
+  }
+  double t = time;
+  double s = 0.0;
+  std::size_t h = 0;
+  const auto halt = [&](double until) {
+    if (until <= t) return;
+    out.points.push_back({out.points.back().position, until});
+    t = until;
+  };
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Vec2 a = points[i - 1];
+    const double length = (points[i] - a).norm();
+    double done = 0.0;  // along this segment
+    while (h < halts.size()) {
+      // the next halt on this segment, by place (holds) or by time (intervals)
+      double offset = halts[h].s >= 0.0 ? halts[h].s - s
+                                        : (halts[h].from - t) * spec_.speed + done;
+      if (offset > length + 1e-9) break;
+      offset = std::max(offset, done);
+      t += (offset - done) / spec_.speed;
+      done = offset;
+      out.points.push_back({a + (points[i] - a) * (length > 0 ? done / length : 0.0), t});
+      halt(halts[h].until);
+      ++h;
+    }
+    t += (length - done) / spec_.speed;
+    s += length;
+    out.points.push_back({points[i], t});
+  }
+  compress(out);
+  return out;
 }
 
 std::pair<Cell, int> RobotAgent::spaceTimeAnchor(const Vec2& position) const {
@@ -190,10 +248,13 @@ std::vector<RobotTrack> RobotAgent::tracks(const Vec2& position) const {
   return out;
 }
 
-void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights) {
+void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights,
+                         bool full) {
   proposals_.clear();
   spacetimeGroup_.clear();
   split_.reset();
+  incremental_ = false;
+  wantsFullRound_ = false;
   roundTracks_ = tracks(position);
   const std::vector<RobotTrack>& all = roundTracks_;
   if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
@@ -204,6 +265,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
     proposeWaitsOnly(plan, blocked, all, time);
     return;
   }
+  if (!full && proposeRepaired(all, time, weights)) return;
   // every agent splits the same team from the same messages: computed once
   std::vector<int> immovable;
   std::string key;
@@ -276,8 +338,31 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
   proposals_[id_] = proposal;
 }
 
+bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time,
+                                 const CoordinationSpec& weights) {
+  // the robots that repaired, if some did and some did not; the others keep their schedules
+  std::vector<int> repaired;
+  std::vector<TimedPath> kept;
+  for (const RobotTrack& t : all) {
+    const bool mine = t.robot == id_;
+    const bool did = mine ? repairedNow_ : othersPaths_.at(t.robot).repaired;
+    const bool movable = mine ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
+    if (did && movable)
+      repaired.push_back(t.robot);
+    else
+      kept.push_back(mine ? scheduleFrom(t.points.front(), time) : othersPaths_.at(t.robot).schedule);
+  }
+  if (repaired.empty() || kept.empty()) return false;
+  incremental_ = true;
+  spacetimeGroup_ = repaired;
+  predicted_.clear();
+  proposeSpaceTime(all, time, weights, &kept);
+  return true;
+}
+
 void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
-                                  const CoordinationSpec& weights) {
+                                  const CoordinationSpec& weights,
+                                  const std::vector<TimedPath>* keptSchedules) {
   const std::vector<int>& group = spacetimeGroup_;
   ProposalMessage proposal;
   proposal.group = group;
@@ -320,9 +405,12 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
     priorities.push_back(robot.priority);
     robots.push_back(std::move(robot));
   }
-  // everyone else keeps the schedule the waits-only plan gives it
+  // everyone else keeps the schedule the waits-only plan gives it (or, re-planning after
+  // repairs, the schedule it follows)
   std::vector<TimedPath> fixed;
-  const TeamPlan& diagram = split_->diagram;
+  if (keptSchedules != nullptr) fixed = *keptSchedules;
+  static const TeamPlan kNoPlan;
+  const TeamPlan& diagram = split_ ? split_->diagram : kNoPlan;
   for (const TeamGroup& g : diagram.groups)
     for (std::size_t k = 0; k < g.robots.size(); ++k) {
       if (std::find(group.begin(), group.end(), g.robots[k]) != group.end()) continue;
@@ -353,7 +441,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   } else {
     proposal.reason = plan.reason;
   }
-  if (split_->diagramFound) {
+  if (split_ && split_->diagramFound) {
     // the waits-only plan of these groups, if it is cheaper (the better J wins)
     std::vector<TimedPath> waits;
     for (int r : group)
@@ -399,6 +487,24 @@ double RobotAgent::adopt() {
       if (bestSpaceTime == nullptr || p.performanceIndex < bestSpaceTime->performanceIndex)
         bestSpaceTime = &p;
     }
+  if (incremental_) {
+    // only the robots that repaired were planned; the others keep what they do
+    if (bestSpaceTime == nullptr) {
+      wantsFullRound_ = true;  // the round is run again for the whole team
+      return 0.0;
+    }
+    if (inSpaceTime) {
+      adopted_ = *bestSpaceTime;
+      const auto k = static_cast<std::size_t>(
+          std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
+      followSchedule(adopted_.schedules[k], "spacetime");
+      if (mode_ == RobotMode::Deadlocked)
+        mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+      deadlocked_ = false;
+      return adopted_.group.front() == id_ ? adopted_.performanceIndex : 0.0;
+    }
+    return 0.0;
+  }
   if (!spacetimeGroup_.empty() && bestSpaceTime == nullptr) {
     adoptFallback(coordination_);
   } else if (inSpaceTime) {

@@ -97,11 +97,17 @@ void Simulation::coordinate() {
   // seed steps 3-5: every agent finds the collisions, splits the team into what waiting
   // settles and what must be planned in space-time, and proposes; the agents think in
   // parallel (each touches only its own memory and the shared memo of identical answers)
-  forEachAgent([&](std::size_t i) { agents_[i]->propose(positions[i], now, weights); });
-  for (auto& agent : agents_) agent->sendProposal(bus_);
-  deliver();
+  // after repairs only the robots that repaired are re-planned, among the others' schedules;
+  // if they find no plan (every agent sees the same proposals), the whole team is
   double total = 0.0;
-  for (auto& agent : agents_) total += agent->adopt();
+  for (bool full : {false, true}) {
+    forEachAgent([&](std::size_t i) { agents_[i]->propose(positions[i], now, weights, full); });
+    for (auto& agent : agents_) agent->sendProposal(bus_);
+    deliver();
+    total = 0.0;
+    for (auto& agent : agents_) total += agent->adopt();
+    if (!agents_.front()->wantsFullRound()) break;
+  }
   summary_.performanceIndex = total;
   ++coordinationRounds_;
   summary_.coordinationRounds = coordinationRounds_;

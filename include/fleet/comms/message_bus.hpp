@@ -36,6 +36,8 @@ struct PathMessage {
   int heading = GridGraph::kNoHeading;  ///< the heading it enters `anchor` with
   bool movable = true;                  ///< false when it is halted for good (unreachable)
   std::shared_ptr<const CostToGo> model;  ///< its map and exact cost to go (immutable)
+  TimedPath schedule;       ///< its plan from now on, halts included (what it will do)
+  bool repaired = false;    ///< it repaired its path since the last coordination round
 };
 
 /// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.

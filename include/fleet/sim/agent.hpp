@@ -94,7 +94,13 @@ class RobotAgent {
   /// memo): its group's coordination diagram searched by D*, or, for a group waiting does not
   /// settle, a space-time team plan in its own priority order (the first `proposers` agents
   /// of the group). Touches only its own memory.
-  void propose(const Vec2& position, double time, const CoordinationSpec& weights);
+  /// `full` re-plans the whole team; otherwise, after repairs, only the robots that repaired
+  /// are re-planned in space-time among the others' schedules, when that succeeds.
+  void propose(const Vec2& position, double time, const CoordinationSpec& weights,
+               bool full = false);
+  /// True after adopt() when the robots that repaired found no plan among the others'
+  /// schedules: the round must be run again with `full` (every agent agrees).
+  bool wantsFullRound() const { return wantsFullRound_; }
   /// Broadcasts the proposal propose() made.
   void sendProposal(MessageBus& bus);
   /// Coordination round 3 (seed step 6): adopts the minimum-J proposal for its group (ties:
@@ -143,9 +149,15 @@ class RobotAgent {
   // waits-only proposal (the report's method) from a team plan
   void proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGroup>& blocked,
                         const std::vector<RobotTrack>& all, double time);
+  // its plan from `time` on as a schedule (path at its speed, halts included)
+  TimedPath scheduleFrom(const Vec2& position, double time) const;
+  // after repairs: re-plans only the robots that repaired, among the others' schedules
+  bool proposeRepaired(const std::vector<RobotTrack>& all, double time,
+                       const CoordinationSpec& weights);
   // space-time proposal for the group `spacetimeGroup_`
   void proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
-                        const CoordinationSpec& weights);
+                        const CoordinationSpec& weights,
+                        const std::vector<TimedPath>* keptSchedules = nullptr);
   // the whole team's fallback plan (memo), adopted when no space-time proposal was found
   void adoptFallback(const CoordinationSpec& weights);
   // follows a schedule: its positions as the path, its halts as holds
@@ -195,6 +207,10 @@ class RobotAgent {
   std::vector<HeardProposal> heard_;  // for the summary
   std::size_t nextHold_ = 0;
   bool onSchedule_ = false;  // following a space-time schedule (holds), not halt intervals
+  bool repairedSinceRound_ = false;  // repaired its path since the last coordination round
+  bool repairedNow_ = false;         // it had repaired when this round began
+  bool incremental_ = false;         // this round re-plans only the robots that repaired
+  bool wantsFullRound_ = false;      // the incremental round found no plan
 };
 
 }  // namespace fleet
