@@ -12,10 +12,10 @@ namespace fleet {
 namespace {
 
 void MapfPlanning(benchmark::State& state) {
-  const WorldSpec world = loadMovingAiScenarioWorld(
-      FLEET_TEST_DATA_DIR "/movingai/random-32-32-10.map",
-      FLEET_TEST_DATA_DIR "/movingai/random-32-32-10-random-1.scen",
-      static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const WorldSpec world =
+      loadMovingAiScenarioWorld(FLEET_TEST_DATA_DIR "/movingai/random-32-32-10.map",
+                                FLEET_TEST_DATA_DIR "/movingai/random-32-32-10-random-1.scen",
+                                static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   bool planned = false;
   for (auto _ : state) {
     Simulation sim(world);

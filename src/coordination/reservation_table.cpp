@@ -123,9 +123,10 @@ void ReservationTable::addPiece(const Reservation& r) {
       }
       std::vector<CellEntry>& list = byCell_[c];
       const CellEntry e{r.t0, r.t1, index};
-      list.insert(std::upper_bound(list.begin(), list.end(), e,
-                                   [](const CellEntry& a, const CellEntry& b) { return a.t0 < b.t0; }),
-                  e);
+      list.insert(
+          std::upper_bound(list.begin(), list.end(), e,
+                           [](const CellEntry& a, const CellEntry& b) { return a.t0 < b.t0; }),
+          e);
       longest_[c] = std::max(longest_[c], r.t1 - r.t0);
     }
 }

@@ -1,9 +1,9 @@
 #include "fleet/coordination/spacetime_team.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <set>
-#include <cstdio>
 
 #include "fleet/coordination/prioritised.hpp"
 #include "fleet/coordination/reservation_table.hpp"

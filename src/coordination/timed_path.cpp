@@ -55,7 +55,8 @@ void compress(TimedPath& path) {
   std::vector<TimedPoint>& p = path.points;
   std::vector<TimedPoint> out;
   for (const TimedPoint& q : p) {
-    if (!out.empty() && q.time <= out.back().time && (q.position - out.back().position).norm() < 1e-12)
+    if (!out.empty() && q.time <= out.back().time &&
+        (q.position - out.back().position).norm() < 1e-12)
       continue;  // a duplicate
     if (out.size() >= 2) {
       const TimedPoint& a = out[out.size() - 2];

@@ -163,6 +163,7 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
     if (message.movable) message.model = planner_->costToGo();
     message.schedule = scheduleFrom(position, time);
     message.repaired = repairedSinceRound_;
+    message.onSchedule = onSchedule_;
   }
   repairedNow_ = repairedSinceRound_;
   repairedSinceRound_ = false;
@@ -204,8 +205,7 @@ TimedPath RobotAgent::scheduleFrom(const Vec2& position, double time) const {
     double done = 0.0;  // along this segment
     while (h < halts.size()) {
       // the next halt on this segment, by place (holds) or by time (intervals)
-      double offset = halts[h].s >= 0.0 ? halts[h].s - s
-                                        : (halts[h].from - t) * spec_.speed + done;
+      double offset = halts[h].s >= 0.0 ? halts[h].s - s : (halts[h].from - t) * spec_.speed + done;
       if (offset > length + 1e-9) break;
       offset = std::max(offset, done);
       t += (offset - done) / spec_.speed;
@@ -224,8 +224,7 @@ TimedPath RobotAgent::scheduleFrom(const Vec2& position, double time) const {
 
 std::pair<Cell, int> RobotAgent::spaceTimeAnchor(const Vec2& position) const {
   const Cell here = cellContaining(position);
-  if ((centreOf(here) - position).norm() < 1e-6 || follower_.done() ||
-      mode_ == RobotMode::Arrived)
+  if ((centreOf(here) - position).norm() < 1e-6 || follower_.done() || mode_ == RobotMode::Arrived)
     return {here, GridGraph::kNoHeading};
   return anchor(position);
 }
@@ -273,8 +272,8 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
     key.append(reinterpret_cast<const char*>(&value), sizeof value);
   };
   for (const RobotTrack& t : all) {
-    const bool movable = t.robot == id_ ? mode_ != RobotMode::Unreachable
-                                        : othersPaths_.at(t.robot).movable;
+    const bool movable =
+        t.robot == id_ ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
     if (!movable) immovable.push_back(t.robot);
     put(t.robot);
     put(movable);
@@ -340,17 +339,22 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
 
 bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time,
                                  const CoordinationSpec& weights) {
-  // the robots that repaired, if some did and some did not; the others keep their schedules
+  // the robots that repaired, if some did and some did not, and each of them was planned in
+  // space-time; the others keep their schedules (a waits-only group re-coordinates from
+  // where everyone stands, as the report has it)
   std::vector<int> repaired;
   std::vector<TimedPath> kept;
   for (const RobotTrack& t : all) {
     const bool mine = t.robot == id_;
     const bool did = mine ? repairedNow_ : othersPaths_.at(t.robot).repaired;
+    const bool planned = mine ? onSchedule_ : othersPaths_.at(t.robot).onSchedule;
+    if (did && !planned) return false;
     const bool movable = mine ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
     if (did && movable)
       repaired.push_back(t.robot);
     else
-      kept.push_back(mine ? scheduleFrom(t.points.front(), time) : othersPaths_.at(t.robot).schedule);
+      kept.push_back(mine ? scheduleFrom(t.points.front(), time)
+                          : othersPaths_.at(t.robot).schedule);
   }
   if (repaired.empty() || kept.empty()) return false;
   incremental_ = true;
@@ -417,8 +421,8 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
       for (const RobotTrack& t : all)
         if (t.robot == g.robots[k]) {
           const auto& halted = g.profile.profile.haltedSteps;
-          fixed.push_back(timedPathOf(t, k < halted.size() ? halted[k] : std::vector<int>{},
-                                      time, diagram.stepSeconds));
+          fixed.push_back(timedPathOf(t, k < halted.size() ? halted[k] : std::vector<int>{}, time,
+                                      diagram.stepSeconds));
         }
     }
   SpaceTimeTeamOptions options;
@@ -458,8 +462,8 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
       proposal.found = true;
       proposal.method = PlanMethod::Diagram;
       for (const TeamGroup& g : diagram.groups)
-        if (g.robots.size() > 1 && std::find(group.begin(), group.end(), g.robots.front()) !=
-                                       group.end())
+        if (g.robots.size() > 1 &&
+            std::find(group.begin(), group.end(), g.robots.front()) != group.end())
           proposal.search = std::max(proposal.search, g.profile.method);
     }
   }
@@ -511,8 +515,10 @@ double RobotAgent::adopt() {
     adopted_ = *bestSpaceTime;
     const auto k = static_cast<std::size_t>(
         std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
-    followSchedule(adopted_.schedules[k], adopted_.method == PlanMethod::Diagram ? "waits" : "spacetime");
-    if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+    followSchedule(adopted_.schedules[k],
+                   adopted_.method == PlanMethod::Diagram ? "waits" : "spacetime");
+    if (mode_ == RobotMode::Deadlocked)
+      mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
     deadlocked_ = false;
   } else {
     // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
@@ -593,12 +599,11 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   const double start = ownProposal_.startTime;
   put(start);
   for (std::uint8_t b : blocked.data()) put(b);
-  const auto plan = memos().fallbacks.get(
-      key, [&] {
-        FallbackLimits limits;
-        limits.maxMemoryBytes = std::size_t{256} << 20;  // a hard instance gives up in seconds
-        return planGridFallback(blocked, robots, weights.safetyMargin, start, limits);
-      });
+  const auto plan = memos().fallbacks.get(key, [&] {
+    FallbackLimits limits;
+    limits.maxMemoryBytes = std::size_t{256} << 20;  // a hard instance gives up in seconds
+    return planGridFallback(blocked, robots, weights.safetyMargin, start, limits);
+  });
   ProposalMessage adopted;
   adopted.startTime = start;
   adopted.method = PlanMethod::Fallback;
@@ -643,8 +648,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   }
   std::vector<RobotTrack> parkedTracks = roundTracks_;
   for (RobotTrack& t : parkedTracks)
-    if (std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), t.robot) !=
-        spacetimeGroup_.end())
+    if (std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), t.robot) != spacetimeGroup_.end())
       t = makeTrack(t.robot, {t.points.front()}, t.speed, t.size, t.priority);
   const auto parked = memos().parked.get(key, [&] {
     std::vector<TeamGroup> blockedGroups;
@@ -685,7 +689,8 @@ void RobotAgent::followSchedule(const TimedPath& schedule, const char* reason) {
     PathRecord record;
     record.time = schedule.points.front().time;
     record.reason = reason;
-    for (std::size_t i = 1; i < waypoints.size(); ++i) record.cells.push_back(cellContaining(waypoints[i]));
+    for (std::size_t i = 1; i < waypoints.size(); ++i)
+      record.cells.push_back(cellContaining(waypoints[i]));
     record.cost = s;
     paths_.push_back(std::move(record));
   }
@@ -698,8 +703,8 @@ Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
     // halts of a schedule are tied to where they happen: it walks to the halt point, waits
     // there until the halt ends (a late robot does not wait)
     while (nextHold_ < holds_.size() && time + 1e-9 >= holds_[nextHold_].until) ++nextHold_;
-    const double stopAt = nextHold_ < holds_.size() ? holds_[nextHold_].s
-                                                    : std::numeric_limits<double>::infinity();
+    const double stopAt =
+        nextHold_ < holds_.size() ? holds_[nextHold_].s : std::numeric_limits<double>::infinity();
     if (follower_.progress() >= stopAt - 1e-9) {
       mode_ = RobotMode::Halted;
       return Vec2::Zero();

@@ -148,8 +148,7 @@ std::string coordinationJson(const Simulation& sim) {
     for (const RobotTrack& t : agent->groupTracks())
       axisSteps.push_back(stepsToArrive(t, p.stepSeconds));
     // prioritised: one two-dimensional diagram (own progress x time) per robot
-    const std::size_t dimensions =
-        p.search == CoordinationMethod::Prioritised ? 2 : p.group.size();
+    const std::size_t dimensions = p.search == CoordinationMethod::Prioritised ? 2 : p.group.size();
     Json group = {{"robots", names}, {"method", toString(p.method)}};
     if (p.method == PlanMethod::Diagram) group["search"] = toString(p.search);
     if (!p.reason.empty()) group["reason"] = withRobotNames(p.reason, p.reasonRobots, allNames);

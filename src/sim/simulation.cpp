@@ -150,8 +150,7 @@ void Simulation::coordinate() {
     if (agent->deadlocked()) {
       summary_.deadlocked.push_back(world_.robots[agent->id()].name);
       if (summary_.deadlockReason.empty())
-        summary_.deadlockReason =
-            withNames(agent->adopted().reason, agent->adopted().reasonRobots);
+        summary_.deadlockReason = withNames(agent->adopted().reason, agent->adopted().reasonRobots);
     }
 }
 

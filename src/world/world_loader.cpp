@@ -420,10 +420,9 @@ void readWeights(const FieldNode& node, GridWeights& w) {
 }
 
 void readCoordination(const FieldNode& node, CoordinationSpec& c) {
-  const MapReader m(
-      node, {"obstacle", "distance", "idle", "giveway", "safety_margin", "max_exact_robots",
-             "max_expansions", "strategy", "wait_bound", "detour_penalty", "max_detour_rounds",
-             "max_orders", "proposers"});
+  const MapReader m(node, {"obstacle", "distance", "idle", "giveway", "safety_margin",
+                           "max_exact_robots", "max_expansions", "strategy", "wait_bound",
+                           "detour_penalty", "max_detour_rounds", "max_orders", "proposers"});
   const NumberRange weight = NumberRange::nonNegative(kMaxWeight);
   c.obstacle = m.number("obstacle", c.obstacle, weight);
   c.distance = m.number("distance", c.distance, weight);

@@ -17,7 +17,7 @@ namespace {
 constexpr double kMargin = 0.1;
 
 std::shared_ptr<const CostToGo> modelOf(const Grid<std::uint8_t>& blocked, Cell goal,
-                                       GridWeights weights = {}) {
+                                        GridWeights weights = {}) {
   GridPlanner planner(GridGraph(blocked, Grid<double>(), 1.0, weights), goal);
   return planner.costToGo();
 }
@@ -42,8 +42,8 @@ TimedPath line(int robot, std::vector<std::pair<Vec2, double>> points) {
   return p;
 }
 
-SpaceTimePlan plan(const CostToGo& model, Cell start, const std::vector<TimedPath>& fixed,
-                   int w, int h, double startTime = 0.0) {
+SpaceTimePlan plan(const CostToGo& model, Cell start, const std::vector<TimedPath>& fixed, int w,
+                   int h, double startTime = 0.0) {
   ReservationTable table(w, h, kMargin, 0.8, 0.0);
   for (const TimedPath& f : fixed) table.add(f);
   SpaceTimeQuery q;
@@ -168,7 +168,8 @@ TEST(SpaceTimePlanner, MatchesABruteForceSearchOnRandomSmallInstances) {
     const int w = 5;
     const int h = 4;
     Grid<std::uint8_t> blocked(w, h, 0);
-    for (int i = 0; i < 3; ++i) blocked.at(static_cast<int>(random() % w), static_cast<int>(random() % h)) = 1;
+    for (int i = 0; i < 3; ++i)
+      blocked.at(static_cast<int>(random() % w), static_cast<int>(random() % h)) = 1;
     const auto freeCell = [&] {
       for (;;) {
         const Cell c{static_cast<int>(random() % w), static_cast<int>(random() % h)};

@@ -32,12 +32,13 @@ struct PathMessage {
   bool replanned = false;           ///< true when it repairs an earlier path
   bool detourCandidate = false;     ///< an offered detour, not yet adopted
   // what a space-time planner needs to plan the sender (seed step 2, extended)
-  Cell anchor;                          ///< the cell it plans from
-  int heading = GridGraph::kNoHeading;  ///< the heading it enters `anchor` with
-  bool movable = true;                  ///< false when it is halted for good (unreachable)
+  Cell anchor;                            ///< the cell it plans from
+  int heading = GridGraph::kNoHeading;    ///< the heading it enters `anchor` with
+  bool movable = true;                    ///< false when it is halted for good (unreachable)
   std::shared_ptr<const CostToGo> model;  ///< its map and exact cost to go (immutable)
   TimedPath schedule;       ///< its plan from now on, halts included (what it will do)
   bool repaired = false;    ///< it repaired its path since the last coordination round
+  bool onSchedule = false;  ///< its plan came from space-time planning (not waits only)
 };
 
 /// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.
@@ -50,9 +51,9 @@ struct ProposalMessage {
   std::vector<std::vector<int>> haltedSteps;  ///< per group member: the moves it halts in
   PlanMethod method = PlanMethod::Alone;      ///< which planner made it
   CoordinationMethod search = CoordinationMethod::None;  ///< the diagram's search (Diagram)
-  std::string reason;               ///< why the fallback was taken (else empty); {k} = reasonRobots[k]
-  std::vector<int> reasonRobots;    ///< robot ids the reason names (named only in outputs)
-  bool deadlocked = false;  ///< the sender's group has no profile even after detours
+  std::string reason;  ///< why the fallback was taken (else empty); {k} = reasonRobots[k]
+  std::vector<int> reasonRobots;     ///< robot ids the reason names (named only in outputs)
+  bool deadlocked = false;           ///< the sender's group has no profile even after detours
   std::vector<TimedPath> schedules;  ///< space-time proposals: per group member, its schedule
   int ordersTried = 0;               ///< priority orders its space-time search tried
   bool abstained = false;            ///< the sender computed no proposal (not a proposer)

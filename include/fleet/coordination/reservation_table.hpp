@@ -55,8 +55,8 @@ class ReservationTable {
                                              double until = 1e300) const;
   /// The earliest departure in [lo, hi) for that move that is safe, +infinity if none (the
   /// same predicate as unsafeDepartures; scans the schedules in time order and stops early).
-  double earliestDeparture(const Vec2& q0, const Vec2& q1, double duration, double size,
-                           double lo, double hi) const;
+  double earliestDeparture(const Vec2& q0, const Vec2& q1, double duration, double size, double lo,
+                           double hi) const;
   /// Robots whose schedules made some interval of the last queries unsafe (cleared by
   /// clearBlockers()).
   const std::vector<int>& blockers() const { return blockers_; }
@@ -73,8 +73,8 @@ class ReservationTable {
  private:
   void addPiece(const Reservation& r);
   // unsafe departures for the move against one piece, as (lo, hi) padded; false if none
-  bool unsafeFor(const Reservation& r, const Vec2& q0, const Vec2& w, double duration,
-                 double size, double& lo, double& hi) const;
+  bool unsafeFor(const Reservation& r, const Vec2& q0, const Vec2& w, double duration, double size,
+                 double& lo, double& hi) const;
   void note(int robot) const;
   int cellIndex(Cell c) const { return c.y * width_ + c.x; }
   bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
@@ -90,10 +90,10 @@ class ReservationTable {
     double t1;
     std::uint32_t piece;
   };
-  std::vector<std::vector<CellEntry>> byCell_;  // pieces near each cell, by t0
+  std::vector<std::vector<CellEntry>> byCell_;            // pieces near each cell, by t0
   std::vector<std::vector<std::uint32_t>> parkedByCell_;  // robots parked for good near it
-  std::vector<double> longest_;                            // longest finite piece per cell
-  mutable std::vector<std::uint32_t> stamp_;        // per piece: query that saw it last
+  std::vector<double> longest_;                           // longest finite piece per cell
+  mutable std::vector<std::uint32_t> stamp_;              // per piece: query that saw it last
   mutable std::uint32_t query_ = 0;
   mutable std::vector<int> blockers_;
   mutable int self_ = -1;

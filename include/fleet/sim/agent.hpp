@@ -189,12 +189,12 @@ class RobotAgent {
   ProposalMessage adopted_;
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
-  bool deadlocked_ = false;                               // in a blocked group, parked
-  mutable GroupCache groupCache_;  // a memo: group profiles of this round, by their tracks
-  CoordinationSpec coordination_;  // the world's coordination settings
-  double pad_ = 0.0;               // seconds of slack around others' schedules (execution)
-  TeamMemos* memos_ = nullptr;     // shared with the other agents of the run
-  TeamMemos ownMemos_;             // used when nobody shares
+  bool deadlocked_ = false;                 // in a blocked group, parked
+  mutable GroupCache groupCache_;           // a memo: group profiles of this round, by their tracks
+  CoordinationSpec coordination_;           // the world's coordination settings
+  double pad_ = 0.0;                        // seconds of slack around others' schedules (execution)
+  TeamMemos* memos_ = nullptr;              // shared with the other agents of the run
+  TeamMemos ownMemos_;                      // used when nobody shares
   std::shared_ptr<const TeamSplit> split_;  // this round's split of the team
   std::vector<int> spacetimeGroup_;         // robots planned in space-time this round
   std::vector<RobotTrack> roundTracks_;     // every robot's track this round
@@ -206,7 +206,7 @@ class RobotAgent {
   std::vector<Hold> holds_;
   std::vector<HeardProposal> heard_;  // for the summary
   std::size_t nextHold_ = 0;
-  bool onSchedule_ = false;  // following a space-time schedule (holds), not halt intervals
+  bool onSchedule_ = false;          // following a space-time schedule (holds), not halt intervals
   bool repairedSinceRound_ = false;  // repaired its path since the last coordination round
   bool repairedNow_ = false;         // it had repaired when this round began
   bool incremental_ = false;         // this round re-plans only the robots that repaired

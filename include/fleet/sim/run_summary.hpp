@@ -41,13 +41,13 @@ struct ProposalSummary {
 
 /// One coordinated group of a round, as adopted.
 struct GroupSummary {
-  std::vector<std::string> robots;  ///< member names, by id
-  std::string method;               ///< diagram | spacetime | fallback
-  std::string search;               ///< for diagram: exact | prioritised (else empty)
-  std::string reason;               ///< why the exact diagram was not enough (may be empty)
-  bool found = false;               ///< a collision-free plan was adopted
-  double performanceIndex = 0.0;    ///< the group's J
-  int ordersTried = 0;              ///< orders the adopted space-time proposal tried
+  std::vector<std::string> robots;         ///< member names, by id
+  std::string method;                      ///< diagram | spacetime | fallback
+  std::string search;                      ///< for diagram: exact | prioritised (else empty)
+  std::string reason;                      ///< why the exact diagram was not enough (may be empty)
+  bool found = false;                      ///< a collision-free plan was adopted
+  double performanceIndex = 0.0;           ///< the group's J
+  int ordersTried = 0;                     ///< orders the adopted space-time proposal tried
   std::vector<ProposalSummary> proposals;  ///< every proposal received for the group
 };
 

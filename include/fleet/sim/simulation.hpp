@@ -98,7 +98,7 @@ class Simulation {
   bool finished_ = false;
   int coordinationRounds_ = 0;
   RunSummary summary_;
-  TeamMemos memos_;  // answers the agents share within a round
+  TeamMemos memos_;                // answers the agents share within a round
   std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
 };
 

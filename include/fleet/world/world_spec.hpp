@@ -36,8 +36,8 @@ struct CoordinationSpec {
   enum class Strategy { Combined, VelocityOnly, DetourOnly };
   Strategy strategy = Strategy::Combined;  ///< `strategy`: combined | velocity | detour
   double waitBound = 0.25;  ///< plan in space-time when waits stretch a group's makespan more
-  int maxOrders = 32;           ///< `max_orders`: priority orders a space-time proposer tries
-  int proposers = 2;            ///< `proposers`: agents per group that propose a space-time plan
+  int maxOrders = 32;       ///< `max_orders`: priority orders a space-time proposer tries
+  int proposers = 2;        ///< `proposers`: agents per group that propose a space-time plan
 };
 
 /// Fixed-step simulation settings.
