@@ -30,4 +30,8 @@ hills 150
 corridor_swap 80 400x200
 narrow_crossing 80 400x240
 dead_end 0 400x200
+corner_swap 120
+pocket 90 400x120
+circle 80
+dense 100
 LIST
