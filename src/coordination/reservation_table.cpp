@@ -148,16 +148,14 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
   const Cell c = cellContaining(q);
   if (!inside(c)) return out;
   const auto index = static_cast<std::size_t>(cellIndex(c));
-  std::vector<std::uint32_t> near = parkedByCell_[index];
-  for (const CellEntry& e : byCell_[index]) near.push_back(e.piece);
-  for (const std::uint32_t piece : near) {
+  const auto consider = [&](std::uint32_t piece) {
     const Reservation& r = pieces_[piece];
-    if (r.robot == self_) continue;
+    if (r.robot == self_) return;
     const double h = 0.5 * (size + r.size) + margin_;
     double lo = 0.0;
     double hi = 0.0;
     if (r.from == r.to) {
-      if (!(std::abs(q.x() - r.from.x()) < h && std::abs(q.y() - r.from.y()) < h)) continue;
+      if (!(std::abs(q.x() - r.from.x()) < h && std::abs(q.y() - r.from.y()) < h)) return;
       lo = r.t0;
       hi = r.t1;
     } else {
@@ -165,15 +163,17 @@ std::vector<TimeInterval> ReservationTable::unsafeStanding(const Vec2& q, double
       const Vec2 u = (r.to - r.from) / (r.t1 - r.t0);
       double lx = 0.0, hx = 0.0, ly = 0.0, hy = 0.0;
       const Vec2 a = q - r.from + u * r.t0;
-      if (!window(a.x(), -u.x(), h, r.t0, r.t1, lx, hx)) continue;
-      if (!window(a.y(), -u.y(), h, r.t0, r.t1, ly, hy)) continue;
+      if (!window(a.x(), -u.x(), h, r.t0, r.t1, lx, hx)) return;
+      if (!window(a.y(), -u.y(), h, r.t0, r.t1, ly, hy)) return;
       lo = std::max(lx, ly);
       hi = std::min(hx, hy);
-      if (!(lo < hi)) continue;
+      if (!(lo < hi)) return;
     }
     out.push_back({lo - pad_, hi + pad_});
     note(r.robot);
-  }
+  };
+  for (const std::uint32_t piece : parkedByCell_[index]) consider(piece);
+  for (const CellEntry& e : byCell_[index]) consider(e.piece);
   mergeIntervals(out);
   return out;
 }

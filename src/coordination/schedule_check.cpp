@@ -18,21 +18,6 @@ struct Segment {
   double timeAt(double tau) const { return ta + tau * (tb - ta); }
 };
 
-// The open part of tau in [0, 1] where |d0 + (d1 - d0) tau| < h, clipped to [0, 1].
-bool axisWindow(double d0, double d1, double h, double& lo, double& hi) {
-  const double w = d1 - d0;
-  if (w == 0.0) {
-    lo = 0.0;
-    hi = 1.0;
-    return std::abs(d0) < h;
-  }
-  const double ta = (-h - d0) / w;
-  const double tb = (h - d0) / w;
-  lo = std::max(0.0, std::min(ta, tb));
-  hi = std::min(1.0, std::max(ta, tb));
-  return lo < hi;
-}
-
 // The earliest tau in [0, 1] (an infimum) at which the centre's coordinate v0 + (v1 - v0) tau
 // is below `low` or above `high`, or +infinity.
 double firstEscape(double v0, double v1, double low, double high) {
@@ -124,8 +109,8 @@ std::optional<ScheduleViolation> firstMapViolation(const Grid<std::uint8_t>& blo
       for (int x = x0; x <= x1; ++x) {
         if (!blocked.at(x, y)) continue;
         double lx, hx, ly, hy;
-        if (!axisWindow(s.a.x() - x, s.b.x() - x, h + 0.5, lx, hx) ||
-            !axisWindow(s.a.y() - y, s.b.y() - y, h + 0.5, ly, hy))
+        if (!linearWindow(s.a.x() - x, s.b.x() - x, h + 0.5, lx, hx) ||
+            !linearWindow(s.a.y() - y, s.b.y() - y, h + 0.5, ly, hy))
           continue;
         const double lo = std::max(lx, ly);
         const double hi = std::min(hx, hy);

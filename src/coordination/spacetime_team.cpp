@@ -48,7 +48,6 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
   for (const TimedPath& p : fixed) maxSize = std::max(maxSize, p.size);
   std::set<std::vector<int>> tried;
   std::vector<TimedPath> paths(robots.size());
-  std::vector<char> planned(robots.size(), 0);
   std::size_t keep = 0;  // robots at the front of the order whose plans still stand
   while (result.ordersTried < options.maxOrders) {
     tried.insert(order);
@@ -69,12 +68,10 @@ SpaceTimeTeamPlan planTeamSpaceTime(const std::vector<SpaceTimeRobot>& robots,
                        {r.position, options.startTime + options.startHold}};
         table.addUntilEnd(stay);
       }
-    std::fill(planned.begin(), planned.end(), 0);
     std::vector<int> position(robots.size(), -1);  // place in this order
     for (std::size_t k = 0; k < keep; ++k) {
       const auto i = static_cast<std::size_t>(order[k]);
       table.add(paths[i]);
-      planned[i] = 1;
       position[i] = static_cast<int>(k);
     }
     int failed = -1;

@@ -83,26 +83,27 @@ namespace {
 
 // the bytes of everything a group's profile depends on
 std::string groupKey(const std::vector<RobotTrack>& members, double dt) {
-  std::string key;
-  const auto put = [&key](const auto& value) {
-    key.append(reinterpret_cast<const char*>(&value), sizeof value);
-  };
-  put(dt);
-  for (const RobotTrack& t : members) {
-    put(t.robot);
-    put(t.speed);
-    put(t.size);
-    put(t.priority);
-    put(t.points.size());
-    for (const Vec2& p : t.points) {
-      put(p.x());
-      put(p.y());
-    }
-  }
+  std::string key(reinterpret_cast<const char*>(&dt), sizeof dt);
+  for (const RobotTrack& t : members) appendTrackKey(t, key);
   return key;
 }
 
 }  // namespace
+
+void appendTrackKey(const RobotTrack& t, std::string& key) {
+  const auto put = [&key](const auto& value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  put(t.robot);
+  put(t.speed);
+  put(t.size);
+  put(t.priority);
+  put(t.points.size());
+  for (const Vec2& p : t.points) {
+    put(p.x());
+    put(p.y());
+  }
+}
 
 TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
                         GroupCache* cache) {

@@ -5,10 +5,8 @@
 #include <iterator>
 
 namespace fleet {
-namespace {
 
-// The part of tau in [0, 1] where |d0 + (d1 - d0) tau| < h (open interval, clipped).
-bool axisWindow(double d0, double d1, double h, double& lo, double& hi) {
+bool linearWindow(double d0, double d1, double h, double& lo, double& hi) {
   const double w = d1 - d0;
   if (w == 0.0) {
     lo = 0.0;
@@ -21,8 +19,6 @@ bool axisWindow(double d0, double d1, double h, double& lo, double& hi) {
   hi = std::min(1.0, std::max(ta, tb));
   return lo < hi;
 }
-
-}  // namespace
 
 Vec2 TimedPath::at(double t) const {
   if (points.empty()) return Vec2::Zero();
@@ -95,7 +91,7 @@ double firstOverlap(const TimedPath& a, const TimedPath& b, double margin, doubl
     const Vec2 d0 = a.at(t0) - b.at(t0);
     const Vec2 d1 = a.at(t1) - b.at(t1);
     double lx = 0.0, hx = 0.0, ly = 0.0, hy = 0.0;
-    if (!axisWindow(d0.x(), d1.x(), h, lx, hx) || !axisWindow(d0.y(), d1.y(), h, ly, hy)) {
+    if (!linearWindow(d0.x(), d1.x(), h, lx, hx) || !linearWindow(d0.y(), d1.y(), h, ly, hy)) {
       if (i + 1 >= times.size()) break;
       continue;
     }

@@ -268,23 +268,12 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
   // every agent splits the same team from the same messages: computed once
   std::vector<int> immovable;
   std::string key;
-  const auto put = [&key](const auto& value) {
-    key.append(reinterpret_cast<const char*>(&value), sizeof value);
-  };
   for (const RobotTrack& t : all) {
     const bool movable =
         t.robot == id_ ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
     if (!movable) immovable.push_back(t.robot);
-    put(t.robot);
-    put(movable);
-    put(t.speed);
-    put(t.size);
-    put(t.priority);
-    put(t.points.size());
-    for (const Vec2& p : t.points) {
-      put(p.x());
-      put(p.y());
-    }
+    key.push_back(movable ? 'm' : 'i');
+    appendTrackKey(t, key);
   }
   split_ = memos().splits.get(key, [&] { return splitTeam(all, weights, immovable); });
   predicted_ = split_->diagram.predicted;

@@ -89,15 +89,24 @@ TEST(SpaceTimePlanner, StepsIntoThePocketToLetAHeadOnRobotPass) {
   EXPECT_FALSE(plan(*closed, {0, 1}, fixed, 11, 3).found);
 }
 
-TEST(SpaceTimePlanner, WaitsForARobotParkedOnItsWayOnlyIfItLeaves) {
+TEST(SpaceTimePlanner, ARobotParkedForGoodInAOneCellCorridorBlocksTheWay) {
   Grid<std::uint8_t> blocked(5, 1, 0);
   const auto model = modelOf(blocked, {4, 0});
-  // parked at (2,0) until t = 3, then leaves... it cannot leave in a 1-wide corridor without
-  // meeting us, so it walks to (4,0)? No: it walks away ahead of us and parks at (4,0) = our
-  // goal, which makes the goal unreachable for good.
+  // the other robot stands at (2,0) and, its schedule ending there, stays for good
   const std::vector<TimedPath> fixed{line(0, {{Vec2(2, 0), 0.0}, {Vec2(2, 0), 3.0}})};
   const SpaceTimePlan p = plan(*model, {0, 0}, fixed, 5, 1);
-  EXPECT_FALSE(p.found);  // it stays at (2,0) for good: the corridor is shut
+  EXPECT_FALSE(p.found);  // the corridor is shut
+  // the same robot walking out of the corridor's end at t = 3 (up a side cell) frees it
+  Grid<std::uint8_t> side(5, 2, 1);
+  for (int x = 0; x < 5; ++x) side.at(x, 0) = 0;
+  side.at(2, 1) = 0;
+  const auto open = modelOf(side, {4, 0});
+  const std::vector<TimedPath> leaves{
+      line(0, {{Vec2(2, 0), 0.0}, {Vec2(2, 0), 3.0}, {Vec2(2, 1), 4.0}})};
+  const SpaceTimePlan q = plan(*open, {0, 0}, leaves, 5, 2);
+  ASSERT_TRUE(q.found);
+  EXPECT_GT(q.path.haltedSeconds(), 0.0);  // it waits for the other to step aside
+  EXPECT_TRUE(sampledClear(q.path, leaves, kMargin, q.path.endTime() + 5));
 }
 
 // brute force: Dijkstra over (cell, time index) on a time grid of dt, departures only at grid

@@ -53,6 +53,9 @@ double teamStep(const std::vector<RobotTrack>& tracks);
 /// re-coordinates the groups that changed.
 using GroupCache = std::map<std::string, GroupProfile>;
 
+/// Appends the bytes of everything a track's coordination depends on to `key` (for memos).
+void appendTrackKey(const RobotTrack& track, std::string& key);
+
 /// Plans the team's coordination from every robot's track (ids in RobotTrack::robot),
 /// reusing and filling `cache` when given.
 TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,

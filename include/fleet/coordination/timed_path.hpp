@@ -32,6 +32,10 @@ struct TimedPath {
   double length() const;
 };
 
+/// The open part of tau in [0, 1] where |d0 + (d1 - d0) tau| < h, clipped to [0, 1], as
+/// (lo, hi); false when it is empty. One axis of the footprint test on a linear piece.
+bool linearWindow(double d0, double d1, double h, double& lo, double& hi);
+
 /// Drops waypoints in the middle of a constant-velocity run (also merges consecutive halts).
 void compress(TimedPath& path);
 
