@@ -26,3 +26,10 @@ fleet_fuzzer(heightmap_fuzz SOURCES heightmap_fuzz.cpp DEPS fleet::world fleet_f
 
 add_custom_target(fleet_fuzzers DEPENDS world_loader_fuzz movingai_map_fuzz movingai_scen_fuzz
                                         heightmap_fuzz)
+
+# Semantic targets: valid worlds mutated (world_semantic_fuzz) or generated (team_semantic_fuzz),
+# then simulated for a bounded number of steps; they link the whole simulation (not render/).
+fleet_fuzzer(world_semantic_fuzz SOURCES world_semantic_fuzz.cpp
+             DEPS fleet::sim fleet::world fleet_fuzz_png yaml-cpp)
+fleet_fuzzer(team_semantic_fuzz SOURCES team_semantic_fuzz.cpp DEPS fleet::sim fleet::world)
+add_custom_target(fleet_semantic_fuzzers DEPENDS world_semantic_fuzz team_semantic_fuzz)
