@@ -49,6 +49,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 fleet_module(core
   SOURCES src/core/diagnostic.cpp src/core/polyline.cpp src/core/vec2.cpp
+          src/core/content_hash.cpp src/core/safe_file_name.cpp
   DEPS Eigen3::Eigen)
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
@@ -105,8 +106,10 @@ target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
                      src/app/validate_command.cpp src/app/run_command.cpp
-                     src/app/sweep_command.cpp src/app/check_schedule_command.cpp)
+                     src/app/sweep_command.cpp src/app/check_schedule_command.cpp
+                     src/app/output_dir.cpp src/app/run_manifest.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(fleet PRIVATE FLEET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fleet PRIVATE fleet::render fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 fleet_warnings(fleet)

@@ -5,14 +5,29 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace fleet::app {
 
 /// Exit status of a run that succeeded.
 inline constexpr int kExitOk = 0;
+/// Exit status when a checked expectation failed (`--check`, `--junit`).
+inline constexpr int kExitCheckFailed = 1;
 /// Exit status for bad input (a malformed file, a bad argument).
 inline constexpr int kExitBadInput = 2;
+/// Exit status when outputs could not be written (unwritable --out or --junit, a file in
+/// the way, the output directory locked by another run).
+inline constexpr int kExitOutputError = 3;
+/// Exit status of an internal error (a bug: please report it).
+inline constexpr int kExitInternalError = 4;
+
+/// When the process started (wall clock, for the timings `fleet run` reports).
+std::chrono::steady_clock::time_point processStart();
+/// The command line as given (argv), for manifests.
+const std::vector<std::string>& commandLine();
 
 /// A registered subcommand and the body to run when it was chosen.
 struct Command {

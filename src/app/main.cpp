@@ -1,17 +1,47 @@
-// `fleet`: the command line. Bad input of any kind ends with a message and exit status 2.
+// `fleet`: the command line. Bad input of any kind ends with a message and exit status 2;
+// outputs that cannot be written with exit status 3.
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include "app/commands.hpp"
 #include "fleet/core/diagnostic.hpp"
 
+#ifndef FLEET_VERSION
+#define FLEET_VERSION "unknown"
+#endif
+
+namespace fleet::app {
+namespace {
+
+// set during static initialisation, before main: the timings include everything after exec
+const std::chrono::steady_clock::time_point kProcessStart = std::chrono::steady_clock::now();
+std::vector<std::string> gCommandLine;
+
+}  // namespace
+
+std::chrono::steady_clock::time_point processStart() {
+  return kProcessStart;
+}
+const std::vector<std::string>& commandLine() {
+  return gCommandLine;
+}
+
+}  // namespace fleet::app
+
 int main(int argc, char** argv) {
   using namespace fleet::app;
+  gCommandLine.assign(argv, argv + argc);
   CLI::App app{"Fleet: multi-robot planning with Stentz's D* and coordination diagrams", "fleet"};
-  app.set_version_flag("--version", "fleet 0.1.0");
+  app.set_version_flag("--version", std::string("fleet ") + FLEET_VERSION);
+  app.footer(
+      "Exit status: 0 success; 1 an expectation failed (--check, --junit); 2 bad input (a "
+      "malformed file or argument; the message names file:line:col or the option); 3 outputs "
+      "could not be written (unwritable --out or --junit, a file in the way, the output "
+      "directory locked by another run); 4 internal error (a bug).\n");
   app.require_subcommand(1);
   const Command commands[] = {addValidateCommand(app),   addPlanCommand(app),
                               addRunCommand(app),        addSweepCommand(app),
@@ -35,10 +65,10 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const std::runtime_error& e) {  // an output could not be written
     std::fprintf(stderr, "fleet: %s\n", e.what());
-    return 1;
+    return kExitOutputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fleet: internal error: %s\n", e.what());
-    return 1;
+    return kExitInternalError;
   }
   return kExitOk;
 }

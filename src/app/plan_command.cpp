@@ -63,6 +63,13 @@ std::string pathText(const std::vector<Cell>& path, const Frame& frame) {
   return out;
 }
 
+// microseconds of wall time since `began`
+long long microsSince(std::chrono::steady_clock::time_point began) {
+  return static_cast<long long>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                    std::chrono::steady_clock::now() - began)
+                                    .count());
+}
+
 std::string costText(double cost) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.8f", cost);
@@ -143,27 +150,34 @@ int planQuery(const PlanOptions& o) {
     argumentError("--from", "only makes sense with --block (where the robot learns of them)");
   const Cell from = o.from.empty() ? start : mapCell(o.from, "--from", frame, graph, o.map, true);
 
+  const auto planBegan = std::chrono::steady_clock::now();
   GridPlanner planner(graph, goal);
   const GridPlan first = planner.plan(start);
+  const long long planMicros = microsSince(planBegan);
   nlohmann::json out = {{"status", toString(first.status)},
                         {"cost", costJson(first.cost)},
                         {"expansions", first.expansions},
+                        {"micros", planMicros},
                         {"path", pathJson(first.path, frame)}};
+  long long repairMicros = 0;
   std::optional<GridPlan> repaired;
   std::optional<GridPlan> scratch;
   if (!blocked.empty()) {
     for (Cell c : blocked)
       if (c == from) argumentError("--block", "covers the robot's position (--from)");
+    const auto repairBegan = std::chrono::steady_clock::now();
     planner.setBlocked(blocked, true);
     repaired = planner.plan(from);
+    repairMicros = microsSince(repairBegan);
     auto changed = map.blocked;
     for (Cell c : blocked) changed[c] = 1;
     GridPlanner fresh(GridGraph(changed, {}, 1.0, GridWeights{}), goal);
     scratch = fresh.plan(from);
     out["replan"] = {
-        {"status", toString(repaired->status)},    {"cost", costJson(repaired->cost)},
-        {"expansions", repaired->expansions},      {"path", pathJson(repaired->path, frame)},
-        {"scratch_cost", costJson(scratch->cost)}, {"scratch_expansions", scratch->expansions}};
+        {"status", toString(repaired->status)},     {"cost", costJson(repaired->cost)},
+        {"expansions", repaired->expansions},       {"micros", repairMicros},
+        {"path", pathJson(repaired->path, frame)},  {"scratch_cost", costJson(scratch->cost)},
+        {"scratch_expansions", scratch->expansions}};
   }
   if (o.json) {
     std::printf("%s\n", out.dump().c_str());
@@ -192,13 +206,16 @@ int planWorld(const PlanOptions& o) {
   for (const RobotSpec& r : world.robots) {
     if (!o.robot.empty() && r.name != o.robot) continue;
     found = true;
+    const auto began = std::chrono::steady_clock::now();
     GridPlanner planner(GridGraph(world.blocked, world.elevation, world.cellSize, world.weights),
                         r.goal);
     const GridPlan plan = planner.plan(r.start);
+    const long long micros = microsSince(began);
     robots.push_back({{"name", r.name},
                       {"status", toString(plan.status)},
                       {"cost", costJson(plan.cost)},
                       {"expansions", plan.expansions},
+                      {"micros", micros},
                       {"path", pathJson(plan.path, frame)}});
     if (!o.json)
       std::printf("%s: %s, cost %s, %zu cells, %llu expansions\n  %s\n", r.name.c_str(),

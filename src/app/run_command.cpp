@@ -1,14 +1,22 @@
 // `fleet run`: simulate worlds headless and write their outputs; optionally check each
-// world's `expect:` block (exit 1 on any failure) and write a JUnit report.
+// world's `expect:` block (exit 1 on any failure) and write a JUnit report. Each output
+// directory is written whole in a staging directory and swapped in (see output_dir.hpp).
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -17,17 +25,30 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "app/output_dir.hpp"
+#include "app/run_manifest.hpp"
 #include "app/world_files.hpp"
+#include "fleet/core/diagnostic.hpp"
+#include "fleet/core/safe_file_name.hpp"
 #include "fleet/render/coordination_image.hpp"
 #include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
+#include "fleet/sweep/sweep_params.hpp"
 #include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "fleet/world/world_overrides.hpp"
 
 namespace fleet::app {
 namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 struct RunOptions {
   std::vector<std::string> worlds;
@@ -43,19 +64,88 @@ struct RunOptions {
   int agents = 0;
   int offset = 0;
   bool instance = false;  // any of the four was given
+  std::string at;         // --at T: one frame at T
+  std::string from;       // --from T0 / --to T1: frames only in that window
+  std::string to;
+  std::string fps;                  // --fps F: the worlds' render.fps overridden
+  std::vector<std::string> params;  // --param NAME=VALUE, as fleet sweep reads them
 };
+
+// which frames: the options --at, --from, --to and --fps, checked
+struct FrameWindow {
+  bool single = false;
+  double from = 0.0;
+  double to = std::numeric_limits<double>::infinity();
+  double fps = 0.0;  // 0: the world's render.fps
+};
+
+double parseSecondsArgument(const std::string& text, const std::string& option) {
+  double v = 0.0;
+  if (!parseFullNumber(text, v))
+    argumentError(option, "expected a time in simulated seconds, got \"" + text + "\"");
+  if (v < 0.0) argumentError(option, "must be >= 0 s, got " + text);
+  return v;
+}
+
+FrameWindow frameWindow(const RunOptions& o) {
+  FrameWindow w;
+  const bool windowed = !o.at.empty() || !o.from.empty() || !o.to.empty() || !o.fps.empty();
+  if (windowed && o.noFrames) {
+    const char* option = !o.at.empty()     ? "--at"
+                         : !o.from.empty() ? "--from"
+                         : !o.to.empty()   ? "--to"
+                                           : "--fps";
+    argumentError(option, "chooses frames; it cannot be combined with --no-frames");
+  }
+  if (!o.at.empty()) {
+    if (!o.from.empty() || !o.to.empty())
+      argumentError("--at", "renders one frame; give either --at or --from/--to");
+    w.single = true;
+    w.from = w.to = parseSecondsArgument(o.at, "--at");
+  }
+  if (!o.from.empty()) w.from = parseSecondsArgument(o.from, "--from");
+  if (!o.to.empty()) w.to = parseSecondsArgument(o.to, "--to");
+  if (w.to < w.from) argumentError("--to", o.to + " s is before --from " + o.from + " s");
+  if (!o.fps.empty()) {
+    if (!parseFullNumber(o.fps, w.fps) || !(w.fps > 0.0) || w.fps > 1000.0)
+      argumentError("--fps",
+                    "expected frames per simulated second in (0, 1000], got \"" + o.fps + "\"");
+  }
+  return w;
+}
+
+// --param NAME=VALUE: the override syntax of fleet sweep, one value each
+std::vector<WorldOverride> runOverrides(const std::vector<std::string>& params) {
+  std::vector<WorldOverride> overrides;
+  for (const std::string& text : params) {
+    const SweepParam p = parseSweepParam(text);
+    if (p.random || p.values.size() != 1)
+      argumentError("--param " + p.name, "fleet run takes one value (NAME=VALUE), got \"" + p.spec +
+                                             "\"; lists, ranges and random() are for fleet sweep");
+    overrides.push_back({p.name, p.values.front()});
+  }
+  return overrides;
+}
 
 // the worlds to run: the files given, or the MovingAI instance of --map/--scen/--agents
 std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::string>& sources) {
   if (!o.instance) {
     if (o.worlds.empty()) argumentError("run", "give WORLD.yaml... or --map, --scen and --agents");
+    const std::vector<WorldOverride> overrides = runOverrides(o.params);
+    WorldLoadOptions options;
+    options.readHeightmap = readGrayPng;
     std::vector<WorldSpec> worlds;
-    for (const std::string& path : o.worlds) worlds.push_back(loadWorldFile(path));
+    for (const std::string& path : o.worlds)
+      worlds.push_back(overrides.empty() ? loadWorldFile(path)
+                                         : parseWorldWithOverrides(readWorldText(path), path,
+                                                                   overrides, options));
     sources = o.worlds;
     return worlds;
   }
   if (!o.worlds.empty())
     argumentError("--map", "give either world files or --map/--scen, not both");
+  if (!o.params.empty())
+    argumentError("--param", "applies to world files, not to a --map/--scen instance");
   if (o.map.empty())
     argumentError("--map", "--scen and --agents need a MovingAI map --map FILE.map");
   if (o.scen.empty())
@@ -67,6 +157,35 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
     argumentError("--offset", "expected a row number >= 0, got " + std::to_string(o.offset));
   sources = {o.scen};
   return {loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)};
+}
+
+// two worlds of one call may not share a name (nor an output directory name)
+void checkDistinctNames(const std::vector<WorldSpec>& worlds,
+                        const std::vector<std::string>& sources) {
+  std::map<std::string, std::size_t> byName;
+  std::map<std::string, std::size_t> byDir;
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    const std::string& name = worlds[i].name;
+    if (const auto it = byName.find(name); it != byName.end())
+      throw InputError(Diagnostic{{sources[i], 0, 0},
+                                  "name",
+                                  "world name \"" + name + "\" is also the name of the world in " +
+                                      sources[it->second] +
+                                      "; the worlds of one fleet run need distinct names (each "
+                                      "names its output directory)"});
+    byName.emplace(name, i);
+    // case-folding file systems would merge `A` and `a`
+    std::string dir = safeFileName(name);
+    for (char& c : dir) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (const auto it = byDir.find(dir); it != byDir.end())
+      throw InputError(Diagnostic{{sources[i], 0, 0},
+                                  "name",
+                                  "world name \"" + name + "\" and \"" + worlds[it->second].name +
+                                      "\" (in " + sources[it->second] +
+                                      ") give the same output directory on a file system that "
+                                      "ignores case; rename one"});
+    byDir.emplace(dir, i);
+  }
 }
 
 // "WxH" -> (w, h); throws an InputError naming --size
@@ -81,18 +200,25 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {w[0], h[0]};
 }
 
-// simulates, rendering frames if asked; prints a progress line on a terminal
-void simulate(Simulation& sim, FrameRecorder* frames) {
+// simulates, rendering frames if asked; prints a progress line on a terminal; adds the
+// seconds spent in frame capture to `renderSeconds`
+void simulate(Simulation& sim, FrameRecorder* frames, double& renderSeconds) {
   const bool tty = isatty(fileno(stderr)) != 0;
-  const auto began = std::chrono::steady_clock::now();
+  const auto began = Clock::now();
   auto lastReport = began;
   bool reported = false;
-  if (frames != nullptr) frames->capture();
+  const auto capture = [&](bool last) {
+    if (frames == nullptr) return;
+    const auto t = Clock::now();
+    frames->capture(last);
+    renderSeconds += secondsSince(t);
+  };
+  capture(false);
   while (!sim.finished()) {
     sim.step();
-    if (frames != nullptr) frames->capture(sim.finished());
+    capture(sim.finished());
     if (!tty || (sim.steps() & 63) != 0) continue;
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = Clock::now();
     if (now - began < std::chrono::seconds(1) || now - lastReport < std::chrono::milliseconds(250))
       continue;
     lastReport = now;
@@ -104,10 +230,10 @@ void simulate(Simulation& sim, FrameRecorder* frames) {
 }
 
 // frames -> run.mp4 through ffmpeg, if it is installed
-void writeVideo(const std::string& dir, double fps) {
+bool writeVideo(const std::string& dir, double fps) {
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
     std::printf("  video: ffmpeg is not installed (apt-get install ffmpeg); no run.mp4\n");
-    return;
+    return false;
   }
   const std::string rate = std::to_string(fps);
   const std::string pattern = dir + "/frames/frame_%06d.png";
@@ -122,16 +248,15 @@ void writeVideo(const std::string& dir, double fps) {
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(output + ": ffmpeg failed");
-  std::printf("  video: %s\n", output.c_str());
+  return true;
 }
 
-void printSummary(const RunSummary& s, double wallSeconds, double planSeconds,
-                  const std::string& dir) {
+void printSummary(const RunSummary& s, double planSeconds, const std::string& dir) {
   std::printf(
-      "%s: %s at t = %.2f s (makespan %.2f s; %.3f s wall, %.3f s of it planning at t = 0), "
+      "%s: %s at t = %.2f s (makespan %.2f s; %.3f s of wall time planning at t = 0), "
       "contacts robot-robot %d, robot-obstacle %d\n",
-      s.world.c_str(), s.status.c_str(), s.time, s.makespan, wallSeconds, planSeconds,
-      s.robotRobotContacts, s.robotObstacleContacts);
+      s.world.c_str(), s.status.c_str(), s.time, s.makespan, planSeconds, s.robotRobotContacts,
+      s.robotObstacleContacts);
   for (const RobotSummary& r : s.robots) {
     const char* state = r.reachedGoal   ? "arrived"
                         : r.unreachable ? "unreachable"
@@ -147,46 +272,160 @@ void printSummary(const RunSummary& s, double wallSeconds, double planSeconds,
       dir.c_str());
 }
 
+// one directory the run owns (several worlds given with --out share one)
+struct Unit {
+  std::unique_ptr<OutputDirectory> dir;
+  std::vector<std::size_t> worlds;
+  std::vector<std::string> varying = {"timings.json"};  // files that differ run to run
+};
+
+// where world i is written: its unit, and its directory relative to the unit's
+struct Placement {
+  std::size_t unit = 0;
+  std::string relative = ".";
+};
+
+// the path of `file` relative to `dir` if it lies inside it (both resolved as far as they exist)
+std::optional<std::string> inside(const std::string& file, const std::string& dir) {
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return std::nullopt;
+  const fs::path rel = f.lexically_relative(d);
+  if (rel.empty() || rel == "." || *rel.begin() == "..") return std::nullopt;
+  return rel.generic_string();
+}
+
+// --junit outside every output directory: checked before anything runs
+void checkJunitWritable(const std::string& junit) {
+  std::error_code ec;
+  if (fs::is_directory(junit, ec))
+    throw std::runtime_error(junit + ": cannot write the JUnit report: it is a directory");
+  fs::path parent = fs::path(junit).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec))
+    throw std::runtime_error(junit + ": cannot write the JUnit report: " + parent.string() +
+                             " is not a directory");
+  if (access(parent.c_str(), W_OK) != 0)
+    throw std::runtime_error(junit + ": cannot write the JUnit report: " + parent.string() + ": " +
+                             std::strerror(errno));
+}
+
 int runWorlds(const RunOptions& o) {
+  const FrameWindow window = frameWindow(o);
   // load every world first: a bad file stops the batch before anything runs
   std::vector<std::string> sources;
   const std::vector<WorldSpec> worlds = loadRunWorlds(o, sources);
+  checkDistinctNames(worlds, sources);
+  for (const WorldSpec& w : worlds) {
+    const double first = window.from;
+    if (first > w.sim.maxTime)
+      argumentError(window.single ? "--at" : "--from",
+                    "no frame: " + std::string(window.single ? o.at : o.from) +
+                        " s is after the end of world " + w.name + " (sim.max_time " +
+                        shortestNumber(w.sim.maxTime) + " s)");
+  }
+  std::optional<std::pair<int, int>> size;
+  if (!o.size.empty()) size = parseSize(o.size);
+  std::vector<std::vector<HashedInput>> inputs;
+  for (std::size_t i = 0; i < worlds.size(); ++i)
+    inputs.push_back(
+        hashInputs({sources[i], worlds[i].sourcePath, worlds[i].mapPath, worlds[i].heightmapPath}));
+  PhaseSeconds all;
+  all.load = secondsSince(processStart());
+
+  // every output directory is checked, locked and staged before anything is simulated
+  const auto setupBegan = Clock::now();
+  std::vector<Unit> units;
+  std::vector<Placement> placement(worlds.size());
+  const bool shared = worlds.size() > 1 && !o.out.empty();
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    if (shared && !units.empty()) {
+      placement[i] = {0, safeFileName(worlds[i].name)};
+      units[0].worlds.push_back(i);
+      continue;
+    }
+    const std::string target = o.out.empty() ? "renders/" + safeFileName(worlds[i].name) : o.out;
+    units.push_back({std::make_unique<OutputDirectory>(target), {i}});
+    placement[i] = {units.size() - 1, shared ? safeFileName(worlds[i].name) : "."};
+  }
+  std::optional<std::pair<std::size_t, std::string>> junitInside;  // unit, relative path
+  if (!o.junit.empty()) {
+    for (std::size_t u = 0; u < units.size() && !junitInside; ++u)
+      if (const auto rel = inside(o.junit, units[u].dir->target())) junitInside = {u, *rel};
+    if (junitInside)
+      units[junitInside->first].varying.push_back(junitInside->second);
+    else
+      checkJunitWritable(o.junit);
+  }
+  const auto worldDir = [&](std::size_t i, bool staged) {
+    const Unit& unit = units[placement[i].unit];
+    const std::string base = staged ? unit.dir->staging() : unit.dir->target();
+    return placement[i].relative == "." ? base : base + "/" + placement[i].relative;
+  };
+  all.write += secondsSince(setupBegan);
+
   std::vector<CheckedRun> checked;
+  std::vector<PhaseSeconds> perWorld(worlds.size());
   bool allHold = true;
   for (std::size_t i = 0; i < worlds.size(); ++i) {
     const WorldSpec& world = worlds[i];
-    std::string dir = o.out.empty() ? "renders/" + world.name : o.out;
-    if (worlds.size() > 1 && !o.out.empty()) dir = o.out + "/" + world.name;
-    const auto began = std::chrono::steady_clock::now();
+    const std::string staged = worldDir(i, true);
+    const std::string shown = worldDir(i, false);
+    PhaseSeconds& t = perWorld[i];
+    const auto began = Clock::now();
+    fs::create_directories(staged);
     Simulation sim(world);  // every robot plans and the team coordinates at t = 0
-    const double planned =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    const double planned = sim.thinkingSeconds().plan + sim.thinkingSeconds().coordinate;
+    std::vector<std::string> names;
+    for (const RobotSpec& r : world.robots) names.push_back(r.name);
+    TraceCsvWriter trace(staged + "/trace.csv", names);  // streamed: memory stays bounded
+    sim.setRecordTrace(false);
+    sim.setTraceSink(&trace);
     std::unique_ptr<FrameRecorder> frames;
     FrameOptions frameOptions;
     if (!o.noFrames) {
+      const auto renderBegan = Clock::now();
       frameOptions.width = world.render.width;
       frameOptions.height = world.render.height;
-      if (!o.size.empty()) std::tie(frameOptions.width, frameOptions.height) = parseSize(o.size);
+      if (size) std::tie(frameOptions.width, frameOptions.height) = *size;
       const std::string view = o.view.empty() ? world.render.view : o.view;
       frameOptions.view = view == "top" ? SceneCamera::Kind::Top : SceneCamera::Kind::Perspective;
-      frameOptions.fps = world.render.fps;
-      frameOptions.dir = dir + "/frames";
+      frameOptions.fps = window.fps > 0.0 ? window.fps : world.render.fps;
+      frameOptions.from = window.from;
+      frameOptions.to = window.to;
+      frameOptions.single = window.single;
+      frameOptions.dir = staged + "/frames";
       frames = std::make_unique<FrameRecorder>(sim, frameOptions);
+      t.render += secondsSince(renderBegan);
     }
-    simulate(sim, frames.get());
+    simulate(sim, frames.get(), t.render);
+    trace.close();
     RunSummary summary = sim.summary();
-    if (frames) summary.framesWritten = frames->finish();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    writeRunOutputs(sim, summary, dir);
-    printSummary(summary, wall, planned, dir);
-    if (frames)
-      std::printf("  frames: %d in %s\n", summary.framesWritten, frameOptions.dir.c_str());
-    if (!o.noFrames && writeCoordinationPng(sim, dir + "/coordination.png"))
-      std::printf("  coordination diagram: %s/coordination.png\n", dir.c_str());
-    if (o.video && frames) writeVideo(dir, frameOptions.fps);
+    if (frames) {
+      const auto renderBegan = Clock::now();
+      summary.framesWritten = frames->finish();
+      t.render += secondsSince(renderBegan);
+    }
+    const auto writeBegan = Clock::now();
+    writeRunOutputs(sim, summary, staged, true);
+    t.write += secondsSince(writeBegan) + trace.seconds();
+    printSummary(summary, planned, shown);
+    if (frames) std::printf("  frames: %d in %s/frames\n", summary.framesWritten, shown.c_str());
+    const auto renderBegan = Clock::now();
+    if (!o.noFrames && writeCoordinationPng(sim, staged + "/coordination.png"))
+      std::printf("  coordination diagram: %s/coordination.png\n", shown.c_str());
+    if (o.video && frames && writeVideo(staged, frameOptions.fps))
+      std::printf("  video: %s/run.mp4\n", shown.c_str());
+    t.render += secondsSince(renderBegan);
+    t.plan = sim.thinkingSeconds().plan;
+    t.coordinate = sim.thinkingSeconds().coordinate;
+    const double worldSeconds = secondsSince(began);
+    t.simulate = std::max(0.0, worldSeconds - t.plan - t.coordinate - t.render - t.write);
+    all += t;
     if (o.check) {
       CheckedRun run{world.name, sources[i], sim.summary(), {}, world.expect.present};
+      run.wallSeconds = worldSeconds;
       if (world.expect.present) run.failures = checkExpectations(world.expect, sim.summary());
       if (!world.expect.present) {
         std::printf("  check: no expect: block in the world\n");
@@ -202,8 +441,46 @@ int runWorlds(const RunOptions& o) {
       checked.push_back(std::move(run));
     }
   }
-  if (!o.junit.empty()) writeFileAtomically(o.junit, junitXml(checked));
-  return allHold ? kExitOk : 1;
+
+  // the JUnit report (inside an output directory: staged with it), timings, manifests, swap
+  const auto writeBegan = Clock::now();
+  std::string junitText;
+  if (!o.junit.empty()) junitText = junitXml(checked);
+  if (junitInside) {
+    const std::string path = units[junitInside->first].dir->staging() + "/" + junitInside->second;
+    fs::create_directories(fs::path(path).parent_path());
+    writeFileAtomically(path, junitText);
+  }
+  std::vector<std::string> worldNames;
+  for (const WorldSpec& w : worlds) worldNames.push_back(w.name);
+  for (Unit& unit : units) {
+    std::vector<ManifestWorld> listed;
+    std::vector<std::string> unitNames;
+    std::vector<PhaseSeconds> unitSeconds;
+    for (std::size_t i : unit.worlds) {
+      listed.push_back({worlds[i].name, sources[i], placement[i].relative, inputs[i]});
+      unitNames.push_back(worlds[i].name);
+      unitSeconds.push_back(perWorld[i]);
+    }
+    PhaseSeconds sofar = all;
+    sofar.write += secondsSince(writeBegan);
+    writeFileAtomically(unit.dir->staging() + "/timings.json",
+                        timingsJson(secondsSince(processStart()), sofar, unitNames, unitSeconds));
+    writeFileAtomically(unit.dir->staging() + "/manifest.json",
+                        manifestJson(unit.dir->staging(), commandLine(), listed, unit.varying));
+  }
+  for (Unit& unit : units) unit.dir->commit();
+  if (!o.junit.empty() && !junitInside) writeFileAtomically(o.junit, junitText);
+  all.write += secondsSince(writeBegan);
+  const double total = secondsSince(processStart());
+  const std::string where = units.size() == 1 ? units.front().dir->target() + "/timings.json"
+                                              : "timings.json in each output directory";
+  std::printf(
+      "wall time: %.3f s from start to outputs written (load %.3f, plan %.3f, coordinate %.3f, "
+      "simulate %.3f, render %.3f, write %.3f s); %s\n",
+      total, all.load, all.plan, all.coordinate, all.simulate, all.render, all.write,
+      where.c_str());
+  return allHold ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace
@@ -211,7 +488,8 @@ int runWorlds(const RunOptions& o) {
 Command addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run",
                                  "Simulate worlds (or a MovingAI instance) headless; write "
-                                 "summary.json, trace.csv, paths.json and schedule.json");
+                                 "summary.json, trace.csv, paths.json, schedule.json and "
+                                 "manifest.json");
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("worlds", o->worlds, "World files (.yaml)");
   const CLI::Option* instance[] = {
@@ -222,8 +500,8 @@ Command addRunCommand(CLI::App& app) {
       cmd->add_option("--offset", o->offset,
                       "First --scen row used (0: the row after `version 1`; default 0)")};
   cmd->add_option("--out", o->out,
-                  "Output directory (default renders/<world>; with several worlds, "
-                  "DIR/<world>)");
+                  "Output directory, replaced whole by this run (default renders/<world>; with "
+                  "several worlds, DIR/<world>)");
   cmd->add_flag("--no-frames", o->noFrames, "Do not render frames (headless regression runs)");
   cmd->add_flag("--check", o->check,
                 "Check each world's expect: block; exit 1 with a list of what failed");
@@ -232,6 +510,13 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--view", o->view, "Camera: perspective (3/4, default) or top")
       ->check(CLI::IsMember({"perspective", "top"}));
   cmd->add_flag("--video", o->video, "Also write run.mp4 with ffmpeg (if installed)");
+  cmd->add_option("--at", o->at, "Render one frame, at simulated time T (seconds)");
+  cmd->add_option("--from", o->from, "Render frames only from simulated time T0 (seconds)");
+  cmd->add_option("--to", o->to, "Render frames only up to simulated time T1 (seconds)");
+  cmd->add_option("--fps", o->fps, "Frames per simulated second (default the world's render.fps)");
+  cmd->add_option("--param", o->params,
+                  "Set a world key, NAME=VALUE (as fleet sweep's --param, one value); "
+                  "repeatable");
   return {cmd, [o, instance] {
             for (const CLI::Option* option : instance) o->instance = o->instance || option->count();
             if (!o->junit.empty()) o->check = true;

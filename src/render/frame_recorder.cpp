@@ -38,9 +38,15 @@ FrameRecorder::~FrameRecorder() {
 
 void FrameRecorder::capture(bool last) {
   const double now = sim_.time();
-  // frame k is due at k / fps (with a little slack for the fixed step's rounding)
-  while (static_cast<double>(nextFrame_) <= now * options_.fps + 1e-6) renderFrame();
-  if (last && lastFrameTime_ < now) renderFrame();
+  const double from = options_.from;
+  // frame i is due at from + i / fps (with a little slack for the fixed step's rounding)
+  while ((!options_.single || nextFrame_ == 0) &&
+         static_cast<double>(nextFrame_) <= (now - from) * options_.fps + 1e-6 &&
+         from + static_cast<double>(nextFrame_) / options_.fps <= options_.to + 1e-9)
+    renderFrame();
+  if (!last || lastFrameTime_ >= now) return;
+  if (options_.single ? nextFrame_ == 0 : now >= from - 1e-9 && now <= options_.to + 1e-9)
+    renderFrame();
 }
 
 void FrameRecorder::renderFrame() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <utility>
@@ -177,6 +178,15 @@ std::string formatFailures(const std::vector<ExpectationFailure>& failures) {
 }
 
 std::string junitXml(const std::vector<CheckedRun>& runs) {
+  // simulated seconds as the shortest text that reads back exactly
+  const auto exact = [](double v) {
+    char buffer[32];
+    for (int precision = 6; precision <= 17; ++precision) {
+      std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+      if (std::strtod(buffer, nullptr) == v) break;
+    }
+    return std::string(buffer);
+  };
   int failed = 0;
   int skipped = 0;
   double total = 0.0;
@@ -185,7 +195,7 @@ std::string junitXml(const std::vector<CheckedRun>& runs) {
       ++failed;
     else if (!run.hasExpectations)
       ++skipped;
-    total += run.summary.time;
+    total += run.wallSeconds;
   }
   const std::string counts = attr("tests", std::to_string(runs.size())) +
                              attr("failures", std::to_string(failed)) + attr("errors", "0") +
@@ -197,19 +207,19 @@ std::string junitXml(const std::vector<CheckedRun>& runs) {
   for (const CheckedRun& run : runs) {
     xml += "    <testcase" + attr("name", run.world) + attr("classname", "fleet") +
            (run.worldPath.empty() ? "" : attr("file", run.worldPath)) +
-           attr("time", junitTime(run.summary.time));
+           attr("time", junitTime(run.wallSeconds)) + ">\n";
+    xml += "      <properties><property" + attr("name", "simulated_time") +
+           attr("value", exact(run.summary.time)) + "/></properties>\n";
     if (!run.failures.empty()) {
       std::string message;
       for (const ExpectationFailure& f : run.failures)
         message += (message.empty() ? "" : "; ") + failureLine(f);
-      xml += ">\n      <failure" + attr("message", message) + attr("type", "expectation") + ">" +
-             escapeXml(formatFailures(run.failures), false) + "</failure>\n    </testcase>\n";
+      xml += "      <failure" + attr("message", message) + attr("type", "expectation") + ">" +
+             escapeXml(formatFailures(run.failures), false) + "</failure>\n";
     } else if (!run.hasExpectations) {
-      xml += ">\n      <skipped" + attr("message", "the world has no expect: block") +
-             "/>\n    </testcase>\n";
-    } else {
-      xml += "/>\n";
+      xml += "      <skipped" + attr("message", "the world has no expect: block") + "/>\n";
     }
+    xml += "    </testcase>\n";
   }
   xml += "  </testsuite>\n</testsuites>\n";
   return xml;

@@ -1,6 +1,11 @@
 #include "fleet/sim/run_outputs.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,6 +26,17 @@ std::string number(double v) {
     if (std::strtod(buffer, nullptr) == v) break;
   }
   return buffer;
+}
+
+// one CSV field per RFC 4180 (as sweep's csvField; sim cannot depend on sweep/)
+std::string csvQuoted(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
 }
 
 }  // namespace
@@ -78,15 +94,65 @@ std::string summaryJson(const RunSummary& s) {
   return out.dump(2) + "\n";
 }
 
+std::string traceCsvHeader() {
+  return "t,robot,x,y,vx,vy,mode\n";
+}
+
+std::string traceCsvLine(const TraceRow& row, const std::string& robot) {
+  return number(row.time) + "," + csvQuoted(robot) + "," + number(row.position.x()) + "," +
+         number(row.position.y()) + "," + number(row.velocity.x()) + "," +
+         number(row.velocity.y()) + "," + toString(row.mode) + "\n";
+}
+
 std::string traceCsv(const Simulation& sim) {
-  std::string out = "t,robot,x,y,vx,vy,mode\n";
+  std::string out = traceCsvHeader();
   const auto& robots = sim.world().robots;
-  for (const TraceRow& row : sim.trace()) {
-    out += number(row.time) + "," + robots[row.robot].name + "," + number(row.position.x()) + "," +
-           number(row.position.y()) + "," + number(row.velocity.x()) + "," +
-           number(row.velocity.y()) + "," + toString(row.mode) + "\n";
-  }
+  for (const TraceRow& row : sim.trace()) out += traceCsvLine(row, robots[row.robot].name);
   return out;
+}
+
+namespace {
+constexpr std::size_t kTraceBuffer = 1 << 16;  // bytes gathered before each write
+}  // namespace
+
+TraceCsvWriter::TraceCsvWriter(const std::string& path, std::vector<std::string> names)
+    : path_(path), names_(std::move(names)) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  buffer_ = traceCsvHeader();
+}
+
+TraceCsvWriter::~TraceCsvWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void TraceCsvWriter::row(const TraceRow& row) {
+  const auto began = std::chrono::steady_clock::now();
+  const auto id = static_cast<std::size_t>(row.robot);
+  buffer_ += traceCsvLine(row, id < names_.size() ? names_[id] : std::to_string(row.robot));
+  if (buffer_.size() >= kTraceBuffer) flush();
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+}
+
+void TraceCsvWriter::flush() {
+  if (file_ == nullptr || buffer_.empty()) return;
+  if (!failed_ && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    failed_ = true;
+    error_ = errno;
+  }
+  buffer_.clear();
+}
+
+void TraceCsvWriter::close() {
+  if (file_ == nullptr) return;
+  flush();
+  const bool closed = std::fclose(file_) == 0;
+  if (!closed && !failed_) {
+    failed_ = true;
+    error_ = errno;
+  }
+  file_ = nullptr;
+  if (failed_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(error_));
 }
 
 std::string pathsJson(const Simulation& sim) {
@@ -199,9 +265,24 @@ std::string scheduleJson(const Simulation& sim) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  std::FILE* f = std::fopen(temporary.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  // a name no other writer uses: two processes writing one path never share a temporary
+  std::string temporary = path + ".tmp.XXXXXX";
+  const int fd = mkstemp(temporary.data());
+  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  // mkstemp makes it 0600; give it the mode fopen would (0666 less the umask), read once
+  static const mode_t mode = [] {
+    const mode_t mask = umask(0);
+    umask(mask);
+    return static_cast<mode_t>(0666 & ~mask);
+  }();
+  fchmod(fd, mode);
+  std::FILE* f = fdopen(fd, "wb");
+  if (f == nullptr) {
+    const int e = errno;
+    ::close(fd);
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(e));
+  }
   const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int savedErrno = errno;
   const bool closed = std::fclose(f) == 0;
@@ -217,11 +298,12 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir) {
+void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir,
+                     bool traceStreamed) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
-  writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
+  if (!traceStreamed) writeFileAtomically(dir + "/trace.csv", traceCsv(sim));
   writeFileAtomically(dir + "/paths.json", pathsJson(sim));
   writeFileAtomically(dir + "/coordination.json", coordinationJson(sim));
   writeFileAtomically(dir + "/schedule.json", scheduleJson(sim));

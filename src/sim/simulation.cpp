@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <thread>
@@ -27,6 +28,21 @@ class PhysicsProbe final : public WorldProbe {
 bool stopped(RobotMode m) {
   return m == RobotMode::Halted || m == RobotMode::Unreachable || m == RobotMode::Deadlocked;
 }
+
+// adds the wall-clock seconds of its scope to `total` (timings.json only)
+class AddElapsed {
+ public:
+  explicit AddElapsed(double& total) : total_(total) {}
+  ~AddElapsed() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count();
+  }
+  AddElapsed(const AddElapsed&) = delete;
+  AddElapsed& operator=(const AddElapsed&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point began_ = std::chrono::steady_clock::now();
+};
 
 }  // namespace
 
@@ -55,7 +71,10 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
   }
   // seed steps 1-6 at t = 0: everyone plans, senses where it stands, and the team
   // coordinates over the bus (messages are delivered between the rounds)
-  for (auto& agent : agents_) agent->planInitial(0.0, bus_);
+  {
+    const AddElapsed timer(thinking_.plan);
+    for (auto& agent : agents_) agent->planInitial(0.0, bus_);
+  }
   sense(true);
   coordinate();
   for (std::size_t i = 0; i < agents_.size(); ++i)
@@ -70,6 +89,7 @@ double Simulation::time() const {
 
 bool Simulation::sense(bool force) {
   if (!force && steps_ % senseEvery_ != 0) return false;
+  const AddElapsed timer(thinking_.plan);
   bool repaired = false;
   for (std::size_t i = 0; i < agents_.size(); ++i)
     repaired = agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(),
@@ -79,6 +99,7 @@ bool Simulation::sense(bool force) {
 }
 
 void Simulation::coordinate() {
+  const AddElapsed timer(thinking_.coordinate);
   const double now = time();
   std::vector<Vec2> positions;
   for (std::size_t i = 0; i < agents_.size(); ++i)
@@ -243,7 +264,11 @@ void Simulation::step() {
       r.halts.push_back({haltStart_[i], now});
       haltStart_[i] = -1.0;
     }
-    if (recordTrace_) trace_.push_back({end, id, after, commands[i], mode});
+    if (recordTrace_ || traceSink_ != nullptr) {
+      const TraceRow row{end, id, after, commands[i], mode};
+      if (traceSink_ != nullptr) traceSink_->row(row);
+      if (recordTrace_) trace_.push_back(row);
+    }
   }
   const bool allDone = std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
     return a->mode() == RobotMode::Arrived || a->mode() == RobotMode::Unreachable ||

@@ -332,14 +332,19 @@ TEST(Expectations, XmlCheckerCatchesBrokenDocuments) {
 }
 
 TEST(Expectations, JunitPassingRunHasNoFailure) {
-  const std::string xml = junitXml({checked("crossing", goodRun(), fullExpect())});
+  CheckedRun run = checked("crossing", goodRun(), fullExpect());
+  run.wallSeconds = 0.0712;
+  const std::string xml = junitXml({run});
   EXPECT_EQ(xmlProblem(xml), "") << xml;
   EXPECT_EQ(count(xml, "<failure"), 0u);
   EXPECT_EQ(count(xml, "<skipped"), 0u);
   EXPECT_EQ(count(xml, "<testsuites "), 1u);
   EXPECT_EQ(count(xml, "<testsuite name=\"fleet\" tests=\"1\" failures=\"0\""), 1u) << xml;
+  // time: the wall seconds of the run; the simulated seconds (30.5) are a property
   EXPECT_NE(xml.find("<testcase name=\"crossing\" classname=\"fleet\" "
-                     "file=\"worlds/crossing.yaml\" time=\"30.500\"/>"),
+                     "file=\"worlds/crossing.yaml\" time=\"0.071\">\n"
+                     "      <properties><property name=\"simulated_time\" value=\"30.5\"/>"
+                     "</properties>\n    </testcase>"),
             std::string::npos)
       << xml;
 }
@@ -349,13 +354,16 @@ TEST(Expectations, JunitFailingRunListsItsFailures) {
   late.makespan = 41.25;
   late.time = 41.25;
   late.robots[0].replans = 0;
-  const std::string xml =
-      junitXml({checked("crossing", goodRun(), fullExpect()), checked("late", late, fullExpect())});
+  CheckedRun first = checked("crossing", goodRun(), fullExpect());
+  CheckedRun second = checked("late", late, fullExpect());
+  first.wallSeconds = 0.5;
+  second.wallSeconds = 0.25;
+  const std::string xml = junitXml({first, second});
   EXPECT_EQ(xmlProblem(xml), "") << xml;
   EXPECT_EQ(count(xml, "<testcase "), 2u);
   EXPECT_EQ(count(xml, "<failure "), 1u);
   EXPECT_EQ(count(xml, "</failure>"), 1u);
-  EXPECT_NE(xml.find("tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"0\" time=\"71.750\""),
+  EXPECT_NE(xml.find("tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"0\" time=\"0.750\""),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<failure message=\"makespan: expected &lt;= 40, got 41.25; "
@@ -366,7 +374,8 @@ TEST(Expectations, JunitFailingRunListsItsFailures) {
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<testcase name=\"late\" classname=\"fleet\" file=\"worlds/late.yaml\" "
-                     "time=\"41.250\">"),
+                     "time=\"0.250\">\n      <properties><property name=\"simulated_time\" "
+                     "value=\"41.25\"/></properties>"),
             std::string::npos)
       << xml;
 }

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -26,6 +27,13 @@ struct FrameOptions {
   double fps = 10.0;                                        ///< frames per simulated second
   SceneCamera::Kind view = SceneCamera::Kind::Perspective;  ///< camera
   std::string dir;                                          ///< frames go to dir/frame_NNNNNN.png
+  /// Window of simulated seconds: frame i is due at from + i / fps while that is <= to
+  /// (numbered from 0 in the window). Default: the whole run.
+  double from = 0.0;
+  double to = std::numeric_limits<double>::infinity();  ///< end of the window (inclusive)
+  /// Exactly one frame (`fleet run --at`): the one due at `from` (= to), or the final state
+  /// if the run ends before it.
+  bool single = false;
   int encodeThreads = 1;  ///< PNG workers (1 beats 2 on 2 cores: llvmpipe needs the other)
 };
 
@@ -38,8 +46,9 @@ class FrameRecorder {
   FrameRecorder(const FrameRecorder&) = delete;
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
-  /// Renders every frame due by the simulation's current time (frame k at k / fps); with
-  /// `last`, also the final state if no frame shows it yet. Call after each step.
+  /// Renders every frame of the window due by the simulation's current time; with `last`,
+  /// also the final state if no frame shows it yet and it lies in the window (single: if no
+  /// frame was rendered). Call after each step.
   void capture(bool last = false);
   /// Waits until every queued PNG is written; returns the number of frames. Rethrows the
   /// first write error.

@@ -27,11 +27,13 @@ struct CheckedRun {
   RunSummary summary;                        ///< what the run produced
   std::vector<ExpectationFailure> failures;  ///< checkExpectations(world.expect, summary)
   bool hasExpectations = false;              ///< false: the world has no `expect:` block
+  double wallSeconds = 0.0;                  ///< wall-clock seconds the world's run took
 };
 
 /// One JUnit XML document (testsuites > testsuite name="fleet" > one testcase per world, with a
-/// <failure> listing the failures, <skipped> for a world without expectations; time attributes
-/// are simulated seconds) for a batch of checked runs.
+/// <failure> listing the failures, <skipped> for a world without expectations; `time`
+/// attributes are wall-clock seconds, the simulated seconds a `simulated_time` property of
+/// each testcase) for a batch of checked runs.
 std::string junitXml(const std::vector<CheckedRun>& runs);
 
 }  // namespace fleet

@@ -4,6 +4,7 @@
 // schedule.json. Each file is written to a temporary name in the same directory and renamed,
 // so a reader never sees half a file.
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,42 @@ namespace fleet {
 
 /// summary.json text (keys in the documented order, numbers shortest round-trip).
 std::string summaryJson(const RunSummary& summary);
-/// trace.csv text: `t,robot,x,y,vx,vy,mode`, one row per robot per step.
+/// trace.csv's header line `t,robot,x,y,vx,vy,mode\n`.
+std::string traceCsvHeader();
+/// One trace.csv line (newline included) for `row` of the robot named `robot`; the name is
+/// quoted per RFC 4180 (in `"`, quotes doubled) when it holds a comma, a quote, CR or LF.
+std::string traceCsvLine(const TraceRow& row, const std::string& robot);
+/// trace.csv text of the trace kept in memory (Simulation::trace()): the header and one line
+/// per robot per step, as TraceCsvWriter streams it.
 std::string traceCsv(const Simulation& sim);
+
+/// Streams trace.csv to a file as the simulation steps (set it as the Simulation's
+/// TraceSink): memory stays bounded whatever the number of steps and robots.
+class TraceCsvWriter final : public TraceSink {
+ public:
+  /// Creates `path` and writes the header; `names` are the robot names by id. Throws
+  /// std::runtime_error naming the path and the OS error.
+  TraceCsvWriter(const std::string& path, std::vector<std::string> names);
+  ~TraceCsvWriter() override;
+  TraceCsvWriter(const TraceCsvWriter&) = delete;
+  TraceCsvWriter& operator=(const TraceCsvWriter&) = delete;
+  /// Appends one line (write errors are reported by close()).
+  void row(const TraceRow& row) override;
+  /// Flushes and closes the file; throws std::runtime_error on any write error.
+  void close();
+  /// Wall-clock seconds spent formatting and writing so far (timings.json).
+  double seconds() const { return seconds_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> names_;  // CSV-quoted
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  bool failed_ = false;
+  int error_ = 0;
+  double seconds_ = 0.0;
+  void flush();
+};
 /// paths.json text: each robot's first path and every repaired path, with when it was made.
 std::string pathsJson(const Simulation& sim);
 
@@ -32,12 +67,14 @@ std::string scheduleJson(const std::vector<TimedPath>& robots,
 /// schedule.json text of the simulation's robots (Simulation::schedule()).
 std::string scheduleJson(const Simulation& sim);
 
-/// Writes `text` to `path` atomically (temporary file + rename); throws std::runtime_error
-/// naming the path and the OS error on failure.
+/// Writes `text` to `path` atomically (a uniquely named temporary file beside it, mkstemp,
+/// then rename); throws std::runtime_error naming the path and the OS error on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-/// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's trace.csv,
-/// paths.json, coordination.json and schedule.json into it.
-void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir);
+/// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's paths.json,
+/// coordination.json, schedule.json and (unless `traceStreamed`: a TraceCsvWriter wrote it)
+/// trace.csv from the trace kept in memory into it.
+void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir,
+                     bool traceStreamed = false);
 
 }  // namespace fleet

@@ -27,6 +27,22 @@ struct TraceRow {
   RobotMode mode = RobotMode::Moving;  ///< mode after the step
 };
 
+/// Receives each trace row as the simulation produces it (e.g. a trace.csv file writer), so
+/// a run need not keep its trace in memory.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  /// One robot's state at the end of a step; rows come in step order, robots by id.
+  virtual void row(const TraceRow& row) = 0;
+};
+
+/// Wall-clock seconds a simulation spent thinking, for timings.json only (never read by the
+/// run itself, so results do not depend on them).
+struct ThinkingSeconds {
+  double plan = 0.0;        ///< initial D* plans, sensing and repairs
+  double coordinate = 0.0;  ///< coordination rounds
+};
+
 /// The machine's hardware threads (at least 1).
 unsigned defaultWorkerThreads();
 
@@ -69,6 +85,11 @@ class Simulation {
   int coordinationRounds() const { return coordinationRounds_; }
   /// Keep a trace row per robot per step (default on).
   void setRecordTrace(bool on) { recordTrace_ = on; }
+  /// Hands every trace row to `sink` as it is made (nullptr: none); independent of
+  /// setRecordTrace. The sink must outlive the stepping.
+  void setTraceSink(TraceSink* sink) { traceSink_ = sink; }
+  /// Wall-clock seconds spent planning and coordinating so far.
+  const ThinkingSeconds& thinkingSeconds() const { return thinking_; }
   /// Each robot's executed motion so far as timed waypoints (schedule.json), closed at the
   /// current time and positions; recorded whether or not the trace is kept.
   std::vector<TimedPath> schedule() const;
@@ -93,6 +114,8 @@ class Simulation {
   std::vector<int> dropsDone_;
   std::vector<TraceRow> trace_;
   bool recordTrace_ = true;
+  TraceSink* traceSink_ = nullptr;
+  ThinkingSeconds thinking_;
   ScheduleRecorder schedule_;  // every step, trace or not
   unsigned workerThreads_ = 1;
   bool finished_ = false;
