@@ -1,5 +1,6 @@
-fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
-target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
+fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp run_output_dir_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
+target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>"
+                                            FLEET_VERSION="${PROJECT_VERSION}")
 add_dependencies(app_test fleet)
 
 # every world in worlds/ (each carries an `expect:` block), checked end to end by the binary

@@ -318,13 +318,14 @@ TEST(FleetRun, BadSizeOrViewExitsWith2) {
 }
 
 TEST(FleetRun, AnUnwritableOutputDirectoryIsReportedWithThePathAndTheOsError) {
-  // a regular file where the output directory should go: no signal, the path and the reason
+  // a regular file where the output directory should go: no signal, the path and the reason,
+  // exit 3 (could not write outputs)
   const std::string blocker = ::testing::TempDir() + "fleet_run_blocker";
   { std::ofstream(blocker) << "not a directory"; }
   const std::string world = std::string(FLEET_SOURCE_DIR) + "/worlds/single_static.yaml";
   for (const char* frames : {" --no-frames", ""}) {
     const CliRun r = runFleet("run " + world + frames + " --size 32x32 --out " + blocker + "/x");
-    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find(blocker + "/x"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
   }

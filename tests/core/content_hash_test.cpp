@@ -1,0 +1,66 @@
+#include "fleet/core/content_hash.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "fleet/core/safe_file_name.hpp"
+
+namespace fleet {
+namespace {
+
+TEST(ContentHash, Sha256MatchesTheFipsVectors) {
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  // a million 'a': many blocks, and padding that needs a block of its own at 55/56/64 bytes
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(sha256Hex(std::string(55, 'a')),
+            "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
+  EXPECT_EQ(sha256Hex(std::string(64, 'a')),
+            "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
+}
+
+TEST(ContentHash, FileHashIsTheHashOfItsBytesAndRefusesNonRegularFiles) {
+  const std::string path = ::testing::TempDir() + "content_hash_file.txt";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs("abc", f);
+  std::fclose(f);
+  EXPECT_EQ(sha256OfFile(path), sha256Hex("abc"));
+  EXPECT_THROW(sha256OfFile("/dev/zero"), std::runtime_error);  // would never end
+  EXPECT_THROW(sha256OfFile(path + ".missing"), std::runtime_error);
+}
+
+TEST(SafeFileName, SafeNamesAreKeptOthersSanitisedWithAHash) {
+  EXPECT_EQ(safeFileName("crossing"), "crossing");
+  EXPECT_EQ(safeFileName("random-32-32-10_n5_o0"), "random-32-32-10_n5_o0");
+  const std::string escaped = safeFileName("../../escaped_world");
+  EXPECT_EQ(escaped.find('/'), std::string::npos);
+  EXPECT_NE(escaped.front(), '.');
+  EXPECT_EQ(escaped.rfind("_._.._escaped_world-", 0), 0u) << escaped;
+  EXPECT_NE(safeFileName("x y"), safeFileName("x_y"));
+  EXPECT_EQ(safeFileName("x_y"), "x_y");
+  for (const std::string& odd : {std::string(""), std::string("."), std::string(".."),
+                                 std::string("/"), std::string(".hidden")}) {
+    const std::string s = safeFileName(odd);
+    EXPECT_FALSE(s.empty()) << odd;
+    EXPECT_NE(s, ".");
+    EXPECT_NE(s, "..");
+    EXPECT_NE(s.front(), '.') << odd;
+    EXPECT_NE(s.front(), '-') << odd;
+  }
+  // bounded: 64 bytes kept, then the hash suffix; two long names sharing a prefix differ
+  const std::string a = safeFileName(std::string(300, 'a'));
+  const std::string b = safeFileName(std::string(300, 'a') + "b");
+  EXPECT_EQ(a.size(), 64u + 9u);
+  EXPECT_NE(a, b);
+  // non-ASCII bytes are replaced (the hash keeps names apart)
+  EXPECT_NE(safeFileName("Jäy"), safeFileName("Jöy"));
+  EXPECT_EQ(safeFileName("J\xc3\xa4y").rfind("J__y-", 0), 0u);
+}
+
+}  // namespace
+}  // namespace fleet

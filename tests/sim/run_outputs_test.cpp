@@ -1,0 +1,139 @@
+// trace.csv: streamed through a TraceSink as the simulation steps, byte for byte what the
+// in-memory trace gives, with names quoted per RFC 4180 so every row parses back.
+
+#include "fleet/sim/run_outputs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fleet/sim/simulation.hpp"
+#include "fleet/world/world_loader.hpp"
+
+namespace fleet {
+namespace {
+
+// RFC 4180 records of `text` (quoted fields may hold commas, doubled quotes and newlines)
+std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    std::string& field = rows.back().back();
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"' && field.empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      rows.back().emplace_back();
+    } else if (c == '\n') {
+      rows.emplace_back(1);
+    } else {
+      field += c;
+    }
+  }
+  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
+  return rows;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kNasty = "A,B\"x";
+
+WorldSpec nastyWorld() {
+  return parseWorld(
+      "name: csv\ngrid: {width: 6, height: 3}\nrobots:\n"
+      "  - {name: 'A,B\"x', start: [0, 0], goal: [5, 0]}\n"
+      "  - {name: 'say \"hi\", ok', start: [0, 2], goal: [5, 2]}\n"
+      "  - {name: plain, start: [5, 1], goal: [0, 1]}\n",
+      "inline.yaml");
+}
+
+TEST(TraceCsv, NamesWithCommasAndQuotesParseBack) {
+  const WorldSpec world = nastyWorld();
+  ASSERT_EQ(world.robots[0].name, kNasty);
+  Simulation sim(world, 1);
+  sim.run();
+  const std::string csv = traceCsv(sim);
+  const auto rows = parseCsv(csv);
+  ASSERT_EQ(rows.size(), sim.trace().size() + 1);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "robot", "x", "y", "vx", "vy", "mode"}));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 7u) << i;
+    const TraceRow& row = sim.trace()[i - 1];
+    EXPECT_EQ(rows[i][1], world.robots[row.robot].name) << i;
+    EXPECT_EQ(std::stod(rows[i][2]), row.position.x()) << i;
+  }
+  EXPECT_NE(csv.find("\"A,B\"\"x\""), std::string::npos);
+}
+
+TEST(TraceCsv, TheStreamedFileIsTheInMemoryTextAndNothingIsKept) {
+  const WorldSpec world = nastyWorld();
+  Simulation kept(world, 1);
+  kept.run();
+  const std::string path = ::testing::TempDir() + "trace_stream_test.csv";
+  Simulation streamed(world, 1);
+  std::vector<std::string> names;
+  for (const RobotSpec& r : world.robots) names.push_back(r.name);
+  {
+    TraceCsvWriter writer(path, names);
+    streamed.setRecordTrace(false);
+    streamed.setTraceSink(&writer);
+    streamed.run();
+    writer.close();
+  }
+  EXPECT_TRUE(streamed.trace().empty());  // memory does not grow with steps x robots
+  EXPECT_EQ(readText(path), traceCsv(kept));
+  EXPECT_GT(kept.trace().size(), 10u);
+}
+
+TEST(TraceCsv, AWriterThatCannotCreateItsFileSaysWhere) {
+  try {
+    TraceCsvWriter writer("/nonexistent/dir/trace.csv", {"A"});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/trace.csv"), std::string::npos);
+  }
+}
+
+TEST(TraceCsv, WriteErrorsAreReportedByClose) {
+  // /dev/full accepts the open and fails every write
+  TraceCsvWriter writer("/dev/full", {"A"});
+  TraceRow row;
+  for (int i = 0; i < 5000; ++i) writer.row(row);
+  EXPECT_THROW(writer.close(), std::runtime_error);
+}
+
+TEST(WriteFileAtomically, LeavesNoTemporaryBehind) {
+  const std::string dir = ::testing::TempDir() + "atomic_write_test";
+  std::remove((dir + "/f.txt").c_str());
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  writeFileAtomically(dir + "/f.txt", "one");
+  writeFileAtomically(dir + "/f.txt", "two");
+  EXPECT_EQ(readText(dir + "/f.txt"), "two");
+  FILE* p = popen(("ls -A " + dir).c_str(), "r");
+  char buffer[256] = {};
+  std::fread(buffer, 1, sizeof buffer - 1, p);
+  pclose(p);
+  EXPECT_EQ(std::string(buffer), "f.txt\n");
+}
+
+}  // namespace
+}  // namespace fleet
