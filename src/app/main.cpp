@@ -3,8 +3,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <time.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/commands.hpp"
@@ -17,8 +23,35 @@
 namespace fleet::app {
 namespace {
 
-// set during static initialisation, before main: the timings include everything after exec
-const std::chrono::steady_clock::time_point kProcessStart = std::chrono::steady_clock::now();
+// when the kernel started this process (/proc/self/stat's starttime, in clock ticks since
+// boot), as a steady_clock time: the timings then include exec and loading the shared
+// libraries, which happen before any code of ours runs; now() if /proc cannot tell
+std::chrono::steady_clock::time_point startOfProcess() {
+  const auto now = std::chrono::steady_clock::now();
+  std::ifstream stat("/proc/self/stat");
+  std::string text;
+  std::getline(stat, text);
+  const auto close = text.rfind(')');
+  if (close == std::string::npos) return now;
+  std::istringstream fields(text.substr(close + 1));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i) {  // field 22 is starttime
+    if (i < 22) continue;
+    timespec boot{};
+    const long ticks = sysconf(_SC_CLK_TCK);
+    if (ticks <= 0 || clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return now;
+    const double since = static_cast<double>(boot.tv_sec) +
+                         1e-9 * static_cast<double>(boot.tv_nsec) -
+                         std::strtod(field.c_str(), nullptr) / static_cast<double>(ticks);
+    if (!(since >= 0.0 && since < 60.0)) return now;
+    return now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(since));
+  }
+  return now;
+}
+
+// set during static initialisation, before main
+const std::chrono::steady_clock::time_point kProcessStart = startOfProcess();
 std::vector<std::string> gCommandLine;
 
 }  // namespace

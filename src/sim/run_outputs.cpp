@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,14 +20,22 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// shortest text that reads back as the same double (like JSON's), for the CSV
+// the text `%.{p}g` gives for the smallest p in 6..17 that reads back as the same double,
+// for the CSV; found from the shortest round-trip digits (no trial printing and parsing: the
+// trace formats millions of these)
 std::string number(double v) {
-  char buffer[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    if (std::strtod(buffer, nullptr) == v) break;
+  char buffer[64];
+  if (!std::isfinite(v)) {
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
   }
-  return buffer;
+  // digits of the shortest round trip: the mantissa of its scientific form
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
+  int digits = 0;
+  for (const char* c = buffer; c != end && *c != 'e'; ++c) digits += (*c >= '0' && *c <= '9');
+  const int precision = std::clamp(digits, 6, 17);
+  end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision).ptr;
+  return std::string(buffer, end);
 }
 
 // one CSV field per RFC 4180 (as sweep's csvField; sim cannot depend on sweep/)

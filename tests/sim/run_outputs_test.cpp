@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,6 +104,34 @@ TEST(TraceCsv, TheStreamedFileIsTheInMemoryTextAndNothingIsKept) {
   EXPECT_TRUE(streamed.trace().empty());  // memory does not grow with steps x robots
   EXPECT_EQ(readText(path), traceCsv(kept));
   EXPECT_GT(kept.trace().size(), 10u);
+}
+
+// the reference for trace.csv numbers: the smallest %.{6..17}g that reads back exactly
+std::string referenceNumber(double v) {
+  char buffer[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+    if (std::strtod(buffer, nullptr) == v) break;
+  }
+  return buffer;
+}
+
+TEST(TraceCsv, NumbersAreTheShortestGeneralFormThatReadsBack) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  std::vector<double> values = {0.0,        -0.0, 1.0,      0.1,
+                                1.0 / 60.0, 1e-5, 123456.0, 1234567.0,
+                                100000.0,   1e21, 5e-324,   1.7976931348623157e308,
+                                267.9};
+  for (int i = 0; i < 20000; ++i) values.push_back(unit(rng) * std::pow(10.0, exponent(rng)));
+  for (int i = 0; i < 2000; ++i) values.push_back(static_cast<double>(i) / 60.0);
+  for (double v : values) {
+    TraceRow row;
+    row.time = v;
+    const std::string line = traceCsvLine(row, "r");
+    EXPECT_EQ(line.substr(0, line.find(',')), referenceNumber(v)) << v;
+  }
 }
 
 TEST(TraceCsv, AWriterThatCannotCreateItsFileSaysWhere) {
