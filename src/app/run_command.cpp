@@ -337,6 +337,7 @@ int runWorlds(const RunOptions& o) {
   // every output directory is checked, locked and staged before anything is simulated
   const auto setupBegan = Clock::now();
   std::vector<Unit> units;
+  std::vector<std::string> targets;  // per unit
   std::vector<Placement> placement(worlds.size());
   const bool shared = worlds.size() > 1 && !o.out.empty();
   for (std::size_t i = 0; i < worlds.size(); ++i) {
@@ -345,19 +346,22 @@ int runWorlds(const RunOptions& o) {
       units[0].worlds.push_back(i);
       continue;
     }
-    const std::string target = o.out.empty() ? "renders/" + safeFileName(worlds[i].name) : o.out;
-    units.push_back({std::make_unique<OutputDirectory>(target), {i}});
+    targets.push_back(o.out.empty() ? "renders/" + safeFileName(worlds[i].name) : o.out);
+    units.push_back({nullptr, {i}});
     placement[i] = {units.size() - 1, shared ? safeFileName(worlds[i].name) : "."};
   }
+  // --junit: inside an output directory it is staged with it, otherwise checked now
   std::optional<std::pair<std::size_t, std::string>> junitInside;  // unit, relative path
   if (!o.junit.empty()) {
     for (std::size_t u = 0; u < units.size() && !junitInside; ++u)
-      if (const auto rel = inside(o.junit, units[u].dir->target())) junitInside = {u, *rel};
+      if (const auto rel = inside(o.junit, targets[u])) junitInside = {u, *rel};
     if (junitInside)
       units[junitInside->first].varying.push_back(junitInside->second);
     else
       checkJunitWritable(o.junit);
   }
+  for (std::size_t u = 0; u < units.size(); ++u)
+    units[u].dir = std::make_unique<OutputDirectory>(targets[u]);
   const auto worldDir = [&](std::size_t i, bool staged) {
     const Unit& unit = units[placement[i].unit];
     const std::string base = staged ? unit.dir->staging() : unit.dir->target();
