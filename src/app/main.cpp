@@ -70,15 +70,17 @@ int main(int argc, char** argv) {
   gCommandLine.assign(argv, argv + argc);
   CLI::App app{"Fleet: multi-robot planning with Stentz's D* and coordination diagrams", "fleet"};
   app.set_version_flag("--version", std::string("fleet ") + FLEET_VERSION);
-  app.footer(
+  const std::string exitStatus =
       "Exit status: 0 success; 1 an expectation failed (--check, --junit); 2 bad input (a "
       "malformed file or argument; the message names file:line:col or the option); 3 outputs "
       "could not be written (unwritable --out or --junit, a file in the way, the output "
-      "directory locked by another run); 4 internal error (a bug).\n");
+      "directory locked by another run); 4 internal error (a bug).\n";
+  app.footer(exitStatus);
   app.require_subcommand(1);
   const Command commands[] = {addValidateCommand(app),   addPlanCommand(app),
                               addRunCommand(app),        addSweepCommand(app),
                               addSweepMergeCommand(app), addCheckScheduleCommand(app)};
+  for (const Command& c : commands) c.cli->footer(exitStatus);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
