@@ -314,18 +314,15 @@ TEST(FleetRunOutputs, FromToAndFpsChooseTheFrames) {
                                  dir + "/B");
   ASSERT_EQ(twenty.status, 0) << twenty.err;
   EXPECT_EQ(framesIn(dir + "/B/frames"), 21u);
-  // the first frame of the window is the state at t = 5: the frame a whole run makes there
-  const CliRun whole =
-      runFleet("run " + kWorlds + "crossing.yaml --to 5 --size 16x16 --out " + dir + "/C");
-  ASSERT_EQ(whole.status, 0) << whole.err;
-  EXPECT_EQ(framesIn(dir + "/C/frames"), 51u);
-  EXPECT_EQ(readText(dir + "/A/frames/frame_000000.png"),
-            readText(dir + "/C/frames/frame_000050.png"));
   // --fps alone: a whole run at 2 frames per second (21 s: 43 frames, the last at the end)
   const CliRun fps =
       runFleet("run " + kWorlds + "crossing.yaml --fps 2 --size 16x16 --out " + dir + "/D");
   ASSERT_EQ(fps.status, 0) << fps.err;
   EXPECT_EQ(framesIn(dir + "/D/frames"), 43u);
+  // the first frame of the window is the state at t = 5: the frame a whole run makes there
+  ASSERT_GT(readText(dir + "/A/frames/frame_000000.png").size(), 100u);
+  EXPECT_EQ(readText(dir + "/A/frames/frame_000000.png"),
+            readText(dir + "/D/frames/frame_000010.png"));
 }
 
 TEST(FleetRunOutputs, FrameOptionsAreValidated) {
