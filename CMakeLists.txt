@@ -53,7 +53,8 @@ fleet_module(core
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
           src/world/yaml_reader.cpp src/world/world_overrides.cpp
-          src/world/movingai_scenario.cpp
+          src/world/movingai_scenario.cpp src/world/input_file.cpp src/world/text_rules.cpp
+          src/world/footprint.cpp
   DEPS fleet::core)
 target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning

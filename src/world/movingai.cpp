@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/world/input_file.hpp"
 
 namespace fleet {
 namespace {
@@ -17,11 +18,7 @@ constexpr int kMaxMapSide = 8192;
 }
 
 std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, 0, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readInputFile(path);
 }
 
 // splits text into lines, dropping a trailing '\r' from each
@@ -39,22 +36,61 @@ std::vector<std::string> splitLines(const std::string& text) {
   return lines;
 }
 
+// the words of a header line, each with its 1-based column (words are split at spaces and tabs)
+std::vector<std::pair<std::string, int>> wordsOf(const std::string& line) {
+  std::vector<std::pair<std::string, int>> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    if (line[i] == ' ' || line[i] == '\t') {
+      ++i;
+      continue;
+    }
+    const std::size_t begin = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    words.emplace_back(line.substr(begin, i - begin), static_cast<int>(begin) + 1);
+  }
+  return words;
+}
+
+// fails unless the header line has exactly `count` words (the first is already checked)
+void checkWordCount(const std::vector<std::pair<std::string, int>>& words, std::size_t count,
+                    const std::string& path, int lineNo, const std::string& field,
+                    const std::string& form) {
+  if (words.size() > count)
+    fail(path, lineNo, words[count].second, field,
+         "unexpected `" + words[count].first + "` after `" + form + "`");
+  if (words.size() < count)
+    fail(path, lineNo,
+         words.empty() ? 1 : words.back().second + static_cast<int>(words.back().first.size()),
+         field, "expected `" + form + "`");
+}
+
 // parses "<key> <int>" header lines of a .map file
 int parseHeaderInt(const std::string& line, const std::string& key, const std::string& path,
                    int lineNo) {
-  std::istringstream in(line);
-  std::string word;
-  in >> word;
-  if (word != key) fail(path, lineNo, 1, key, "expected `" + key + " N`, found `" + line + "`");
-  std::string number;
-  in >> number;
+  const auto words = wordsOf(line);
+  if (words.empty() || words[0].first != key)
+    fail(path, lineNo, 1, key, "expected `" + key + " N`, found `" + line + "`");
+  checkWordCount(words, 2, path, lineNo, key, key + " N");
+  const std::string& number = words[1].first;
   int value = 0;
   const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
   if (ec != std::errc{} || end != number.data() + number.size() || value <= 0 ||
       value > kMaxMapSide)
-    fail(path, lineNo, static_cast<int>(key.size()) + 2, key,
+    fail(path, lineNo, words[1].second, key,
          "expected an integer in 1.." + std::to_string(kMaxMapSide) + ", found `" + number + "`");
   return value;
+}
+
+// fails unless the first line is `type octile` (the only grid type Fleet reads)
+void checkTypeLine(const std::vector<std::string>& lines, const std::string& path) {
+  const auto words = lines.empty() ? std::vector<std::pair<std::string, int>>{} : wordsOf(lines[0]);
+  if (words.empty() || words[0].first != "type")
+    fail(path, 1, 1, "type", "expected `type octile` on the first line");
+  checkWordCount(words, 2, path, 1, "type", "type octile");
+  if (words[1].first != "octile")
+    fail(path, 1, words[1].second, "type",
+         "unsupported map type `" + words[1].first + "`; only `type octile` maps are read");
 }
 
 template <class T>
@@ -67,8 +103,7 @@ bool parseNumber(const std::string& s, T& out) {
 
 MovingAiMap parseMovingAiMap(const std::string& text, const std::string& path) {
   const std::vector<std::string> lines = splitLines(text);
-  if (lines.empty() || lines[0].rfind("type", 0) != 0)
-    fail(path, 1, 1, "type", "expected `type octile` on the first line");
+  checkTypeLine(lines, path);
   int height = 0;
   int width = 0;
   std::size_t row0 = 0;
@@ -76,9 +111,12 @@ MovingAiMap parseMovingAiMap(const std::string& text, const std::string& path) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const int lineNo = static_cast<int>(i) + 1;
     const std::string& line = lines[i];
-    if (line.rfind("height", 0) == 0) {
+    const std::string first = wordsOf(line).empty() ? "" : wordsOf(line)[0].first;
+    if ((first == "height" && height != 0) || (first == "width" && width != 0))
+      fail(path, lineNo, 1, first, "a second `" + first + "` line");
+    if (first == "height") {
       height = parseHeaderInt(line, "height", path, lineNo);
-    } else if (line.rfind("width", 0) == 0) {
+    } else if (first == "width") {
       width = parseHeaderInt(line, "width", path, lineNo);
     } else if (line == "map") {
       row0 = i + 1;

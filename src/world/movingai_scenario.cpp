@@ -4,9 +4,11 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/color.hpp"
+#include "fleet/world/input_file.hpp"
 
 namespace fleet {
 namespace {
@@ -28,7 +30,7 @@ void checkRowCell(const MovingAiScenarioFile& scen, std::size_t row, int field, 
   const int w = blocked.width();
   const int h = blocked.height();
   if (x >= w || y >= h)
-    failRow(scen, row, field, name,
+    failRow(scen, row, x >= w ? field : field + 1, name,
             "cell " + cellText(x, y) + " of row " + std::to_string(row) + " is outside the " +
                 std::to_string(w) + "x" + std::to_string(h) + " map");
   if (blocked[fromMovingAi(x, y, h)])
@@ -38,6 +40,23 @@ void checkRowCell(const MovingAiScenarioFile& scen, std::size_t row, int field, 
 }
 
 }  // namespace
+
+void checkScenarioRows(const MovingAiScenarioFile& scen, int width, int height) {
+  for (std::size_t row = 0; row < scen.queries.size(); ++row) {
+    const MovingAiQuery& q = scen.queries[row];
+    if (q.mapWidth != width || q.mapHeight != height)
+      failRow(scen, row, q.mapWidth != width ? 2 : 3, q.mapWidth != width ? "width" : "height",
+              "row " + std::to_string(row) + " is for a " + std::to_string(q.mapWidth) + "x" +
+                  std::to_string(q.mapHeight) + " map, the map is " + std::to_string(width) + "x" +
+                  std::to_string(height));
+    for (const auto& [field, name, x, y] :
+         {std::tuple{4, "start", q.startX, q.startY}, std::tuple{6, "goal", q.goalX, q.goalY}})
+      if (x >= width || y >= height)
+        failRow(scen, row, x >= width ? field : field + 1, name,
+                "cell " + cellText(x, y) + " of row " + std::to_string(row) + " is outside the " +
+                    std::to_string(width) + "x" + std::to_string(height) + " map");
+  }
+}
 
 MovingAiScenarioFile parseMovingAiScenarioFile(const std::string& text, const std::string& path) {
   MovingAiScenarioFile scen;
@@ -72,19 +91,14 @@ MovingAiScenarioFile parseMovingAiScenarioFile(const std::string& text, const st
 }
 
 MovingAiScenarioFile loadMovingAiScenarioFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec))
-    throw InputError(Diagnostic{{path, 0, 0}, "", "cannot open file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseMovingAiScenarioFile(text.str(), path);
+  return parseMovingAiScenarioFile(readInputFile(path), path);
 }
 
 std::vector<RobotSpec> selectScenarioRobots(const MovingAiScenarioFile& scen,
                                             const Grid<std::uint8_t>& blocked, int agents,
                                             int offset) {
   std::vector<RobotSpec> robots;
+  checkScenarioRows(scen, blocked.width(), blocked.height());
   if (agents <= 0 || offset < 0) return robots;
   std::set<Cell> starts;
   std::set<Cell> goals;

@@ -1,16 +1,22 @@
 #include "fleet/world/world_loader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/world/footprint.hpp"
+#include "fleet/world/input_file.hpp"
+#include "fleet/world/limits.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
+#include "fleet/world/text_rules.hpp"
 #include "world/yaml_reader.hpp"
 
 namespace fleet {
@@ -22,23 +28,22 @@ constexpr int kMaxGridSide = 8192;  // same limit as the MovingAI importer
 // loader allocate gigabytes
 constexpr std::int64_t kMaxGridCells = 2048 * 2048;
 constexpr std::int64_t kMaxListedCells = 2048 * 2048;
-constexpr double kMaxWeight = 1e6;          // cost weights, priorities
-constexpr double kMaxSpeed = 1e6;           // cells per second
-constexpr double kMaxRobotSize = 100.0;     // cells
-constexpr std::size_t kMaxRobots = 1000;    // every agent coordinates the whole team
-constexpr double kMaxCellSize = 1000.0;     // metres
-constexpr double kMaxElevation = 1e5;       // metres, either sign
-constexpr double kMaxTime = 1e7;            // seconds of simulated time
-constexpr double kMaxDt = 10.0;             // seconds per step
-constexpr double kMaxSteps = 1e8;           // max_time / dt
-constexpr int kMaxImageSide = 16384;        // pixels
-constexpr double kMaxFps = 1000.0;          // frames per simulated second
-constexpr double kMaxSafetyMargin = 100.0;  // cells
-constexpr std::size_t kMaxNameLength = 64;
-constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
-constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
-constexpr int kMaxExactRobots = 8;         // dimensions of an exact coordination diagram
-constexpr int kMaxOrders = 1000;           // priority orders / proposers per group
+constexpr double kMaxWeight = 1e6;                       // cost weights, priorities
+constexpr double kMaxSpeed = limits::kMaxSpeed;          // cells per second
+constexpr double kMaxRobotSize = limits::kMaxRobotSize;  // cells
+constexpr std::size_t kMaxRobots = 1000;                 // every agent coordinates the whole team
+constexpr double kMaxCellSize = 1000.0;                  // metres
+constexpr double kMaxElevation = 1e5;                    // metres, either sign
+constexpr double kMaxTime = 1e7;                         // seconds of simulated time
+constexpr double kMaxDt = 10.0;                          // seconds per step
+constexpr double kMaxSteps = 1e8;                        // max_time / dt
+constexpr int kMaxImageSide = limits::kMaxFrameSide;     // pixels (as --size)
+constexpr double kMaxFps = 1000.0;                       // frames per simulated second
+constexpr double kMaxSafetyMargin = 100.0;               // cells
+constexpr double kMaxSensorRate = 1000.0;                // sensing passes per simulated second
+constexpr int kMaxCount = 1000000000;                    // contacts and replans in expectations
+constexpr int kMaxExactRobots = 8;  // dimensions of an exact coordination diagram
+constexpr int kMaxOrders = 1000;    // priority orders / proposers per group
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
@@ -145,6 +150,14 @@ std::vector<DropEvent> readEvents(const std::optional<FieldNode>& node,
   return events;
 }
 
+// fails at `at` unless `path` is a regular file the loader may read (see input_file.hpp)
+void checkInputFile(const FieldNode& at, const std::string& what, const std::string& path) {
+  const std::optional<std::string> problem = inputFileProblem(path);
+  if (!problem) return;
+  if (*problem == "cannot open file") at.fail("cannot open " + what + " file \"" + path + "\"");
+  at.fail(what + " file \"" + path + "\" " + *problem);
+}
+
 std::string resolveMapPath(const std::string& worldPath, const std::string& mapPath) {
   std::filesystem::path p(mapPath);
   if (p.is_relative()) p = std::filesystem::path(worldPath).parent_path() / p;
@@ -162,9 +175,7 @@ void readGridAndMap(const MapReader& top, const std::string& worldPath, WorldSpe
     const std::string given = file.asString();
     if (given.empty()) file.fail("expected the path of a MovingAI .map file, found \"\"");
     spec.mapPath = resolveMapPath(worldPath, given);
-    std::error_code ec;
-    if (std::filesystem::is_directory(spec.mapPath, ec) || !std::ifstream(spec.mapPath))
-      file.fail("cannot open map file \"" + spec.mapPath + "\"");
+    checkInputFile(file, "map", spec.mapPath);
     map = loadMovingAiMap(spec.mapPath);
   }
 
@@ -220,9 +231,7 @@ void readElevationRows(const FieldNode& e, WorldSpec& spec) {
 // the decoded image at the png node's path, with every failure reported at that node
 GrayImage readHeightmapImage(const FieldNode& png, const std::string& path,
                              const WorldLoadOptions& options) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec) || !std::ifstream(path))
-    png.fail("cannot open heightmap file \"" + path + "\"");
+  checkInputFile(png, "heightmap", path);
   if (!options.readHeightmap)
     png.fail("this program was built without a heightmap reader; use `fleet` to load \"" + path +
              "\"");
@@ -284,12 +293,7 @@ void readTerrain(const FieldNode& node, const std::string& worldPath,
 
 std::string readRobotName(const FieldNode& node) {
   const std::string name = node.asString();
-  if (name.empty()) node.fail("must not be empty");
-  if (name.size() > kMaxNameLength)
-    node.fail("is longer than " + std::to_string(kMaxNameLength) + " characters");
-  for (char c : name)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      node.fail("must not contain control characters");
+  if (const std::optional<std::string> problem = nameProblem(name)) node.fail(*problem);
   return name;
 }
 
@@ -297,6 +301,8 @@ std::string readRobotName(const FieldNode& node) {
 struct RobotFields {
   FieldNode start;
   FieldNode goal;
+  std::optional<FieldNode> speed;  // absent: the default
+  std::optional<FieldNode> size;
 };
 
 std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
@@ -317,13 +323,22 @@ std::vector<RobotFields> readRobots(const FieldNode& node, WorldSpec& spec) {
         nameNode.fail("duplicate robot name \"" + robot.name + "\" (also robots[" +
                       std::to_string(j) + "])");
     robot.color = r.color("color", defaultRobotColor(i));
-    RobotFields f{r.required("start"), r.required("goal")};
+    RobotFields f{r.required("start"), r.required("goal"), std::nullopt, std::nullopt};
     robot.start = f.start.asCell();
     checkInside(spec.blocked, f.start, robot.start);
     robot.goal = f.goal.asCell();
     checkInside(spec.blocked, f.goal, robot.goal);
     robot.speed = r.number("speed", robot.speed, NumberRange::positive(kMaxSpeed));
+    if (robot.speed < limits::kMinSpeed)
+      r.find("speed")->fail(r.find("speed")->node().Scalar() + " cells/s is below the minimum of " +
+                            formatNumber(limits::kMinSpeed) + " cells/s");
     robot.size = r.number("size", robot.size, NumberRange::positive(kMaxRobotSize));
+    if (robot.size < limits::kMinRobotSize)
+      r.find("size")->fail(r.find("size")->node().Scalar() + " cells is below the minimum of " +
+                           formatNumber(limits::kMinRobotSize) +
+                           " cells (the physics cannot resolve a smaller body)");
+    f.speed = r.find("speed");
+    f.size = r.find("size");
     robot.priority = r.number("priority", robot.priority, NumberRange::nonNegative(kMaxWeight));
     robot.sensorRange =
         r.number("sensor_range", robot.sensorRange, NumberRange::nonNegative(2.0 * kMaxGridSide));
@@ -380,6 +395,77 @@ void checkRobotCells(const WorldSpec& spec, const std::vector<RobotFields>& fiel
   }
 }
 
+// a robot wider than a cell must fit the prior map at its start and goal (its footprint may
+// not overlap a blocked cell or leave the grid), and some route between them must be wide
+// enough for it (the prior map inflated by its footprint connects them) when a point robot
+// could make the trip
+void checkFootprints(const WorldSpec& spec, const std::vector<RobotFields>& fields) {
+  std::map<int, std::pair<Grid<std::uint8_t>, Grid<int>>> byReach;  // inflated map, components
+  std::optional<Grid<int>> plain;
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& robot = spec.robots[i];
+    const int reach = footprintReach(robot.size);
+    if (reach == 0) continue;
+    auto it = byReach.find(reach);
+    if (it == byReach.end()) {
+      Grid<std::uint8_t> inflated = inflateBlocked(spec.blocked, reach);
+      Grid<int> components = freeComponents(inflated);
+      it = byReach.emplace(reach, std::pair{std::move(inflated), std::move(components)}).first;
+    }
+    const Grid<std::uint8_t>& inflated = it->second.first;
+    const std::string side = std::to_string(2 * reach + 1);
+    const std::string footprint = "the footprint of size " + formatNumber(robot.size) +
+                                  " covers the " + side + "x" + side + " cells around its centre";
+    for (const auto& [cell, at, what] : {std::tuple{robot.start, &fields[i].start, "start"},
+                                         std::tuple{robot.goal, &fields[i].goal, "goal"}}) {
+      if (!inflated[cell]) continue;
+      std::string where = "it leaves the " + gridText(spec.width(), spec.height());
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const Cell c{cell.x + dx, cell.y + dy};
+          if (spec.blocked.contains(c) && spec.blocked[c] && where.rfind("it leaves", 0) == 0)
+            where = "it overlaps the blocked cell " + cellText(c);
+        }
+      at->fail(std::string(what) + " cell " + cellText(cell) + ": " + footprint + " and " + where);
+    }
+    if (!plain) plain = freeComponents(spec.blocked);
+    const Grid<int>& wide = it->second.second;
+    if ((*plain)[robot.start] == (*plain)[robot.goal] && wide[robot.start] != wide[robot.goal]) {
+      const FieldNode& at = fields[i].size ? *fields[i].size : fields[i].start;
+      at.fail("no route from " + cellText(robot.start) + " to " + cellText(robot.goal) +
+              " is wide enough: " + footprint +
+              ", and every way between them passes fewer free cells side by side");
+    }
+  }
+}
+
+// the coordination samples each robot's track at the team's step, the time the fastest robot
+// needs for half a cell: a track of L cells has L / (speed * step) samples. A simple path
+// crosses each free cell once, so L < free cells * sqrt(2); the slowest robot must be fast
+// enough that this bound stays within limits::kMaxAxisSteps
+void checkCoordinationAxes(const WorldSpec& spec, const std::vector<RobotFields>& fields) {
+  if (spec.robots.size() < 2) return;
+  double fastest = 0.0;
+  for (const RobotSpec& r : spec.robots) fastest = std::max(fastest, r.speed);
+  std::int64_t freeCells = 0;
+  for (std::size_t k = 0; k < spec.blocked.size(); ++k) freeCells += spec.blocked[k] == 0;
+  const double longest = std::sqrt(2.0) * static_cast<double>(freeCells);
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const double speed = spec.robots[i].speed;
+    const double steps = longest * fastest / (speed * limits::kMinStepSegment);
+    if (steps <= limits::kMaxAxisSteps) continue;
+    const double least = longest * fastest / (limits::kMaxAxisSteps * limits::kMinStepSegment);
+    const FieldNode& at = fields[i].speed ? *fields[i].speed : fields[i].start;
+    at.failAs(
+        childPath(fields[i].start.path().substr(0, fields[i].start.path().rfind('.')), "speed"),
+        formatNumber(speed) + " cells/s is too slow beside the fastest robot's " +
+            formatNumber(fastest) + " cells/s on this grid of " + std::to_string(freeCells) +
+            " free cells: coordinating them could take " + formatNumber(std::ceil(steps)) +
+            " steps, more than the limit of " + formatNumber(limits::kMaxAxisSteps) +
+            "; give at least " + formatNumber(least) + " cells/s");
+  }
+}
+
 // scenario: {movingai, agents, offset}: the robots are rows of a MovingAI .scen on the map
 void readScenario(const FieldNode& node, const MapReader& top, const std::string& worldPath,
                   WorldSpec& spec) {
@@ -390,9 +476,7 @@ void readScenario(const FieldNode& node, const MapReader& top, const std::string
   const std::string given = file.asString();
   if (given.empty()) file.fail("expected the path of a MovingAI .scen file, found \"\"");
   const std::string path = resolveMapPath(worldPath, given);
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec) || !std::ifstream(path))
-    file.fail("cannot open scenario file \"" + path + "\"");
+  checkInputFile(file, "scenario", path);
   const FieldNode agentsNode = s.required("agents");
   const int agents = agentsNode.asInt(1, static_cast<int>(kMaxRobots));
   const int offset = s.integer("offset", 0, 0, kMaxCount);
@@ -468,10 +552,31 @@ void readSim(const FieldNode& node, SimSpec& sim) {
                   " steps, more than the limit of " + formatNumber(kMaxSteps));
 }
 
+// every robot records a trace row at every step: steps x robots is bounded (limits.hpp), at
+// sim.dt when a sim section is given, else where the robots are
+void checkRobotSteps(const WorldSpec& spec, const MapReader& top) {
+  const double steps = std::ceil(spec.sim.maxTime / spec.sim.dt);
+  const double robotSteps = steps * static_cast<double>(spec.robots.size());
+  if (robotSteps <= limits::kMaxRobotSteps) return;
+  const std::string message = "sim.max_time / sim.dt is " + formatNumber(steps) + " steps for " +
+                              std::to_string(spec.robots.size()) +
+                              (spec.robots.size() == 1 ? " robot, " : " robots, ") +
+                              formatNumber(robotSteps) + " robot-steps, more than the limit of " +
+                              formatNumber(limits::kMaxRobotSteps);
+  if (const std::optional<FieldNode> sim = top.find("sim")) {
+    const MapReader m(*sim, {"dt", "max_time", "sensor_rate"});
+    const FieldNode at = m.find("dt").value_or(*sim);
+    at.failAs(childPath(sim->path(), "dt"), message);
+  }
+  const std::optional<FieldNode> robots = top.find("robots");
+  const FieldNode at = robots ? *robots : *top.find("scenario");
+  at.fail(message + " (with the default sim: give a shorter sim.max_time or fewer robots)");
+}
+
 void readRender(const FieldNode& node, RenderSpec& render) {
   const MapReader m(node, {"width", "height", "fps", "view"});
-  render.width = m.integer("width", render.width, 1, kMaxImageSide);
-  render.height = m.integer("height", render.height, 1, kMaxImageSide);
+  render.width = m.integer("width", render.width, limits::kMinFrameSide, kMaxImageSide);
+  render.height = m.integer("height", render.height, limits::kMinFrameSide, kMaxImageSide);
   render.fps = m.number("fps", render.fps, NumberRange::positive(kMaxFps));
   if (const std::optional<FieldNode> view = m.find("view")) {
     render.view = view->asString();
@@ -578,7 +683,11 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
   spec.name = std::filesystem::path(path).stem().string();
   if (const std::optional<FieldNode> name = m.find("name")) {
     spec.name = name->asString();
-    if (spec.name.empty()) name->fail("must not be empty");
+    if (const std::optional<std::string> problem = worldNameProblem(spec.name))
+      name->fail(*problem);
+  } else if (const std::optional<std::string> problem = worldNameProblem(spec.name)) {
+    top.failAs("name", "the file name's stem \"" + spec.name + "\", the default world name, " +
+                           *problem + "; give a name:");
   }
   readGridAndMap(m, path, spec);
   if (const std::optional<FieldNode> terrain = m.find("terrain"))
@@ -595,13 +704,17 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
   if (const std::optional<FieldNode> scenario = m.find("scenario")) {
     readScenario(*scenario, m, path, spec);
   } else {
-    checkRobotCells(spec, readRobots(m.required("robots"), spec));
+    const std::vector<RobotFields> fields = readRobots(m.required("robots"), spec);
+    checkRobotCells(spec, fields);
+    checkFootprints(spec, fields);
+    checkCoordinationAxes(spec, fields);
   }
 
   if (const std::optional<FieldNode> n = m.find("weights")) readWeights(*n, spec.weights);
   if (const std::optional<FieldNode> n = m.find("coordination"))
     readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
+  checkRobotSteps(spec, m);
   if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
   if (const std::optional<FieldNode> n = m.find("expect"))
     spec.expect = readExpect(*n, spec.robots);
@@ -622,13 +735,7 @@ WorldSpec parseWorld(const std::string& yamlText, const std::string& path,
 }
 
 WorldSpec loadWorld(const std::string& path, const WorldLoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec))
-    failAt(path, YAML::Mark::null_mark(), "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseWorld(text.str(), path, options);
+  return parseWorld(readInputFile(path), path, options);
 }
 
 }  // namespace fleet

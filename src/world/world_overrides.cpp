@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/world/input_file.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "world/yaml_reader.hpp"
 
@@ -160,13 +161,7 @@ WorldSpec parseWorldWithOverrides(const std::string& yamlText, const std::string
 }
 
 std::string readWorldText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec))
-    failAt(path, YAML::Mark::null_mark(), "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readInputFile(path);
 }
 
 }  // namespace fleet

@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include "fleet/world/text_rules.hpp"
+
 namespace fleet {
 namespace {
 
@@ -239,6 +241,8 @@ FieldNode FieldNode::item(std::size_t i) const {
 
 std::string FieldNode::asString() const {
   if (!node_.IsScalar()) fail("expected a string, found " + describe());
+  if (const std::optional<std::size_t> at = invalidUtf8At(node_.Scalar()))
+    fail("is not valid UTF-8 (byte " + std::to_string(*at + 1) + " of the string)");
   return node_.Scalar();
 }
 

@@ -144,6 +144,27 @@ TEST(MovingAiScenario, ARowUsedThatIsBlockedOrForAnotherMapIsLocatedInTheScenFil
             "w.scen:2:9: width: row 0 is for a 5x4 map, the map is 4x4");
 }
 
+// issue 14: a .scen written for a 99x99 map was accepted for an 8x8 map; every row is checked,
+// with the column of the field that is wrong
+TEST(MovingAiScenario, EveryRowMustBeForThisMap) {
+  const TempDir dir;
+  std::string rows8;
+  for (int i = 0; i < 8; ++i) rows8 += std::string(8, '.') + "\n";
+  const std::string map8 = dir.write("m8.map", "type octile\nheight 8\nwidth 8\nmap\n" + rows8);
+  const std::string s99 = dir.write(
+      "s.scen", "version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\t1.4\n0\tm.map\t99\t99\t1\t1\t2\t2\t1.4\n");
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, s99, 1, 0); }),
+            s99 + ":3:9: width: row 1 is for a 99x99 map, the map is 8x8");
+  const std::string tall = dir.write("t.scen", "version 1\n0\tm.map\t8\t9\t0\t0\t1\t1\t1.4\n");
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, tall, 1, 0); }),
+            tall + ":2:11: height: row 0 is for a 8x9 map, the map is 8x8");
+  // a y outside the map is reported at the y column
+  const std::string outside = dir.write(
+      "o.scen", "version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\t1.4\n0\tm.map\t8\t8\t1\t8\t2\t2\t1\n");
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, outside, 1, 0); }),
+            outside + ":3:15: start: cell (1,8) of row 1 is outside the 8x8 map");
+}
+
 TEST(MovingAiScenario, WorldNameAndTheShippedBenchmark) {
   EXPECT_EQ(scenarioWorldName("a/b/random-32-32-10-random-1.scen", 5, 100),
             "random-32-32-10-random-1_n5_o100");

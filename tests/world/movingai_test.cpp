@@ -54,6 +54,30 @@ TEST(MovingAi, WrongHeader) {
             "m.map:4:1: header: expected `height N`, `width N` or `map`, found `rows`");
 }
 
+// issue 14: these were all read as octile maps
+TEST(MovingAi, StrictHeader) {
+  const std::string rest = "height 2\nwidth 2\nmap\n..\n..\n";
+  EXPECT_EQ(mapError("type hex\n" + rest),
+            "m.map:1:6: type: unsupported map type `hex`; only `type octile` maps are read");
+  EXPECT_EQ(mapError("typeoctile\n" + rest),
+            "m.map:1:1: type: expected `type octile` on the first line");
+  EXPECT_EQ(mapError("type\n" + rest), "m.map:1:5: type: expected `type octile`");
+  EXPECT_EQ(mapError("type octile x\n" + rest),
+            "m.map:1:13: type: unexpected `x` after `type octile`");
+  EXPECT_EQ(mapError("type octile\nheight 4 junk\nwidth 2\nmap\n..\n..\n..\n..\n"),
+            "m.map:2:10: height: unexpected `junk` after `height N`");
+  EXPECT_EQ(mapError("type octile\nheight 2\nwidth  2 2\nmap\n..\n..\n"),
+            "m.map:3:10: width: unexpected `2` after `width N`");
+  EXPECT_EQ(mapError("type octile\nheight\nwidth 2\nmap\n..\n..\n"),
+            "m.map:2:7: height: expected `height N`");
+  EXPECT_EQ(mapError("type octile\nheight 2\nheight 3\nwidth 2\nmap\n..\n..\n"),
+            "m.map:3:1: height: a second `height` line");
+  EXPECT_EQ(mapError("type octile\nheight4\nwidth 2\nmap\n..\n..\n"),
+            "m.map:2:1: header: expected `height N`, `width N` or `map`, found `height4`");
+  // spaces and tabs between the words are fine
+  EXPECT_EQ(mapError("type  octile\nheight\t2\nwidth 2 \nmap\n..\n..\n"), "no error");
+}
+
 TEST(MovingAi, ShortMap) {
   EXPECT_EQ(mapError("type octile\nheight 3\nwidth 2\nmap\n..\n..\n"),
             "m.map:7:1: map: expected 3 rows, found 2");

@@ -263,7 +263,7 @@ TEST(WorldErrors, AbsurdNumbers) {
             "inline.yaml:3:55: robots[0].speed: must be a finite number > 0 and <= 1000000, "
             "found 2e6");
   EXPECT_EQ(errorOf(withRobot(kJay, "render: {width: 100000}\n")),
-            "inline.yaml:4:17: render.width: must be an integer in 1..16384, found 100000");
+            "inline.yaml:4:17: render.width: must be an integer in 16..8192, found 100000");
   EXPECT_EQ(errorOf(withRobot(kJay, "sim: {dt: 0.000001, max_time: 1000}\n")),
             "inline.yaml:4:11: sim.dt: sim.max_time / sim.dt is 1000000000 steps, more than the "
             "limit of 100000000");
@@ -285,9 +285,9 @@ TEST(WorldErrors, NonPositiveValues) {
   EXPECT_EQ(errorOf(withRobot(kJay, "render: {fps: 0}\n")),
             "inline.yaml:4:15: render.fps: must be a finite number > 0 and <= 1000, found 0");
   EXPECT_EQ(errorOf(withRobot(kJay, "render: {width: 0}\n")),
-            "inline.yaml:4:17: render.width: must be an integer in 1..16384, found 0");
+            "inline.yaml:4:17: render.width: must be an integer in 16..8192, found 0");
   EXPECT_EQ(errorOf(withRobot(kJay, "render: {height: -5}\n")),
-            "inline.yaml:4:18: render.height: must be an integer in 1..16384, found -5");
+            "inline.yaml:4:18: render.height: must be an integer in 16..8192, found -5");
   EXPECT_EQ(errorOf("grid: {width: 0, height: 21}\nrobots:\n  - " + kJay + "\n"),
             "inline.yaml:1:15: grid.width: must be an integer in 1..8192, found 0");
 }

@@ -28,13 +28,17 @@ MovingAiScenarioFile loadMovingAiScenarioFile(const std::string& path);
 /// Parses `.scen` text; `path` is only used in error messages.
 MovingAiScenarioFile parseMovingAiScenarioFile(const std::string& text, const std::string& path);
 
+/// Fails (InputError at the row's field, with line and column) unless every row of `scen` was
+/// written for a `width` x `height` map and names start and goal cells inside it.
+void checkScenarioRows(const MovingAiScenarioFile& scen, int width, int height);
+
 /// The robots of rows `offset`, `offset + 1`, ... of `scen` on the map `blocked` (Fleet frame,
 /// y up), until there are `agents` of them or the rows run out: a row whose start is an
 /// earlier robot's start, or whose goal is an earlier robot's goal, is skipped. Robot i is
 /// named `r<i>`, speed 1, size 0.8, colour defaultRobotColor(i). Throws InputError located in
 /// the `.scen` file when a row used lies outside the map, is blocked, or was written for a map
-/// of another size. Returns fewer than `agents` robots when the file ends first (the caller
-/// reports that where the request was made, see scenarioShortage).
+/// of another size (checkScenarioRows, on every row). Returns fewer than `agents` robots when the
+/// file ends first (the caller reports that where the request was made, see scenarioShortage).
 std::vector<RobotSpec> selectScenarioRobots(const MovingAiScenarioFile& scen,
                                             const Grid<std::uint8_t>& blocked, int agents,
                                             int offset);

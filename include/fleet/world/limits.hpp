@@ -1,0 +1,49 @@
+#pragma once
+
+// Limits on what a world (and the command line) may ask for, checked when the input is read
+// so that nothing fails mid-run. Each value is explained in docs/world_file.md ("Limits").
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fleet::limits {
+
+/// Smallest frame side in pixels (`render.width`/`height`, `--size`).
+inline constexpr int kMinFrameSide = 16;
+/// Largest frame side in pixels (`render.width`/`height`, `--size`).
+inline constexpr int kMaxFrameSide = 8192;
+/// Most pixels in one frame (width * height): 8192 x 8192, 256 MiB of RGBA plus depth.
+inline constexpr std::int64_t kMaxFramePixels = std::int64_t{kMaxFrameSide} * kMaxFrameSide;
+
+/// Longest world or robot name, in characters (UTF-8 code points).
+inline constexpr std::size_t kMaxNameLength = 64;
+
+/// Smallest robot footprint side, in cells: ten times Box2D's linear slop (0.005 units; the
+/// physics works in cells), so the box is never welded to a point and contacts stay resolvable.
+inline constexpr double kMinRobotSize = 0.05;
+/// Largest robot footprint side, in cells.
+inline constexpr double kMaxRobotSize = 100.0;
+
+/// Slowest robot speed, in cells per second (a cell in under 17 minutes).
+inline constexpr double kMinSpeed = 1e-3;
+/// Fastest robot speed, in cells per second.
+inline constexpr double kMaxSpeed = 1e6;
+
+/// Most simulation steps times robots (max_time / dt * robots): the trace holds one row per
+/// robot and step (56 bytes in memory, about 100 bytes of CSV) and a robot-step costs about
+/// 3 us of simulation on a loaded 2-core machine, so a run stays within about 30 s of
+/// simulation and 1 GB of trace; the default 300 s at 1/60 s allows 555 robots.
+inline constexpr double kMaxRobotSteps = 1e7;
+
+/// Longest coordination axis (steps of one robot's track) a world may lead to in the worst
+/// case: 24 bytes a step (distance walked and place), so one axis stays under 240 MB.
+/// src/coordination/track.cpp throws "axis too long" only at 1e9 steps (24 GB).
+inline constexpr double kMaxAxisSteps = 1e7;
+/// Shortest track segment that sets the team's coordination step (team_coordination.cpp).
+inline constexpr double kMinStepSegment = 0.5;
+
+/// Largest input file a world reads (world YAML, MovingAI map and scenario, heightmap PNG):
+/// an 8192 x 8192 MovingAI map is 64 MiB of text.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 96ull << 20;
+
+}  // namespace fleet::limits
