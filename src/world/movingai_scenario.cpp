@@ -1,5 +1,6 @@
 #include "fleet/world/movingai_scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -9,6 +10,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/color.hpp"
 #include "fleet/world/input_file.hpp"
+#include "fleet/world/limits.hpp"
 
 namespace fleet {
 namespace {
@@ -142,6 +144,18 @@ std::string scenarioWorldName(const std::string& scenPath, int agents, int offse
 
 WorldSpec loadMovingAiScenarioWorld(const std::string& mapPath, const std::string& scenPath,
                                     int agents, int offset) {
+  // the default sim's steps for every robot (as the loader's sim check)
+  const SimSpec sim;
+  const double robotSteps = std::ceil(sim.maxTime / sim.dt) * agents;
+  if (robotSteps > limits::kMaxRobotSteps)
+    throw InputError(
+        Diagnostic{{scenPath, 0, 0},
+                   "agents",
+                   std::to_string(agents) + " robots for the default " +
+                       std::to_string(static_cast<int>(std::ceil(sim.maxTime / sim.dt))) +
+                       " steps are more than the limit of " +
+                       std::to_string(static_cast<long long>(limits::kMaxRobotSteps)) +
+                       " robot-steps; use a world file with a shorter sim.max_time"});
   MovingAiMap map = loadMovingAiMap(mapPath);
   const MovingAiScenarioFile scen = loadMovingAiScenarioFile(scenPath);
   WorldSpec world;

@@ -165,6 +165,16 @@ TEST(MovingAiScenario, EveryRowMustBeForThisMap) {
             outside + ":3:15: start: cell (1,8) of row 1 is outside the 8x8 map");
 }
 
+TEST(MovingAiScenario, TooManyAgentsForTheDefaultSimAreRefused) {
+  const TempDir dir;
+  const std::string map = dir.write("m.map", kMap);
+  const std::string scen = dir.write("s.scen", kScen);
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 556, 0); }),
+            scen +
+                ": agents: 556 robots for the default 18000 steps are more than the limit of "
+                "10000000 robot-steps; use a world file with a shorter sim.max_time");
+}
+
 TEST(MovingAiScenario, WorldNameAndTheShippedBenchmark) {
   EXPECT_EQ(scenarioWorldName("a/b/random-32-32-10-random-1.scen", 5, 100),
             "random-32-32-10-random-1_n5_o100");
