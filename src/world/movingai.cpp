@@ -163,8 +163,14 @@ MovingAiMap loadMovingAiMap(const std::string& path) {
 std::vector<MovingAiQuery> parseMovingAiScenarios(const std::string& text,
                                                   const std::string& path) {
   const std::vector<std::string> lines = splitLines(text);
-  if (lines.empty() || lines[0].rfind("version", 0) != 0)
+  const auto version =
+      lines.empty() ? std::vector<std::pair<std::string, int>>{} : wordsOf(lines[0]);
+  if (version.empty() || version[0].first != "version")
     fail(path, 1, 1, "version", "expected `version 1` on the first line");
+  checkWordCount(version, 2, path, 1, "version", "version 1");
+  if (version[1].first != "1" && version[1].first != "1.0")
+    fail(path, 1, version[1].second, "version",
+         "unsupported scenario version `" + version[1].first + "`; expected `version 1`");
   std::vector<MovingAiQuery> queries;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const int lineNo = static_cast<int>(i) + 1;
@@ -180,8 +186,8 @@ std::vector<MovingAiQuery> parseMovingAiScenarios(const std::string& text,
       begin = tab + 1;
     }
     if (fields.size() != 9)
-      fail(path, lineNo, 1, "row",
-           "expected 9 tab-separated fields, found " + std::to_string(fields.size()));
+      fail(path, lineNo, fields.size() > 9 ? columns[9] : static_cast<int>(lines[i].size()) + 1,
+           "row", "expected 9 tab-separated fields, found " + std::to_string(fields.size()));
     static const char* kNames[9] = {"bucket",  "map",    "width",  "height",        "start_x",
                                     "start_y", "goal_x", "goal_y", "optimal_length"};
     MovingAiQuery q;

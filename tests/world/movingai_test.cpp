@@ -113,7 +113,14 @@ TEST(MovingAi, ScenariosParse) {
 TEST(MovingAi, BadScenarioRow) {
   EXPECT_EQ(scenError("v 1\n"), "s.scen:1:1: version: expected `version 1` on the first line");
   EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\n"),
-            "s.scen:2:1: row: expected 9 tab-separated fields, found 8");
+            "s.scen:2:20: row: expected 9 tab-separated fields, found 8");
+  EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\t1.4\tx\n"),
+            "s.scen:2:25: row: expected 9 tab-separated fields, found 10");
+  EXPECT_EQ(scenError("version 2\n"),
+            "s.scen:1:9: version: unsupported scenario version `2`; expected `version 1`");
+  EXPECT_EQ(scenError("versionx 1\n"),
+            "s.scen:1:1: version: expected `version 1` on the first line");
+  EXPECT_EQ(scenError("version 1 x\n"), "s.scen:1:11: version: unexpected `x` after `version 1`");
   EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\tx\t0\t1\t1\t1.4\n"),
             "s.scen:2:13: start_x: expected a non-negative integer, found `x`");
   EXPECT_EQ(scenError("version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\tlong\n"),
