@@ -28,22 +28,26 @@ constexpr int kMaxGridSide = 8192;  // same limit as the MovingAI importer
 // loader allocate gigabytes
 constexpr std::int64_t kMaxGridCells = 2048 * 2048;
 constexpr std::int64_t kMaxListedCells = 2048 * 2048;
-constexpr double kMaxWeight = 1e6;                       // cost weights, priorities
-constexpr double kMaxSpeed = limits::kMaxSpeed;          // cells per second
-constexpr double kMaxRobotSize = limits::kMaxRobotSize;  // cells
-constexpr std::size_t kMaxRobots = 1000;                 // every agent coordinates the whole team
-constexpr double kMaxCellSize = 1000.0;                  // metres
-constexpr double kMaxElevation = 1e5;                    // metres, either sign
-constexpr double kMaxTime = 1e7;                         // seconds of simulated time
-constexpr double kMaxDt = 10.0;                          // seconds per step
-constexpr double kMaxSteps = 1e8;                        // max_time / dt
-constexpr int kMaxImageSide = limits::kMaxFrameSide;     // pixels (as --size)
-constexpr double kMaxFps = 1000.0;                       // frames per simulated second
-constexpr double kMaxSafetyMargin = 100.0;               // cells
-constexpr double kMaxSensorRate = 1000.0;                // sensing passes per simulated second
-constexpr int kMaxCount = 1000000000;                    // contacts and replans in expectations
-constexpr int kMaxExactRobots = 8;  // dimensions of an exact coordination diagram
-constexpr int kMaxOrders = 1000;    // priority orders / proposers per group
+constexpr double kMaxWeight = 1e6;          // cost weights, priorities
+constexpr double kMaxSpeed = 1e6;           // cells per second
+constexpr double kMaxRobotSize = 100.0;     // cells
+constexpr std::size_t kMaxRobots = 1000;    // every agent coordinates the whole team
+constexpr double kMaxCellSize = 1000.0;     // metres
+constexpr double kMaxElevation = 1e5;       // metres, either sign
+constexpr double kMaxTime = 1e7;            // seconds of simulated time
+constexpr double kMaxDt = 10.0;             // seconds per step
+constexpr double kMaxSteps = 1e8;           // max_time / dt
+constexpr int kMaxImageSide = 8192;         // pixels (limits::kMaxFrameSide, as --size)
+constexpr double kMaxFps = 1000.0;          // frames per simulated second
+constexpr double kMaxSafetyMargin = 100.0;  // cells
+constexpr std::size_t kMaxNameLength = 64;
+constexpr double kMaxSensorRate = 1000.0;  // sensing passes per simulated second
+constexpr int kMaxCount = 1000000000;      // contacts and replans in expectations
+constexpr int kMaxExactRobots = 8;         // dimensions of an exact coordination diagram
+constexpr int kMaxOrders = 1000;           // priority orders / proposers per group
+// the limits shared with the command line and the docs (include/fleet/world/limits.hpp)
+static_assert(kMaxSpeed == limits::kMaxSpeed && kMaxRobotSize == limits::kMaxRobotSize &&
+              kMaxImageSide == limits::kMaxFrameSide && kMaxNameLength == limits::kMaxNameLength);
 
 const Rgb kHiddenColor = *parseColor("purple");
 const Rgb kObstacleColor = *parseColor("gray");
