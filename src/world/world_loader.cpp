@@ -458,7 +458,9 @@ void checkCoordinationAxes(const WorldSpec& spec, const std::vector<RobotFields>
     const double speed = spec.robots[i].speed;
     const double steps = longest * fastest / (speed * limits::kMinStepSegment);
     if (steps <= limits::kMaxAxisSteps) continue;
-    const double least = longest * fastest / (limits::kMaxAxisSteps * limits::kMinStepSegment);
+    const double exact = longest * fastest / (limits::kMaxAxisSteps * limits::kMinStepSegment);
+    const double unit = std::pow(10.0, std::floor(std::log10(exact)) - 2);  // 3 digits, up
+    const double least = std::ceil(exact / unit) * unit;
     const FieldNode& at = fields[i].speed ? *fields[i].speed : fields[i].start;
     at.failAs(
         childPath(fields[i].start.path().substr(0, fields[i].start.path().rfind('.')), "speed"),

@@ -96,6 +96,17 @@ TEST(WorldLimits, SpeedsSoFarApartThatTheCoordinationAxesGrowTooLongAreRejected)
                         0),
             0u)
       << error;
+  // on the largest grid, equal speeds are fine and speeds 10 apart are not
+  const std::string large =
+      "grid: {width: 2048, height: 2048}\nrobots:\n"
+      "  - {name: Jay, start: [0, 10], goal: [2000, 10]}\n"
+      "  - {name: Stella, start: [10, 0], goal: [10, 2000], speed: ";
+  EXPECT_EQ(errorOf(large + "1}\n"), "no error");
+  EXPECT_EQ(errorOf(large + "0.1}\n"),
+            "inline.yaml:4:61: robots[1].speed: 0.1 cells/s is too slow beside the fastest "
+            "robot's 1 cells/s on this grid of 4194304 free cells: coordinating them could take "
+            "118632833 steps, more than the limit of 100000000; give at least 0.119 cells/s");
+  EXPECT_EQ(errorOf(large + "0.119}\n"), "no error");
   // the same speeds alone, or speeds 100 apart, are fine
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 0], goal: [20, 20], speed: 0.001}")),
             "no error");

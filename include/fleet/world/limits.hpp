@@ -35,10 +35,11 @@ inline constexpr double kMaxSpeed = 1e6;
 /// simulation and 1 GB of trace; the default 300 s at 1/60 s allows 555 robots.
 inline constexpr double kMaxRobotSteps = 1e7;
 
-/// Longest coordination axis (steps of one robot's track) a world may lead to in the worst
-/// case: 24 bytes a step (distance walked and place), so one axis stays under 240 MB.
-/// src/coordination/track.cpp throws "axis too long" only at 1e9 steps (24 GB).
-inline constexpr double kMaxAxisSteps = 1e7;
+/// Longest coordination axis (samples of one robot's track) a world may lead to in the worst
+/// case, a path through every free cell: 24 bytes a sample, 2.4 GB at worst (typical paths are
+/// a few times the grid's side). Two equal-speed robots on the largest grid (2048 x 2048) stay
+/// within it; src/coordination/track.cpp throws "axis too long" only at 1e9 samples (24 GB).
+inline constexpr double kMaxAxisSteps = 1e8;
 /// Shortest track segment that sets the team's coordination step (team_coordination.cpp).
 inline constexpr double kMinStepSegment = 0.5;
 
