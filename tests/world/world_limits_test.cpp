@@ -122,21 +122,21 @@ TEST(WorldLimits, TooManyRobotStepsAreRejected) {
   // 1e8 steps (within the step limit) for two robots ended in std::bad_alloc after a minute
   EXPECT_EQ(errorOf(testing::kTwoRobots + "sim: {dt: 1e-9, max_time: 0.1}\n"),
             "inline.yaml:5:11: sim.dt: sim.max_time / sim.dt is 100000000 steps for 2 robots, "
-            "200000000 robot-steps, more than the limit of 10000000");
-  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {dt: 0.001, max_time: 10000}\n")), "no error");
-  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {max_time: 10000, dt: 0.001}\n")), "no error");
-  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {max_time: 10001, dt: 0.001}\n")),
-            "inline.yaml:4:28: sim.dt: sim.max_time / sim.dt is 10001000 steps for 1 robot, "
-            "10001000 robot-steps, more than the limit of 10000000");
-  // the default sim (18000 steps) allows 555 robots, and the check holds without a sim section
+            "200000000 robot-steps, more than the limit of 20000000");
+  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {dt: 0.001, max_time: 20000}\n")), "no error");
+  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {max_time: 20000, dt: 0.001}\n")), "no error");
+  EXPECT_EQ(errorOf(withRobot(kJay, "sim: {max_time: 20001, dt: 0.001}\n")),
+            "inline.yaml:4:28: sim.dt: sim.max_time / sim.dt is 20001000 steps for 1 robot, "
+            "20001000 robot-steps, more than the limit of 20000000");
+  // the default sim (18000 steps) allows 1111 robots, and the check holds without a sim section
   std::string team = "grid: {width: 40, height: 40}\nrobots:\n";
-  for (int i = 0; i < 556; ++i)
+  for (int i = 0; i < 1112; ++i)
     team += "  - {name: r" + std::to_string(i) + ", start: [" + std::to_string(i % 40) + ", " +
             std::to_string(i / 40) + "], goal: [" + std::to_string(i % 40) + ", " +
             std::to_string(39 - i / 40) + "]}\n";
   EXPECT_EQ(errorOf(team),
-            "inline.yaml:3:3: robots: sim.max_time / sim.dt is 18000 steps for 556 robots, "
-            "10008000 robot-steps, more than the limit of 10000000 (with the default sim: give a "
+            "inline.yaml:3:3: robots: sim.max_time / sim.dt is 18000 steps for 1112 robots, "
+            "20016000 robot-steps, more than the limit of 20000000 (with the default sim: give a "
             "shorter sim.max_time or fewer robots)");
   EXPECT_EQ(errorOf(team + "sim: {max_time: 299}\n"), "no error");
 }

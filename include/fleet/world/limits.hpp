@@ -29,11 +29,11 @@ inline constexpr double kMinSpeed = 1e-3;
 /// Fastest robot speed, in cells per second.
 inline constexpr double kMaxSpeed = 1e6;
 
-/// Most simulation steps times robots (max_time / dt * robots): the trace holds one row per
-/// robot and step (56 bytes in memory, about 100 bytes of CSV) and a robot-step costs about
-/// 3 us of simulation on a loaded 2-core machine, so a run stays within about 30 s of
-/// simulation and 1 GB of trace; the default 300 s at 1/60 s allows 555 robots.
-inline constexpr double kMaxRobotSteps = 1e7;
+/// Most simulation steps times robots (max_time / dt * robots): trace.csv gets one row per
+/// robot and step (streamed to disk, about 60-100 bytes a row) and a robot-step costs about
+/// 3 us of simulation on a loaded 2-core machine, so a run stays within about a minute of
+/// simulation and 2 GB of trace; the default 300 s at 1/60 s allows 1111 robots.
+inline constexpr double kMaxRobotSteps = 2e7;
 
 /// Longest coordination axis (samples of one robot's track) a world may lead to in the worst
 /// case, a path through every free cell: 24 bytes a sample, 2.4 GB at worst (typical paths are
