@@ -18,3 +18,5 @@ expect:
   robots:
     Jay: {max_idle_time: 0}
     Stella: {max_idle_time: 1.01}
+  halts: [{robot: Stella, from: [8.5, 9.5], duration: [0.5, 1.5]}]
+  arrives: [{robot: Jay, before: 20.1}, {robot: Stella, before: 21.1}]

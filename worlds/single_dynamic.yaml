@@ -20,3 +20,4 @@ expect:
   robot_obstacle_contacts: 0
   robots:
     Jay: {min_replans: 1, max_idle_time: 0}
+  arrives: {robot: Jay, before: 38}

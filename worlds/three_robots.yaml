@@ -15,3 +15,10 @@ expect:
   max_makespan: 22.1
   robot_robot_contacts: 0
   robot_obstacle_contacts: 0
+  halts:
+    - {robot: Jay, from: [8.5, 9.5], duration: [0.5, 1.5]}
+    - {robot: Stella, from: [8.5, 9.5], duration: [1.5, 2.5]}
+  arrives:
+    - {robot: Mira, before: 20.1}
+    - {robot: Jay, before: 21.1}
+    - {robot: Stella, before: 22.1}

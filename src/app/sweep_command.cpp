@@ -18,6 +18,7 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "fleet/core/content_hash.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/render/sweep_plot.hpp"
 #include "fleet/render/text.hpp"
@@ -139,6 +140,43 @@ std::vector<std::string> writeSweepPlots(const std::string& dir,
   return written;
 }
 
+// The world keys the performance index J is computed from: the coordination move-cost weights
+// scale J and a robot's priority weighs its give-way time, so J falls with them whatever the
+// run does (a sweep of `coordination.idle` on J always picks idle = 0).
+bool weighsPerformanceIndex(const std::string& param) {
+  for (const char* key : {"coordination.obstacle", "coordination.distance", "coordination.idle",
+                          "coordination.giveway"})
+    if (param == key) return true;
+  return param.rfind("robots.", 0) == 0 && param.size() > 9 &&
+         param.compare(param.size() - 9, 9, ".priority") == 0;
+}
+
+// a warning on stderr when the metric is J and a swept key enters J
+void warnAboutMetric(const std::string& metric, const std::vector<std::string>& paramNames) {
+  if (metric != "performance_index") return;
+  std::string swept;
+  for (const std::string& p : paramNames)
+    if (weighsPerformanceIndex(p)) swept += (swept.empty() ? "" : ", ") + p;
+  if (swept.empty()) return;
+  std::fprintf(stderr,
+               "fleet: warning: --metric performance_index: J is computed with %s, which this "
+               "sweep varies, so J prefers the lowest weight whatever the robots do; compare "
+               "weights on makespan (the default), idle_time or path_length instead\n",
+               swept.c_str());
+}
+
+// the world files must read the same contents after the runs as before (else rows would mix)
+void checkInputsUnchanged(const SweepSetup& setup, const std::string& out) {
+  for (const SweepWorld& w : setup.worlds) {
+    for (const SweepInput& in : w.inputs)
+      if (contentHash(in.path) != in.hash)
+        argumentError(w.path, in.role + " \"" + in.path +
+                                  "\" changed while the sweep ran; run the same command again "
+                                  "to re-run this world's runs in " +
+                                  out);
+  }
+}
+
 // plots, best summary lines: what both sweep and sweep-merge end with
 void report(const std::string& dir, const SweepSetup& setup, const SweepPlan& plan,
             const SweepOutcome& outcome, bool noPlots) {
@@ -177,9 +215,11 @@ int runSweep(const SweepOptions& o) {
   for (const std::string& path : o.worlds) setup.worlds.push_back(loadSweepWorld(path, options));
   const SweepPlan plan = planSweep(setup);
   checkSweep(setup, plan, options);  // a bad NAME or value stops here, before any run
+  warnAboutMetric(setup.metric, plan.paramNames);
 
   std::size_t dropped = 0;
-  std::vector<RunResult> rows = resumeSweep(o.out, setup, plan, &dropped);
+  std::vector<std::string> notes;
+  std::vector<RunResult> rows = resumeSweep(o.out, setup, plan, &dropped, &notes);
   std::vector<SweepRun> pending;
   {
     std::set<std::string> done;
@@ -193,6 +233,7 @@ int runSweep(const SweepOptions& o) {
     std::printf(" (shard %d/%d of %zu)", setup.shard.index, setup.shard.count, plan.gridSize);
   std::printf(", %zu already done, %zu to run on %u job%s\n", rows.size(), pending.size(), jobs,
               jobs == 1 ? "" : "s");
+  for (const std::string& note : notes) std::printf("  %s\n", note.c_str());
   if (dropped > 0)
     std::printf("  dropped %zu incomplete or foreign line%s of results.csv\n", dropped,
                 dropped == 1 ? "" : "s");
@@ -222,6 +263,7 @@ int runSweep(const SweepOptions& o) {
   if (!pending.empty())
     std::printf("  %zu runs in %.2f s wall (%.1f runs/s)\n", pending.size(), wall,
                 static_cast<double>(pending.size()) / std::max(wall, 1e-9));
+  checkInputsUnchanged(setup, o.out);
   const SweepOutcome outcome = finishSweep(o.out, setup, plan.paramNames, std::move(rows));
   report(o.out, setup, plan, outcome, o.noPlots);
   return kExitOk;
@@ -240,7 +282,8 @@ int mergeSweeps(const MergeOptions& o) {
     shards.insert(std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count));
     std::vector<std::string> names;
     for (const SweepParam& p : s.params) names.push_back(p.name);
-    const ResultsFile file = readResults(dir + "/results.csv", resultsHeader(names));
+    // a corrupt row is an error at its line and column, not a row silently lost
+    const ResultsFile file = readResults(dir + "/results.csv", resultsHeader(names), true);
     if (!file.exists) argumentError(dir, "has no results.csv");
     const auto walls = readTimings(dir + "/timings.csv", names);
     for (RunResult r : file.rows) {
@@ -252,6 +295,7 @@ int mergeSweeps(const MergeOptions& o) {
   if (!o.metric.empty()) setup->metric = o.metric;
   setup->shard = Shard{};
   const SweepPlan plan = planSweep(*setup);
+  warnAboutMetric(setup->metric, plan.paramNames);
   // keep each run once; the same run in two shards must have the same row
   std::map<std::string, RunResult> byKey;
   for (RunResult& r : rows) {
@@ -294,7 +338,8 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(1u, 1024u));
   cmd->add_option("--metric", o->metric,
                   "What best.json minimises: makespan (default), path_length, idle_time, "
-                  "performance_index, replans, dstar_expansions");
+                  "performance_index, replans, dstar_expansions (performance_index is computed "
+                  "with the coordination weights: a warning when they are swept)");
   cmd->add_option("--shard", o->shard, "K/N: run only the K-th of N disjoint slices");
   cmd->add_option("--samples", o->samples, "Draws of the random(LO,HI) parameters")
       ->check(CLI::Range(1, 10000000));

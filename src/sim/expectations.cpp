@@ -81,6 +81,81 @@ void checkRobot(const RobotExpectSpec& e, const RobotSummary& r, Checker& check)
   if (e.maxReplans) check.atMost(prefix + "replans", *e.maxReplans, r.replans);
 }
 
+std::string rangeText(const ExpectRange& r) {
+  return "[" + formatNumber(r.lo) + ", " + formatNumber(r.hi) + "]";
+}
+
+bool within(const std::optional<ExpectRange>& r, double v) {
+  return !r || (v >= r->lo && v <= r->hi);  // NaN fails
+}
+
+// `[9.02, 10.8] (1.78 s)` for each halt, or `no halts`
+std::string haltsText(const RobotSummary& r) {
+  if (r.halts.empty()) return "no halts";
+  std::string out;
+  for (const HaltInterval& h : r.halts)
+    out += (out.empty() ? "" : ", ") + std::string("from ") + formatNumber(h.from) + " s for " +
+           formatNumber(h.to - h.from) + " s";
+  return out;
+}
+
+void checkHalt(const HaltExpectSpec& e, std::size_t index, const RobotSummary& r, Checker& check) {
+  for (const HaltInterval& h : r.halts)
+    if (within(e.from, h.from) && within(e.duration, h.to - h.from)) return;
+  std::string expected = "a halt of " + e.robot;
+  if (e.from) expected += " starting in " + rangeText(*e.from) + " s";
+  if (e.duration)
+    expected += (e.from ? " and" : "") + std::string(" lasting ") + rangeText(*e.duration) + " s";
+  check.fail("halts[" + std::to_string(index) + "]", expected, haltsText(r));
+}
+
+void checkArrival(const ArrivalExpectSpec& e, const RobotSummary& r, Checker& check) {
+  const std::string what = "arrives." + e.robot;
+  std::string expected = "arrival";
+  if (e.after && e.before)
+    expected += " in [" + formatNumber(*e.after) + ", " + formatNumber(*e.before) + "] s";
+  else if (e.before)
+    expected += " at or before " + formatNumber(*e.before) + " s";
+  else if (e.after)
+    expected += " at or after " + formatNumber(*e.after) + " s";
+  if (!r.reachedGoal) {
+    check.fail(what, expected, r.unreachable ? "none (goal unreachable)" : "none (did not arrive)");
+    return;
+  }
+  const double t = r.arrivalTime;
+  const bool early = e.after && !(t >= *e.after);
+  const bool late = e.before && !(t <= *e.before);
+  if (!early && !late) return;
+  int digits = 6;
+  if (late) digits = std::max(digits, digitsApart(t, *e.before));
+  if (early) digits = std::max(digits, digitsApart(t, *e.after));
+  check.fail(what, expected, formatNumber(t, digits) + " s");
+}
+
+// a list of names in the order given: `[Stella, Kim]`
+std::string namesText(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return "[" + out + "]";
+}
+
+void checkWaitsFor(const WaitsForExpectSpec& e, const RobotSummary& r, Checker& check) {
+  std::vector<std::string> want = e.robots;
+  std::vector<std::string> got = r.waitsFor;
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  got.erase(std::unique(got.begin(), got.end()), got.end());
+  if (want != got) check.fail("waits_for." + e.robot, namesText(want), namesText(got));
+}
+
+void checkDetours(const DetourExpectSpec& e, const RobotSummary& r, Checker& check) {
+  if (r.detours >= e.min && r.detours <= e.max) return;
+  const std::string expected =
+      e.min == e.max ? std::to_string(e.min)
+                     : "in [" + std::to_string(e.min) + ", " + std::to_string(e.max) + "]";
+  check.fail("detours." + e.robot, expected, std::to_string(r.detours));
+}
+
 // characters XML 1.0 cannot carry at all (C0 controls other than tab, LF, CR) become '?'
 bool isForbiddenInXml(char c) {
   const auto u = static_cast<unsigned char>(c);
@@ -165,6 +240,35 @@ std::vector<ExpectationFailure> checkExpectations(const ExpectSpec& expect,
       checkRobot(e, *r, check);
     else
       check.fail("robots." + e.name, "present", "missing");
+  }
+  // the summary misses a robot the world names only if the run was cut short
+  const auto missing = [&check](const std::string& what) {
+    check.fail(what, "present", "missing");
+  };
+  for (std::size_t i = 0; i < expect.halts.size(); ++i) {
+    const HaltExpectSpec& e = expect.halts[i];
+    if (const RobotSummary* r = findRobot(summary, e.robot))
+      checkHalt(e, i, *r, check);
+    else
+      missing("halts[" + std::to_string(i) + "]." + e.robot);
+  }
+  for (const ArrivalExpectSpec& e : expect.arrives) {
+    if (const RobotSummary* r = findRobot(summary, e.robot))
+      checkArrival(e, *r, check);
+    else
+      missing("arrives." + e.robot);
+  }
+  for (const WaitsForExpectSpec& e : expect.waitsFor) {
+    if (const RobotSummary* r = findRobot(summary, e.robot))
+      checkWaitsFor(e, *r, check);
+    else
+      missing("waits_for." + e.robot);
+  }
+  for (const DetourExpectSpec& e : expect.detours) {
+    if (const RobotSummary* r = findRobot(summary, e.robot))
+      checkDetours(e, *r, check);
+    else
+      missing("detours." + e.robot);
   }
   return check.take();
 }

@@ -5,18 +5,38 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 
+#include "fleet/core/content_hash.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet {
 
+std::vector<SweepInput> worldInputs(const WorldSpec& spec) {
+  std::vector<SweepInput> inputs;
+  for (const auto& [role, file] : {std::pair<const char*, const std::string*>{"map", &spec.mapPath},
+                                   {"heightmap", &spec.heightmapPath},
+                                   {"scenario", &spec.scenarioPath}})
+    if (!file->empty()) inputs.push_back({role, *file, contentHash(*file)});
+  return inputs;
+}
+
 SweepWorld loadSweepWorld(const std::string& path, const WorldLoadOptions& options) {
   SweepWorld w;
   w.path = path;
   w.text = readWorldText(path);
-  w.name = parseWorld(w.text, path, options).name;
+  const WorldSpec spec = parseWorld(w.text, path, options);
+  w.name = spec.name;
+  w.inputs = worldInputs(spec);
   return w;
+}
+
+bool sameInputs(const std::vector<SweepInput>& a, const std::vector<SweepInput>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].role != b[i].role || a[i].hash != b[i].hash) return false;
+  return true;
 }
 
 std::vector<WorldOverride> sweepOverrides(const std::vector<std::string>& paramNames,

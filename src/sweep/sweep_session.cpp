@@ -1,6 +1,7 @@
 #include "fleet/sweep/sweep_session.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -69,6 +70,20 @@ SweepPlan planSweep(const SweepSetup& setup) {
       optionError(w.path, "has the same world name \"" + w.name + "\" as " + it->second +
                               " (runs are keyed by world name)");
   }
+  // world names become file names (best_<world>.yaml, plots/<world>_<metric>.png): two names
+  // that the sanitising or a case-insensitive file system makes one would overwrite each other
+  std::map<std::string, const SweepWorld*> fileNames;
+  for (const SweepWorld& w : setup.worlds) {
+    std::string folded = fileSafe(w.name);
+    for (char& c : folded) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto [it, fresh] = fileNames.emplace(folded, &w);
+    if (!fresh && it->second->name != w.name)
+      optionError(w.path, "world name \"" + printableText(w.name) + "\" and world name \"" +
+                              printableText(it->second->name) + "\" of " + it->second->path +
+                              " give the same output file names (" + worldFileName(w.name) +
+                              "; names keep letters, digits, '-', '_' and '.', other characters "
+                              "become '_', and file systems may ignore case); rename one");
+  }
   if (setup.params.empty()) optionError("--param", "give at least one NAME=SPEC");
   const auto configs = expandConfigurations(setup.params, setup.samples, setup.seed);
   std::vector<SweepRun> all;
@@ -106,12 +121,14 @@ void checkSweep(const SweepSetup& setup, const SweepPlan& plan, const WorldLoadO
 }
 
 std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& setup,
-                                   const SweepPlan& plan, std::size_t* droppedLines) {
+                                   const SweepPlan& plan, std::size_t* droppedLines,
+                                   std::vector<std::string>* notes) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the directory: " + ec.message());
   const std::string manifestPath = dir + "/sweep.json";
+  std::set<std::string> changedWorlds;
   if (fs::exists(manifestPath)) {
     const SweepSetup before = readManifest(manifestPath);
     bool same =
@@ -125,6 +142,11 @@ std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& set
       optionError("--out " + dir,
                   "holds a sweep of other worlds or parameters (see its sweep.json); use another "
                   "--out or remove the directory");
+    // the run key includes the contents of every file a world reads: a world whose map,
+    // heightmap or scenario changed since has none of its runs done
+    for (std::size_t i = 0; i < setup.worlds.size(); ++i)
+      if (!sameInputs(before.worlds[i].inputs, setup.worlds[i].inputs))
+        changedWorlds.insert(setup.worlds[i].name);
   }
   const std::string resultsPath = dir + "/results.csv";
   const ResultsFile file = readResults(resultsPath, resultsHeader(plan.paramNames));
@@ -134,8 +156,13 @@ std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& set
   std::vector<RunResult> kept;
   std::set<std::string> seen;
   std::size_t dropped = file.tornLines;
+  std::map<std::string, std::size_t> stale;
   for (RunResult r : file.rows) {
     const std::string key = runKey(r.run, plan.paramNames);
+    if (changedWorlds.count(r.run.world)) {
+      ++stale[r.run.world];
+      continue;
+    }
     if (!wanted.count(key) || !seen.insert(key).second) {
       ++dropped;
       continue;
@@ -144,6 +171,17 @@ std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& set
     kept.push_back(std::move(r));
   }
   if (droppedLines) *droppedLines = dropped;
+  if (notes) {
+    for (const SweepWorld& w : setup.worlds) {
+      if (!changedWorlds.count(w.name)) continue;
+      std::string files;
+      for (const SweepInput& in : w.inputs) files += (files.empty() ? "" : ", ") + in.path;
+      const std::size_t n = stale.count(w.name) ? stale.at(w.name) : 0;
+      notes->push_back(w.path + ": " + (files.empty() ? "its input files" : files) +
+                       " changed since the runs in " + dir + "; its " + std::to_string(n) +
+                       " earlier run" + (n == 1 ? "" : "s") + " are run again");
+    }
+  }
   std::string results = resultsHeader(plan.paramNames) + "\n";
   std::string timings = timingsHeader(plan.paramNames) + "\n";
   for (const RunResult& r : kept) {
@@ -219,8 +257,12 @@ SweepOutcome finishSweep(const std::string& dir, const SweepSetup& setup,
 
 std::string manifestJson(const SweepSetup& setup, const SweepPlan& plan) {
   Json worlds = Json::array();
-  for (const SweepWorld& w : setup.worlds)
-    worlds.push_back({{"name", w.name}, {"path", w.path}, {"yaml", w.text}});
+  for (const SweepWorld& w : setup.worlds) {
+    Json inputs = Json::array();
+    for (const SweepInput& in : w.inputs)
+      inputs.push_back({{"role", in.role}, {"path", in.path}, {"hash", in.hash}});
+    worlds.push_back({{"name", w.name}, {"path", w.path}, {"yaml", w.text}, {"inputs", inputs}});
+  }
   Json params = Json::array();
   for (const SweepParam& p : setup.params) params.push_back({{"name", p.name}, {"spec", p.spec}});
   Json m = {{"fleet_sweep", 1},
@@ -241,9 +283,19 @@ SweepSetup readManifest(const std::string& path) {
   SweepSetup s;
   try {
     const Json m = Json::parse(in);
-    for (const Json& w : m.at("worlds"))
-      s.worlds.push_back({w.at("path").get<std::string>(), w.at("name").get<std::string>(),
-                          w.at("yaml").get<std::string>()});
+    for (const Json& w : m.at("worlds")) {
+      SweepWorld world{w.at("path").get<std::string>(),
+                       w.at("name").get<std::string>(),
+                       w.at("yaml").get<std::string>(),
+                       {}};
+      // sweeps written before input hashes have none: a world with inputs then differs
+      if (w.contains("inputs"))
+        for (const Json& in : w.at("inputs"))
+          world.inputs.push_back({in.at("role").get<std::string>(),
+                                  in.at("path").get<std::string>(),
+                                  in.at("hash").get<std::string>()});
+      s.worlds.push_back(std::move(world));
+    }
     for (const Json& p : m.at("params")) {
       s.params.push_back(
           parseSweepParam(p.at("name").get<std::string>() + "=" + p.at("spec").get<std::string>()));
@@ -254,7 +306,7 @@ SweepSetup readManifest(const std::string& path) {
     s.shard = parseShard(m.at("shard").get<std::string>());
   } catch (const Json::exception& e) {
     throw InputError(
-        Diagnostic{{path, 0, 0}, "", std::string("not a sweep manifest: ") + e.what()});
+        Diagnostic{{path, 0, 0}, "", "not a sweep manifest: " + printableText(e.what(), 200)});
   }
   return s;
 }
@@ -264,7 +316,9 @@ bool sameSweep(const SweepSetup& a, const SweepSetup& b) {
       a.samples != b.samples || a.seed != b.seed)
     return false;
   for (std::size_t i = 0; i < a.worlds.size(); ++i)
-    if (a.worlds[i].name != b.worlds[i].name || a.worlds[i].text != b.worlds[i].text) return false;
+    if (a.worlds[i].name != b.worlds[i].name || a.worlds[i].text != b.worlds[i].text ||
+        !sameInputs(a.worlds[i].inputs, b.worlds[i].inputs))
+      return false;
   for (std::size_t i = 0; i < a.params.size(); ++i)
     if (a.params[i].name != b.params[i].name || a.params[i].spec != b.params[i].spec) return false;
   return true;

@@ -397,6 +397,7 @@ void readScenario(const FieldNode& node, const MapReader& top, const std::string
   const int agents = agentsNode.asInt(1, static_cast<int>(kMaxRobots));
   const int offset = s.integer("offset", 0, 0, kMaxCount);
   const MovingAiScenarioFile scen = loadMovingAiScenarioFile(path);
+  spec.scenarioPath = path;
   spec.robots = selectScenarioRobots(scen, spec.blocked, agents, offset);
   if (spec.robots.size() < static_cast<std::size_t>(agents))
     agentsNode.fail("\"" + path + "\" " +
@@ -536,10 +537,122 @@ RobotExpectSpec readRobotExpect(const FieldNode& node, std::string name) {
   return r;
 }
 
+// a robot name of the world (at `at`), or a located error with the nearest name
+std::string readExpectRobot(const FieldNode& at, const std::string& name,
+                            const std::vector<std::string>& names) {
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string message = "no robot named \"" + name + "\"";
+    if (const std::optional<std::string> near = nearestWord(name, names))
+      message += " (did you mean \"" + *near + "\"?)";
+    at.fail(message);
+  }
+  return name;
+}
+
+// `[lo, hi]`: two numbers in `range`, lo <= hi
+ExpectRange readExpectRange(const FieldNode& n, const NumberRange& range) {
+  if (n.expectSequence("a range [lo, hi] of two numbers") != 2)
+    n.fail("expected a range [lo, hi] of two numbers, found " + n.describe());
+  const ExpectRange r{n.item(0).asNumber(range), n.item(1).asNumber(range)};
+  if (r.lo > r.hi)
+    n.fail("the range is empty: lo = " + formatNumber(r.lo) +
+           " is greater than hi = " + formatNumber(r.hi));
+  return r;
+}
+
+// one map or a list of maps, each read by `read` (at `expect.KEY` or `expect.KEY[i]`)
+template <class T, class Read>
+std::vector<T> readExpectEntries(const FieldNode& n, Read read) {
+  std::vector<T> out;
+  if (!n.isSequence()) {
+    out.push_back(read(n));
+    return out;
+  }
+  const std::size_t count = n.expectSequence();
+  for (std::size_t i = 0; i < count; ++i) out.push_back(read(n.item(i)));
+  return out;
+}
+
+// expect.halts: [{robot, from: [lo, hi], duration: [lo, hi]}, ...]
+HaltExpectSpec readHaltExpect(const FieldNode& n, const std::vector<std::string>& names) {
+  const MapReader m(n, {"robot", "from", "duration"});
+  HaltExpectSpec h;
+  const FieldNode robot = m.required("robot");
+  h.robot = readExpectRobot(robot, robot.asString(), names);
+  if (const std::optional<FieldNode> f = m.find("from"))
+    h.from = readExpectRange(*f, NumberRange::nonNegative(kMaxTime));
+  if (const std::optional<FieldNode> d = m.find("duration"))
+    h.duration = readExpectRange(*d, NumberRange::nonNegative(kMaxTime));
+  return h;
+}
+
+// expect.arrives: {robot, before, after} or a list of them
+ArrivalExpectSpec readArrivalExpect(const FieldNode& n, const std::vector<std::string>& names) {
+  const MapReader m(n, {"robot", "before", "after"});
+  ArrivalExpectSpec a;
+  const FieldNode robot = m.required("robot");
+  a.robot = readExpectRobot(robot, robot.asString(), names);
+  a.before = readOptional(m, "before", readSeconds);
+  a.after = readOptional(m, "after", readSeconds);
+  if (a.before && a.after && *a.after > *a.before)
+    m.find("after")->fail(formatNumber(*a.after) + " is greater than before (" +
+                          formatNumber(*a.before) + ")");
+  return a;
+}
+
+// expect.waits_for: {NAME: [OTHER, ...], ...}
+std::vector<WaitsForExpectSpec> readWaitsForExpect(const FieldNode& n,
+                                                   const std::vector<std::string>& names) {
+  const MapReader byName(n);
+  std::vector<WaitsForExpectSpec> out;
+  for (const std::string& name : byName.keys()) {
+    WaitsForExpectSpec w;
+    w.robot = readExpectRobot(byName.keyField(name), name, names);
+    const FieldNode list = *byName.find(name);
+    const std::size_t count = list.expectSequence("a list of robot names");
+    for (std::size_t i = 0; i < count; ++i) {
+      const FieldNode item = list.item(i);
+      const std::string other = readExpectRobot(item, item.asString(), names);
+      if (other == name) item.fail("a robot cannot wait for itself");
+      if (std::find(w.robots.begin(), w.robots.end(), other) != w.robots.end())
+        item.fail("\"" + other + "\" is listed twice");
+      w.robots.push_back(other);
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+// expect.detours: {NAME: N or [MIN, MAX], ...}
+std::vector<DetourExpectSpec> readDetoursExpect(const FieldNode& n,
+                                                const std::vector<std::string>& names) {
+  const MapReader byName(n);
+  std::vector<DetourExpectSpec> out;
+  for (const std::string& name : byName.keys()) {
+    DetourExpectSpec d;
+    d.robot = readExpectRobot(byName.keyField(name), name, names);
+    const FieldNode v = *byName.find(name);
+    if (v.isSequence()) {
+      if (v.expectSequence("a count or a range [min, max]") != 2)
+        v.fail("expected a count or a range [min, max] of two integers, found " + v.describe());
+      d.min = v.item(0).asInt(0, kMaxCount);
+      d.max = v.item(1).asInt(0, kMaxCount);
+      if (d.min > d.max)
+        v.fail("the range is empty: min = " + std::to_string(d.min) +
+               " is greater than max = " + std::to_string(d.max));
+    } else {
+      d.min = d.max = v.asInt(0, kMaxCount);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 // expect: the world's regression expectations, checked against the run by `fleet run --check`
 ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robots) {
-  const MapReader m(node, {"status", "all_arrive", "max_makespan", "robot_robot_contacts",
-                           "robot_obstacle_contacts", "robots"});
+  const MapReader m(
+      node, {"status", "all_arrive", "max_makespan", "robot_robot_contacts",
+             "robot_obstacle_contacts", "robots", "halts", "arrives", "waits_for", "detours"});
   static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock"};
   ExpectSpec e;
   e.present = true;
@@ -562,6 +675,18 @@ ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robot
       e.robots.push_back(readRobotExpect(*byName.find(name), name));
     }
   }
+  std::vector<std::string> robotNames;
+  for (const RobotSpec& r : robots) robotNames.push_back(r.name);
+  if (const std::optional<FieldNode> n = m.find("halts"))
+    e.halts = readExpectEntries<HaltExpectSpec>(
+        *n, [&](const FieldNode& h) { return readHaltExpect(h, robotNames); });
+  if (const std::optional<FieldNode> n = m.find("arrives"))
+    e.arrives = readExpectEntries<ArrivalExpectSpec>(
+        *n, [&](const FieldNode& a) { return readArrivalExpect(a, robotNames); });
+  if (const std::optional<FieldNode> n = m.find("waits_for"))
+    e.waitsFor = readWaitsForExpect(*n, robotNames);
+  if (const std::optional<FieldNode> n = m.find("detours"))
+    e.detours = readDetoursExpect(*n, robotNames);
   return e;
 }
 

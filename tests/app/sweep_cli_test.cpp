@@ -127,5 +127,117 @@ TEST_F(SweepCli, BadNamesAndSpecsExit2BeforeAnyRun) {
   EXPECT_FALSE(std::filesystem::exists(out));  // nothing ran, nothing was written
 }
 
+TEST_F(SweepCli, PerformanceIndexOverASweptWeightWarns) {
+  const std::string base = "sweep " + world_ + " --out " + dir_ + "/";
+  // J is computed with coordination.idle: tuning idle on J is misleading
+  const CliRun j = runFleet(base + "j --param coordination.idle=0,1 --metric performance_index");
+  ASSERT_EQ(j.status, 0) << j.err;
+  EXPECT_NE(j.err.find("warning: --metric performance_index: J is computed with "
+                       "coordination.idle"),
+            std::string::npos)
+      << j.err;
+  EXPECT_NE(j.err.find("makespan"), std::string::npos) << j.err;
+  // a robot's priority weighs its give-way time in J too
+  const CliRun p =
+      runFleet(base + "p --param robots.Jay.priority=1,2 --metric performance_index --no-plots");
+  EXPECT_NE(p.err.find("J is computed with robots.Jay.priority"), std::string::npos) << p.err;
+  // the default metric is makespan, and a grid weight does not enter J: no warning
+  const CliRun m = runFleet(base + "m --param coordination.idle=0,1 --no-plots");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_EQ(m.err, "");
+  EXPECT_NE(readFile(dir_ + "/m/best.json").find("\"metric\": \"makespan\""), std::string::npos);
+  const CliRun g =
+      runFleet(base + "g --param weights.turn=0,1 --metric performance_index --no-plots");
+  EXPECT_EQ(g.err, "");
+  // sweep-merge warns the same way when it re-ranks by J
+  const CliRun merged = runFleet("sweep-merge " + dir_ + "/m --out " + dir_ +
+                                 "/mj --metric performance_index --no-plots");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_NE(merged.err.find("J is computed with coordination.idle"), std::string::npos)
+      << merged.err;
+}
+
+TEST_F(SweepCli, AResumeAfterTheMapChangedRerunsTheWorld) {
+  // a world on a MovingAI map; the second map has a wall the robots must go around
+  const std::string map = dir_ + "/room.map";
+  const auto writeMap = [&](bool wall) {
+    std::ofstream out(map, std::ios::trunc);
+    out << "type octile\nheight 7\nwidth 7\nmap\n";
+    for (int y = 0; y < 7; ++y) out << (wall && y >= 1 && y <= 5 ? "...@..." : ".......") << "\n";
+  };
+  writeMap(false);
+  const std::string world = dir_ + "/room.yaml";
+  std::ofstream(world) << "name: room\nmap: {movingai: room.map}\nrobots:\n"
+                          "  - {name: Jay, start: [0, 3], goal: [6, 3]}\n";
+  const std::string cmd =
+      "sweep " + world + " --param weights.turn=0,1 --no-plots --out " + dir_ + "/";
+  ASSERT_EQ(runFleet(cmd + "r").status, 0);
+  const std::string before = readFile(dir_ + "/r/results.csv");
+  writeMap(true);
+  const CliRun resumed = runFleet(cmd + "r");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("0 already done, 2 to run"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find("room.map changed since the runs in"), std::string::npos)
+      << resumed.out;
+  // exactly what a fresh sweep on the new map gives, no row of the old map left
+  ASSERT_EQ(runFleet(cmd + "fresh").status, 0);
+  EXPECT_EQ(readFile(dir_ + "/r/results.csv"), readFile(dir_ + "/fresh/results.csv"));
+  EXPECT_NE(readFile(dir_ + "/r/results.csv"), before);
+  EXPECT_EQ(lineCount(readFile(dir_ + "/r/results.csv")), 1u + 2u);
+  // unchanged since: nothing to redo
+  const CliRun again = runFleet(cmd + "r");
+  EXPECT_NE(again.out.find("2 already done, 0 to run"), std::string::npos) << again.out;
+  // shards of the two maps do not merge
+  writeMap(false);
+  ASSERT_EQ(runFleet(cmd + "old").status, 0);
+  const CliRun mixed = runFleet("sweep-merge " + dir_ + "/old " + dir_ + "/fresh --out " + dir_ +
+                                "/mixed --no-plots");
+  EXPECT_EQ(mixed.status, 2) << mixed.out;
+  EXPECT_NE(mixed.err.find("is a shard of another sweep"), std::string::npos) << mixed.err;
+}
+
+TEST_F(SweepCli, WorldNamesThatCollideAsFileNamesExit2) {
+  const std::string a = dir_ + "/a.yaml", b = dir_ + "/b.yaml";
+  const std::string robots =
+      "grid: {width: 5, height: 5}\nrobots:\n  - {name: Jay, start: [0, 0], goal: [4, 4]}\n";
+  std::ofstream(a) << "name: \"x y\"\n" << robots;
+  std::ofstream(b) << "name: x_y\n" << robots;
+  const CliRun r =
+      runFleet("sweep " + a + " " + b + " --param weights.turn=0 --out " + dir_ + "/out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.err.find(b + ": world name \"x_y\" and world name \"x y\" of " + a),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("best_x_y.yaml"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/out"));
+  std::ofstream(b, std::ios::trunc) << "name: X_Y\n" << robots;  // case only
+  std::ofstream(a, std::ios::trunc) << "name: x_y\n" << robots;
+  EXPECT_EQ(
+      runFleet("sweep " + a + " " + b + " --param weights.turn=0 --out " + dir_ + "/out").status,
+      2);
+}
+
+TEST_F(SweepCli, MergeOfACorruptResultsFileIsALocatedError) {
+  ASSERT_EQ(runFleet(sweep("s1", "--shard 1/2 --no-plots")).status, 0);
+  std::string csv = readFile(dir_ + "/s1/results.csv");
+  // line 3 overwritten by bytes of a binary file
+  const std::size_t line3 = csv.find('\n', csv.find('\n') + 1) + 1;
+  const std::size_t end = csv.find('\n', line3);
+  csv.replace(line3, end - line3,
+              std::string("\x7f"
+                          "ELF\x02\x01\x01\0\0\x1b]0;pwned\x07",
+                          19));
+  std::ofstream(dir_ + "/s1/results.csv", std::ios::binary | std::ios::trunc) << csv;
+  const CliRun r = runFleet("sweep-merge " + dir_ + "/s1 --out " + dir_ + "/m --no-plots");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.err.find(dir_ + "/s1/results.csv:3:1: unprintable byte in \"\\x7fELF\\x02\\x01"),
+            std::string::npos)
+      << r.err;
+  for (const char c : r.err)
+    EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "raw byte in " << r.err;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/m/results.csv"));
+}
+
 }  // namespace
 }  // namespace fleet

@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -246,6 +247,147 @@ TEST(Expectations, FormatFailures) {
   EXPECT_EQ(text(checkExpectations(e, s)),
             "  status: expected ok, got unreachable\n"
             "  robots.Jay.replans: expected >= 1, got 0\n");
+}
+
+// ---- halts, arrives, waits_for, detours -----------------------------------------------------
+
+// Stella halts twice: [3, 3.5] and [9.1, 10.3]
+RunSummary haltingRun() {
+  RunSummary s = goodRun();
+  s.robots[1].halts = {{3.0, 3.5}, {9.1, 10.3}};
+  return s;
+}
+
+TEST(Expectations, HaltWithinStartAndDuration) {
+  ExpectSpec e;
+  e.halts = {HaltExpectSpec{"Stella", ExpectRange{8.5, 9.5}, ExpectRange{0.5, 1.5}}};
+  EXPECT_EQ(lines(e, haltingRun()), Lines{});
+  // bounds are inclusive
+  RunSummary exact = haltingRun();
+  exact.robots[1].halts = {{9.0, 10.5}};
+  e.halts[0].from = ExpectRange{9.0, 9.0};
+  e.halts[0].duration = ExpectRange{1.5, 1.5};
+  EXPECT_EQ(lines(e, exact), Lines{});
+  exact.robots[1].halts = {{9.0, 10.75}};
+  EXPECT_EQ(lines(e, exact),
+            Lines{"halts[0]|a halt of Stella starting in [9, 9] s and lasting [1.5, 1.5] s|from 9 "
+                  "s for 1.75 s"});
+}
+
+TEST(Expectations, HaltFailsWhenNoSingleHaltMatchesBoth) {
+  ExpectSpec e;
+  // the first halt starts early enough but is short; the second lasts long enough but late:
+  // no one halt meets both ranges
+  e.halts = {HaltExpectSpec{"Stella", ExpectRange{2.5, 3.5}, ExpectRange{1.0, 2.0}}};
+  EXPECT_EQ(lines(e, haltingRun()),
+            Lines{"halts[0]|a halt of Stella starting in [2.5, 3.5] s and lasting [1, 2] s|from 3 "
+                  "s for 0.5 s, from 9.1 s for 1.2 s"});
+  e.halts = {HaltExpectSpec{"Jay", ExpectRange{0, 100}, std::nullopt}};
+  EXPECT_EQ(lines(e, haltingRun()),
+            Lines{"halts[0]|a halt of Jay starting in [0, 100] s|no halts"});
+}
+
+TEST(Expectations, HaltWithOnlyOneRange) {
+  ExpectSpec e;
+  e.halts = {HaltExpectSpec{"Stella", std::nullopt, ExpectRange{1.0, 2.0}},
+             HaltExpectSpec{"Stella", ExpectRange{2.0, 4.0}, std::nullopt},
+             HaltExpectSpec{"Stella", std::nullopt, std::nullopt}};
+  EXPECT_EQ(lines(e, haltingRun()), Lines{});
+  e.halts[0].duration = ExpectRange{2.0, 3.0};
+  e.halts[1].from = ExpectRange{11.0, 12.0};
+  EXPECT_EQ(lines(e, haltingRun()),
+            (Lines{"halts[0]|a halt of Stella lasting [2, 3] s|from 3 s for 0.5 s, from 9.1 s for "
+                   "1.2 s",
+                   "halts[1]|a halt of Stella starting in [11, 12] s|from 3 s for 0.5 s, from 9.1 "
+                   "s for 1.2 s"}));
+  // "some halt" fails on a robot that never halted
+  ExpectSpec never;
+  never.halts = {HaltExpectSpec{"Jay", {}, {}}};
+  EXPECT_EQ(lines(never, haltingRun()), Lines{"halts[0]|a halt of Jay|no halts"});
+}
+
+TEST(Expectations, Arrives) {
+  ExpectSpec e;
+  e.arrives = {ArrivalExpectSpec{"Jay", 28.25, std::nullopt}};
+  RunSummary s = goodRun();  // Jay arrives at 28.25
+  EXPECT_EQ(lines(e, s), Lines{});
+  s.robots[0].arrivalTime = 28.2500001;
+  EXPECT_EQ(lines(e, s), Lines{"arrives.Jay|arrival at or before 28.25 s|28.2500001 s"});
+  e.arrives[0] = ArrivalExpectSpec{"Jay", 35.0, 29.0};
+  s.robots[0].arrivalTime = 28.25;
+  EXPECT_EQ(lines(e, s), Lines{"arrives.Jay|arrival in [29, 35] s|28.25 s"});
+  e.arrives[0] = ArrivalExpectSpec{"Jay", std::nullopt, 20.0};
+  EXPECT_EQ(lines(e, s), Lines{});
+  s.robots[0].reachedGoal = false;
+  EXPECT_EQ(lines(e, s), Lines{"arrives.Jay|arrival at or after 20 s|none (did not arrive)"});
+  s.robots[0].unreachable = true;
+  EXPECT_EQ(lines(e, s), Lines{"arrives.Jay|arrival at or after 20 s|none (goal unreachable)"});
+  // no bound: it must just arrive
+  e.arrives[0] = ArrivalExpectSpec{"Jay", std::nullopt, std::nullopt};
+  EXPECT_EQ(lines(e, s), Lines{"arrives.Jay|arrival|none (goal unreachable)"});
+  EXPECT_EQ(lines(e, goodRun()), Lines{});
+}
+
+TEST(Expectations, WaitsForIsASetEquality) {
+  ExpectSpec e;
+  e.waitsFor = {WaitsForExpectSpec{"Jay", {"Stella", "Kim"}}};
+  RunSummary s = goodRun();
+  s.robots[0].waitsFor = {"Kim", "Stella"};  // any order
+  EXPECT_EQ(lines(e, s), Lines{});
+  s.robots[0].waitsFor = {"Stella"};  // one missing
+  EXPECT_EQ(lines(e, s), Lines{"waits_for.Jay|[Kim, Stella]|[Stella]"});
+  s.robots[0].waitsFor = {"Stella", "Kim", "Lee"};  // one too many (the over-report)
+  EXPECT_EQ(lines(e, s), Lines{"waits_for.Jay|[Kim, Stella]|[Kim, Lee, Stella]"});
+  // waits for nobody
+  e.waitsFor = {WaitsForExpectSpec{"Stella", {}}};
+  EXPECT_EQ(lines(e, s), Lines{});
+  s.robots[1].waitsFor = {"Jay"};
+  EXPECT_EQ(lines(e, s), Lines{"waits_for.Stella|[]|[Jay]"});
+}
+
+TEST(Expectations, DetoursCountOrRange) {
+  ExpectSpec e;
+  e.detours = {DetourExpectSpec{"Jay", 1, 1}};
+  RunSummary s = goodRun();
+  s.robots[0].detours = 1;
+  EXPECT_EQ(lines(e, s), Lines{});
+  s.robots[0].detours = 0;
+  EXPECT_EQ(lines(e, s), Lines{"detours.Jay|1|0"});
+  e.detours = {DetourExpectSpec{"Jay", 1, 3}};
+  for (int d : {1, 2, 3}) {
+    s.robots[0].detours = d;
+    EXPECT_EQ(lines(e, s), Lines{}) << d;
+  }
+  s.robots[0].detours = 4;
+  EXPECT_EQ(lines(e, s), Lines{"detours.Jay|in [1, 3]|4"});
+  e.detours = {DetourExpectSpec{"Stella", 0, 0}};
+  EXPECT_EQ(lines(e, s), Lines{});
+}
+
+TEST(Expectations, NewKindsInFixedOrderAndMissingRobots) {
+  ExpectSpec e;
+  e.status = "ok";
+  e.detours = {DetourExpectSpec{"Jay", 2, 2}, DetourExpectSpec{"Ghost", 0, 0}};
+  e.waitsFor = {WaitsForExpectSpec{"Jay", {"Stella"}}};
+  e.arrives = {ArrivalExpectSpec{"Stella", 30.0, std::nullopt}};
+  e.halts = {HaltExpectSpec{"Jay", std::nullopt, std::nullopt}};
+  RunSummary s = goodRun();
+  s.status = "timeout";
+  EXPECT_EQ(lines(e, s), (Lines{
+                             "status|ok|timeout",
+                             "halts[0]|a halt of Jay|no halts",
+                             "arrives.Stella|arrival at or before 30 s|30.5 s",
+                             "waits_for.Jay|[Stella]|[]",
+                             "detours.Jay|2|0",
+                             "detours.Ghost|present|missing",
+                         }));
+  EXPECT_EQ(text(checkExpectations(e, s)),
+            "  status: expected ok, got timeout\n"
+            "  halts[0]: expected a halt of Jay, got no halts\n"
+            "  arrives.Stella: expected arrival at or before 30 s, got 30.5 s\n"
+            "  waits_for.Jay: expected [Stella], got []\n"
+            "  detours.Jay: expected 2, got 0\n"
+            "  detours.Ghost: expected present, got missing\n");
 }
 
 // ---- JUnit ----------------------------------------------------------------------------------

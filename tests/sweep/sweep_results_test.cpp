@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <string>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_best.hpp"
@@ -66,6 +67,75 @@ TEST(SweepResults, CsvRoundTripsAndDropsTornLines) {
   EXPECT_EQ(resultsLine(f.rows[0]), resultsLine(a));
   EXPECT_THROW(readResults(path, resultsHeader({"other"})), InputError);
   std::remove(path.c_str());
+}
+
+TEST(SweepResults, PrintableTextEscapesControlBytesAndBadUtf8) {
+  EXPECT_EQ(printableText("plain, é ü"), "plain, é ü");
+  EXPECT_EQ(printableText(std::string("a\0b\x01\x7f", 5)), "a\\x00b\\x01\\x7f");
+  EXPECT_EQ(printableText("\xff\xfe ok \xc3"), "\\xff\\xfe ok \\xc3");
+  EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
+  EXPECT_EQ(printableText("back\\slash"), "back\\\\slash");
+  EXPECT_EQ(printableText("abcdefgh", 3), "abc...");
+}
+
+// results.csv of one parameter with a good row, then `bad` as line 3, then another good row
+std::string corruptResults(const std::string& name, const std::string& bad) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream out(path, std::ios::binary);
+  out << resultsHeader({"weights.turn"}) << "\n"
+      << resultsLine(row("w", {"0"}, 3)) << bad << "\n"
+      << resultsLine(row("w", {"2"}, 4));
+  return path;
+}
+
+std::string strictError(const std::string& path) {
+  try {
+    readResults(path, resultsHeader({"weights.turn"}), true);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
+  const std::string binary =
+      corruptResults("sweep_results_binary.csv", std::string("w,1,ok,3\0\x89PNG\x1b[2J", 14));
+  // tolerant (resume): the row is dropped and counted
+  const ResultsFile tolerant = readResults(binary, resultsHeader({"weights.turn"}));
+  EXPECT_EQ(tolerant.rows.size(), 2u);
+  EXPECT_EQ(tolerant.tornLines, 1u);
+  // strict (merge): an error at line 3, column 9 (the NUL), every unprintable byte escaped
+  const std::string e = strictError(binary);
+  EXPECT_EQ(e.rfind(binary + ":3:9: unprintable byte in \"w,1,ok,3\\x00\\x89PNG\\x1b[2J\"", 0), 0u)
+      << e;
+  for (const char c : e) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << e;
+  // a bad number: at the column where its field starts
+  EXPECT_EQ(strictError(corruptResults("sweep_results_number.csv", "w,1,ok,3.5,2,0,x1,0,0,0,17")),
+            ::testing::TempDir() +
+                "sweep_results_number.csv:3:16: performance_index: expected a number, found "
+                "\"x1\"");
+  EXPECT_EQ(strictError(corruptResults("sweep_results_fields.csv", "w,1,ok")),
+            ::testing::TempDir() + "sweep_results_fields.csv:3:1: has 3 fields, expected 11");
+  // a header of garbage: line 1, from the first byte that differs
+  const std::string header = ::testing::TempDir() + "sweep_results_header.csv";
+  std::ofstream(header, std::ios::binary) << "worl\x01\xfe\n";
+  try {
+    readResults(header, resultsHeader({"weights.turn"}));
+    ADD_FAILURE();
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what())
+                  .rfind(header + ":1:5: written by a different sweep or "
+                                  "corrupt (header \"worl\\x01\\xfe\"",
+                         0),
+              0u)
+        << error.what();
+  }
+  // an unterminated last line (a killed shard) is still only dropped
+  const std::string torn = ::testing::TempDir() + "sweep_results_torn.csv";
+  std::ofstream(torn, std::ios::binary) << resultsHeader({"weights.turn"}) << "\n"
+                                        << resultsLine(row("w", {"0"}, 3)) << "w,1,o";
+  EXPECT_EQ(readResults(torn, resultsHeader({"weights.turn"}), true).tornLines, 1u);
+  for (const std::string& p : {binary, header, torn}) std::remove(p.c_str());
 }
 
 TEST(SweepBest, IneligibleRunsNeverWinAndTiesGoToTheFirstRow) {

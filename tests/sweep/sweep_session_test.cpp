@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_session.hpp"
@@ -87,6 +90,85 @@ TEST(SweepSession, ResumeKeepsFinishedRunsAndFinishWritesSortedOutputs) {
   // another sweep in the same directory is refused
   const SweepSetup other = setupWith({"weights.turn=0,1"});
   EXPECT_THROW(resumeSweep(dir, other, planSweep(other)), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SweepSession, WorldNamesThatGiveTheSameFileNamesAreRejected) {
+  // `x y` and `x_y` both become best_x_y.yaml; `Tiny` and `tiny` are one file where the file
+  // system ignores case
+  for (const auto& [a, b] :
+       {std::pair<std::string, std::string>{"x y", "x_y"}, {"Tiny", "tiny"}, {"a/b", "a:b"}}) {
+    SweepSetup s = setupWith({"weights.turn=0"});
+    s.worlds = {{"one.yaml", a, kWorld, {}}, {"two.yaml", b, kWorld, {}}};
+    try {
+      planSweep(s);
+      ADD_FAILURE() << a << " / " << b << " accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("two.yaml"), std::string::npos) << what;
+      EXPECT_NE(what.find("one.yaml"), std::string::npos) << what;
+      EXPECT_NE(what.find("\"" + a + "\""), std::string::npos) << what;
+      EXPECT_NE(what.find("\"" + b + "\""), std::string::npos) << what;
+      EXPECT_NE(what.find("same output file names"), std::string::npos) << what;
+    }
+  }
+  // names that stay apart are fine
+  SweepSetup s = setupWith({"weights.turn=0"});
+  s.worlds = {{"one.yaml", "x-y", kWorld, {}}, {"two.yaml", "x_y", kWorld, {}}};
+  EXPECT_EQ(planSweep(s).runs.size(), 2u);
+}
+
+// a finished row for run `values` of world tiny (not simulated: only the keys matter here)
+RunResult fakeRow(const std::string& value) {
+  RunResult r;
+  r.run = {"tiny", {value}};
+  r.status = "ok";
+  r.makespan = 7.5;
+  return r;
+}
+
+TEST(SweepSession, ResumeRerunsAWorldWhoseInputFilesChanged) {
+  const std::string dir = ::testing::TempDir() + "sweep_session_inputs";
+  std::filesystem::remove_all(dir);
+  SweepSetup s = setupWith({"coordination.idle=0,1"});
+  s.worlds[0].inputs = {{"map", "maps/a.map", "00000000000000aa"}};
+  const SweepPlan plan = planSweep(s);
+  ASSERT_TRUE(resumeSweep(dir, s, plan).empty());
+  {
+    ResultsAppender appender(dir);
+    appender.append(fakeRow("0"));
+    appender.append(fakeRow("1"));
+  }
+  // the same contents: both runs are kept, nothing noted
+  std::vector<std::string> notes;
+  EXPECT_EQ(resumeSweep(dir, s, plan, nullptr, &notes).size(), 2u);
+  EXPECT_TRUE(notes.empty());
+  EXPECT_NE(readFile(dir + "/sweep.json").find("00000000000000aa"), std::string::npos);
+  // the map was edited (same path, other bytes): none of the world's runs count as done
+  SweepSetup edited = s;
+  edited.worlds[0].inputs[0].hash = "00000000000000bb";
+  std::size_t dropped = 0;
+  EXPECT_TRUE(resumeSweep(dir, edited, plan, &dropped, &notes).empty());
+  EXPECT_EQ(dropped, 0u);  // not torn or foreign lines: stale runs, said so in the note
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "tiny.yaml: maps/a.map changed since the runs in " + dir +
+                          "; its 2 earlier runs are run again");
+  EXPECT_EQ(readFile(dir + "/results.csv"), resultsHeader(plan.paramNames) + "\n");
+  // sweep.json now records the new contents; the next resume keeps what runs from here
+  EXPECT_NE(readFile(dir + "/sweep.json").find("00000000000000bb"), std::string::npos);
+  {
+    ResultsAppender appender(dir);
+    appender.append(fakeRow("0"));
+  }
+  notes.clear();
+  EXPECT_EQ(resumeSweep(dir, edited, plan, nullptr, &notes).size(), 1u);
+  EXPECT_TRUE(notes.empty());
+  // a manifest of a sweep written before hashes (no inputs) does not count as the same
+  SweepSetup unhashed = s;
+  unhashed.worlds[0].inputs.clear();
+  EXPECT_FALSE(sameSweep(s, unhashed));
+  EXPECT_FALSE(sameSweep(s, edited));
+  EXPECT_TRUE(sameSweep(edited, readManifest(dir + "/sweep.json")));
   std::filesystem::remove_all(dir);
 }
 

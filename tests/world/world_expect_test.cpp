@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
@@ -242,6 +243,129 @@ TEST(WorldExpect, WrongShapes) {
             "inline.yaml:5:24: expect.robots.Jay: expected a map, found true");
   EXPECT_EQ(errorOf(kTwoRobots + "expect: {robots: {[Jay]: {}}}\n"),
             "inline.yaml:5:19: expect.robots: expected a key name, found a list of 1 value");
+}
+
+// ---- halts, arrives, waits_for, detours -----------------------------------------------------
+
+TEST(WorldExpect, HaltsArrivesWaitsForDetours) {
+  const WorldSpec w =
+      parseWorld(kTwoRobots +
+                     "expect:\n"
+                     "  halts:\n"
+                     "    - {robot: Stella, from: [8.5, 9.5], duration: [0.5, 1.5]}\n"
+                     "    - {robot: Jay, duration: [0, 0]}\n"
+                     "    - {robot: Jay}\n"
+                     "  arrives: {robot: Jay, before: 25}\n"
+                     "  waits_for: {Jay: [Stella], Stella: []}\n"
+                     "  detours: {Jay: 1, Stella: [0, 2]}\n",
+                 "inline.yaml");
+  const ExpectSpec& e = w.expect;
+  ASSERT_EQ(e.halts.size(), 3u);
+  EXPECT_EQ(e.halts[0].robot, "Stella");
+  ASSERT_TRUE(e.halts[0].from && e.halts[0].duration);
+  EXPECT_EQ(e.halts[0].from->lo, 8.5);
+  EXPECT_EQ(e.halts[0].from->hi, 9.5);
+  EXPECT_EQ(e.halts[0].duration->lo, 0.5);
+  EXPECT_EQ(e.halts[0].duration->hi, 1.5);
+  EXPECT_EQ(e.halts[1].robot, "Jay");
+  EXPECT_FALSE(e.halts[1].from);
+  ASSERT_TRUE(e.halts[1].duration);
+  EXPECT_EQ(e.halts[1].duration->hi, 0.0);
+  EXPECT_FALSE(e.halts[2].from || e.halts[2].duration);
+  ASSERT_EQ(e.arrives.size(), 1u);
+  EXPECT_EQ(e.arrives[0].robot, "Jay");
+  EXPECT_EQ(e.arrives[0].before, 25.0);
+  EXPECT_FALSE(e.arrives[0].after);
+  ASSERT_EQ(e.waitsFor.size(), 2u);
+  EXPECT_EQ(e.waitsFor[0].robot, "Jay");
+  EXPECT_EQ(e.waitsFor[0].robots, std::vector<std::string>{"Stella"});
+  EXPECT_EQ(e.waitsFor[1].robot, "Stella");
+  EXPECT_TRUE(e.waitsFor[1].robots.empty());
+  ASSERT_EQ(e.detours.size(), 2u);
+  EXPECT_EQ(e.detours[0].robot, "Jay");
+  EXPECT_EQ(e.detours[0].min, 1);
+  EXPECT_EQ(e.detours[0].max, 1);
+  EXPECT_EQ(e.detours[1].robot, "Stella");
+  EXPECT_EQ(e.detours[1].min, 0);
+  EXPECT_EQ(e.detours[1].max, 2);
+}
+
+TEST(WorldExpect, ArrivesAsAListAndHaltAsOneMap) {
+  const WorldSpec w =
+      parseWorld(kTwoRobots +
+                     "expect:\n"
+                     "  arrives: [{robot: Jay, after: 10, before: 25}, {robot: Stella, after: 5}]\n"
+                     "  halts: {robot: Stella, from: [9, 9]}\n",
+                 "inline.yaml");
+  ASSERT_EQ(w.expect.arrives.size(), 2u);
+  EXPECT_EQ(w.expect.arrives[0].after, 10.0);
+  EXPECT_EQ(w.expect.arrives[0].before, 25.0);
+  EXPECT_EQ(w.expect.arrives[1].robot, "Stella");
+  EXPECT_EQ(w.expect.arrives[1].after, 5.0);
+  EXPECT_FALSE(w.expect.arrives[1].before);
+  ASSERT_EQ(w.expect.halts.size(), 1u);
+  EXPECT_EQ(w.expect.halts[0].from->lo, 9.0);
+  EXPECT_EQ(w.expect.halts[0].from->hi, 9.0);
+}
+
+TEST(WorldExpect, NewKindsRejectUnknownRobots) {
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Stela, from: [1, 2]}]\n"),
+            "inline.yaml:6:20: expect.halts[0].robot: no robot named \"Stela\" (did you mean "
+            "\"Stella\"?)");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Kim, before: 25}\n"),
+            "inline.yaml:6:21: expect.arrives.robot: no robot named \"Kim\"");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jya: [Stella]}\n"),
+            "inline.yaml:6:15: expect.waits_for.Jya: no robot named \"Jya\" (did you mean "
+            "\"Jay\"?)");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: [Stella, Stela]}\n"),
+            "inline.yaml:6:29: expect.waits_for.Jay[1]: no robot named \"Stela\" (did you mean "
+            "\"Stella\"?)");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  detours: {Jim: 1}\n"),
+            "inline.yaml:6:13: expect.detours.Jim: no robot named \"Jim\" (did you mean "
+            "\"Jay\"?)");
+}
+
+TEST(WorldExpect, NewKindsRejectBadRanges) {
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, from: [9.5, 8.5]}]\n"),
+            "inline.yaml:6:31: expect.halts[0].from: the range is empty: lo = 9.5 is greater "
+            "than hi = 8.5");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, duration: [1]}]\n"),
+            "inline.yaml:6:35: expect.halts[0].duration: expected a range [lo, hi] of two "
+            "numbers, found a list of 1 value");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, duration: 1.5}]\n"),
+            "inline.yaml:6:35: expect.halts[0].duration: expected a range [lo, hi] of two "
+            "numbers, found 1.5");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, from: [-1, 2]}]\n"),
+            "inline.yaml:6:32: expect.halts[0].from[0]: must be a finite number >= 0 and <= "
+            "10000000, found -1");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{from: [1, 2]}]\n"),
+            "inline.yaml:6:12: expect.halts[0]: missing required key \"robot\"");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, form: [1, 2]}]\n"),
+            "inline.yaml:6:12: expect.halts[0]: unknown key \"form\" (did you mean \"from\"?)");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Jay, after: 30, before: 25}\n"),
+            "inline.yaml:6:33: expect.arrives.after: 30 is greater than before (25)");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Jay, before: -1}\n"),
+            "inline.yaml:6:34: expect.arrives.before: must be a finite number >= 0 and <= "
+            "10000000, found -1");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  detours: {Jay: [3, 1]}\n"),
+            "inline.yaml:6:18: expect.detours.Jay: the range is empty: min = 3 is greater than "
+            "max = 1");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  detours: {Jay: -1}\n"),
+            "inline.yaml:6:18: expect.detours.Jay: must be an integer in 0..1000000000, found -1");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  detours: {Jay: [1, 2, 3]}\n"),
+            "inline.yaml:6:18: expect.detours.Jay: expected a count or a range [min, max] of two "
+            "integers, found a list of 3 values");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: Stella}\n"),
+            "inline.yaml:6:19: expect.waits_for.Jay: expected a list of robot names, found the "
+            "string \"Stella\"");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: [Jay]}\n"),
+            "inline.yaml:6:20: expect.waits_for.Jay[0]: a robot cannot wait for itself");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: [Stella, Stella]}\n"),
+            "inline.yaml:6:28: expect.waits_for.Jay[1]: \"Stella\" is listed twice");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: [Jay]\n"),
+            "inline.yaml:6:14: expect.waits_for: expected a map, found a list of 1 value");
+  EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halt: []\n"),
+            "inline.yaml:6:3: expect: unknown key \"halt\" (did you mean \"halts\"?)");
 }
 
 }  // namespace

@@ -12,7 +12,8 @@
 namespace fleet {
 
 /// Every expectation of `expect` that `summary` does not meet, in a fixed order (status,
-/// all_arrive, makespan, contacts, then robots in file order, fields in declaration order).
+/// all_arrive, makespan, contacts, then robots in file order, fields in declaration order,
+/// then halts, arrives, waits_for and detours, each in file order).
 std::vector<ExpectationFailure> checkExpectations(const ExpectSpec& expect,
                                                   const RunSummary& summary);
 

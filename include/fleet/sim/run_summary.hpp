@@ -23,6 +23,7 @@ struct RobotSummary {
   double pathLength = 0.0;          ///< cells actually travelled
   double idleTime = 0.0;            ///< seconds halted before arriving
   int replans = 0;                  ///< D* repairs after sensed changes
+  int detours = 0;                  ///< coordination rounds whose adopted plan took it off its own path
   std::vector<HaltInterval> halts;  ///< when it halted
   /// Whom its latest planned waits yield to: the robots of its group it would have met had
   /// nobody waited (empty when it was not told to wait).

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fleet {
@@ -68,8 +69,14 @@ struct ResultsFile {
   std::vector<RunResult> rows;  ///< its complete rows, in file order
   std::size_t tornLines = 0;    ///< incomplete or malformed lines dropped (a killed sweep)
 };
-/// Reads results.csv; throws InputError naming the file if its header is not `header`.
-ResultsFile readResults(const std::string& path, const std::string& header);
+/// Reads results.csv; throws InputError (file, line, column; unprintable bytes escaped) if its
+/// header is not `header`. Malformed lines are dropped and counted (a killed sweep's torn
+/// lines) unless `strict`: then any malformed line but an unterminated last one is an
+/// InputError at its line and column.
+ResultsFile readResults(const std::string& path, const std::string& header, bool strict = false);
+/// `text` for messages: control bytes and invalid UTF-8 as `\xNN`, `\` as `\\`, cut to
+/// `maxBytes` bytes of input (then `...`).
+std::string printableText(std::string_view text, std::size_t maxBytes = 80);
 /// Reads timings.csv into wall seconds by run key; tolerates torn lines; empty if absent.
 std::map<std::string, double> readTimings(const std::string& path,
                                           const std::vector<std::string>& paramNames);

@@ -14,15 +14,32 @@
 
 namespace fleet {
 
-/// A world file taking part in a sweep.
-struct SweepWorld {
-  std::string path;  ///< as given on the command line
-  std::string name;  ///< the world's name (key of its runs)
-  std::string text;  ///< the file's YAML text
+/// A file a world reads besides its own YAML (its MovingAI map, heightmap or scenario).
+struct SweepInput {
+  std::string role;  ///< `map`, `heightmap` or `scenario`
+  std::string path;  ///< resolved path, as the loader opened it
+  std::string hash;  ///< contentHash of its bytes when the sweep started
 };
 
-/// Reads and validates a world file; throws InputError (file:line:col: field: message).
+/// A world file taking part in a sweep.
+struct SweepWorld {
+  std::string path;                ///< as given on the command line
+  std::string name;                ///< the world's name (key of its runs)
+  std::string text;                ///< the file's YAML text
+  std::vector<SweepInput> inputs;  ///< the other files it reads, in role order
+};
+
+/// The files `spec` reads besides its YAML, with their content hashes (map, heightmap,
+/// scenario; those it does not use are left out).
+std::vector<SweepInput> worldInputs(const WorldSpec& spec);
+
+/// Reads and validates a world file and hashes the files it reads; throws InputError
+/// (file:line:col: field: message).
 SweepWorld loadSweepWorld(const std::string& path, const WorldLoadOptions& options);
+
+/// True when two worlds read the same contents (their inputs have the same roles and hashes;
+/// the paths may differ).
+bool sameInputs(const std::vector<SweepInput>& a, const std::vector<SweepInput>& b);
 
 /// The overrides of one configuration.
 std::vector<WorldOverride> sweepOverrides(const std::vector<std::string>& paramNames,

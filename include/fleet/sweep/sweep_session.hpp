@@ -36,7 +36,8 @@ struct SweepPlan {
 };
 
 /// Expands the grid over the worlds, sorts it and takes the shard. Throws InputError for two
-/// worlds with the same name, a parameter given twice, or an unknown --metric.
+/// worlds with the same name or with names that give the same output file names (fileSafe,
+/// compared ignoring case), a parameter given twice, or an unknown --metric.
 SweepPlan planSweep(const SweepSetup& setup);
 
 /// Applies every value of every parameter, then every configuration, to every world and
@@ -45,11 +46,14 @@ SweepPlan planSweep(const SweepSetup& setup);
 void checkSweep(const SweepSetup& setup, const SweepPlan& plan, const WorldLoadOptions& options);
 
 /// The finished runs kept from an earlier, interrupted run of the same sweep in `dir`
-/// (results.csv rows of runs in the plan, each once; torn lines dropped); rewrites
-/// results.csv and timings.csv atomically to hold just those. Throws InputError if `dir`
-/// holds a different sweep (another header, other worlds or parameters in sweep.json).
+/// (results.csv rows of runs in the plan, each once; torn lines dropped; rows of a world
+/// whose map, heightmap or scenario contents changed since, by sweep.json's hashes, dropped
+/// and one line per such world added to `notes`); rewrites results.csv, timings.csv and
+/// sweep.json atomically to hold just those. Throws InputError if `dir` holds a different
+/// sweep (another header, other worlds or parameters in sweep.json).
 std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& setup,
-                                   const SweepPlan& plan, std::size_t* droppedLines = nullptr);
+                                   const SweepPlan& plan, std::size_t* droppedLines = nullptr,
+                                   std::vector<std::string>* notes = nullptr);
 
 /// Appends rows to DIR/results.csv and DIR/timings.csv as runs finish, each line flushed at
 /// once (a killed sweep loses only the runs in flight). Thread-safe.
@@ -86,7 +90,8 @@ SweepOutcome finishSweep(const std::string& dir, const SweepSetup& setup,
 std::string manifestJson(const SweepSetup& setup, const SweepPlan& plan);
 /// Reads DIR/sweep.json back; throws InputError naming the file.
 SweepSetup readManifest(const std::string& path);
-/// True when two setups describe the same sweep (worlds, parameters, samples, seed).
+/// True when two setups describe the same sweep (worlds with the contents of the files they
+/// read, parameters, samples, seed).
 bool sameSweep(const SweepSetup& a, const SweepSetup& b);
 
 /// A file name part for a world name: letters, digits, `-`, `_` and `.` kept, others `_`.

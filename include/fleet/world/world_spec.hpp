@@ -57,6 +57,39 @@ struct RobotExpectSpec {
   std::optional<int> maxReplans;         ///< `max_replans`
 };
 
+/// A closed interval [lo, hi] of an expectation (`[lo, hi]` in the file, lo <= hi).
+struct ExpectRange {
+  double lo = 0.0;  ///< lower bound, inclusive
+  double hi = 0.0;  ///< upper bound, inclusive
+};
+
+/// `expect.halts[i]`: the robot has a halt starting within `from` and lasting within `duration`.
+struct HaltExpectSpec {
+  std::string robot;                    ///< robot name (must exist)
+  std::optional<ExpectRange> from;      ///< `from`: start time, seconds (unset: any)
+  std::optional<ExpectRange> duration;  ///< `duration`: seconds (unset: any)
+};
+
+/// `expect.arrives`: the robot reaches its goal, at a time within [after, before].
+struct ArrivalExpectSpec {
+  std::string robot;             ///< robot name (must exist)
+  std::optional<double> before;  ///< `before`: arrival time at most this, seconds
+  std::optional<double> after;   ///< `after`: arrival time at least this, seconds
+};
+
+/// `expect.waits_for.NAME`: the robot's summary `waits_for` holds exactly these robots.
+struct WaitsForExpectSpec {
+  std::string robot;                ///< robot name (must exist)
+  std::vector<std::string> robots;  ///< the robots it yields to (any order; empty: nobody)
+};
+
+/// `expect.detours.NAME`: the robot's summary `detours` count lies in [min, max].
+struct DetourExpectSpec {
+  std::string robot;  ///< robot name (must exist)
+  int min = 0;        ///< at least this many
+  int max = 0;        ///< at most this many
+};
+
 /// A world's regression expectations (`expect:`), checked by `fleet run --check`.
 struct ExpectSpec {
   bool present = false;                         ///< true when the world has an `expect:` block
@@ -66,6 +99,10 @@ struct ExpectSpec {
   std::optional<int> maxRobotRobotContacts;     ///< `robot_robot_contacts` (at most)
   std::optional<int> maxRobotObstacleContacts;  ///< `robot_obstacle_contacts` (at most)
   std::vector<RobotExpectSpec> robots;          ///< per-robot expectations, in file order
+  std::vector<HaltExpectSpec> halts;            ///< `halts`, in file order
+  std::vector<ArrivalExpectSpec> arrives;       ///< `arrives`, in file order
+  std::vector<WaitsForExpectSpec> waitsFor;     ///< `waits_for`, in file order
+  std::vector<DetourExpectSpec> detours;        ///< `detours`, in file order
 };
 
 /// Frame output settings.
@@ -107,6 +144,7 @@ struct WorldSpec {
   std::string sourcePath;               ///< file it was loaded from
   std::string mapPath;                  ///< resolved MovingAI map path, empty if none
   std::string heightmapPath;            ///< resolved terrain.heightmap.png path, empty if none
+  std::string scenarioPath;             ///< resolved MovingAI .scen path, empty if none
   double cellSize = 1.0;                ///< metres per cell, > 0
   Grid<std::uint8_t> blocked;           ///< prior map: 1 where the map or `obstacles` block a cell
   std::vector<ObstacleSpec> obstacles;  ///< listed static obstacles (prior map)
