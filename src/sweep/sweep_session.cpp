@@ -290,10 +290,10 @@ SweepSetup readManifest(const std::string& path) {
                        {}};
       // sweeps written before input hashes have none: a world with inputs then differs
       if (w.contains("inputs"))
-        for (const Json& in : w.at("inputs"))
-          world.inputs.push_back({in.at("role").get<std::string>(),
-                                  in.at("path").get<std::string>(),
-                                  in.at("hash").get<std::string>()});
+        for (const Json& input : w.at("inputs"))
+          world.inputs.push_back({input.at("role").get<std::string>(),
+                                  input.at("path").get<std::string>(),
+                                  input.at("hash").get<std::string>()});
       s.worlds.push_back(std::move(world));
     }
     for (const Json& p : m.at("params")) {

@@ -99,7 +99,7 @@ std::string strictError(const std::string& path) {
 
 TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
   const std::string binary =
-      corruptResults("sweep_results_binary.csv", std::string("w,1,ok,3\0\x89PNG\x1b[2J", 14));
+      corruptResults("sweep_results_binary.csv", std::string("w,1,ok,3\0\x89PNG\x1b[2J", 17));
   // tolerant (resume): the row is dropped and counted
   const ResultsFile tolerant = readResults(binary, resultsHeader({"weights.turn"}));
   EXPECT_EQ(tolerant.rows.size(), 2u);

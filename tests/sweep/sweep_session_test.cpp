@@ -24,7 +24,7 @@ robots:
 
 SweepSetup setupWith(const std::vector<std::string>& params) {
   SweepSetup s;
-  s.worlds.push_back({"tiny.yaml", "tiny", kWorld});
+  s.worlds.push_back({"tiny.yaml", "tiny", kWorld, {}});
   for (const std::string& p : params) s.params.push_back(parseSweepParam(p));
   return s;
 }
@@ -36,7 +36,7 @@ std::string readFile(const std::string& path) {
 
 TEST(SweepSession, PlanSizeIsTheGridAndShardsSplitIt) {
   SweepSetup s = setupWith({"weights.turn=0:1:0.5", "coordination.idle=0,2"});
-  s.worlds.push_back({"other.yaml", "other", kWorld});
+  s.worlds.push_back({"other.yaml", "other", kWorld, {}});
   EXPECT_EQ(planSweep(s).runs.size(), 12u);
   s.shard = parseShard("2/5");
   const SweepPlan p = planSweep(s);

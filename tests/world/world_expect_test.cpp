@@ -310,10 +310,10 @@ TEST(WorldExpect, ArrivesAsAListAndHaltAsOneMap) {
 
 TEST(WorldExpect, NewKindsRejectUnknownRobots) {
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Stela, from: [1, 2]}]\n"),
-            "inline.yaml:6:20: expect.halts[0].robot: no robot named \"Stela\" (did you mean "
+            "inline.yaml:6:19: expect.halts[0].robot: no robot named \"Stela\" (did you mean "
             "\"Stella\"?)");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Kim, before: 25}\n"),
-            "inline.yaml:6:21: expect.arrives.robot: no robot named \"Kim\"");
+            "inline.yaml:6:20: expect.arrives.robot: no robot named \"Kim\"");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jya: [Stella]}\n"),
             "inline.yaml:6:15: expect.waits_for.Jya: no robot named \"Jya\" (did you mean "
             "\"Jay\"?)");
@@ -327,25 +327,25 @@ TEST(WorldExpect, NewKindsRejectUnknownRobots) {
 
 TEST(WorldExpect, NewKindsRejectBadRanges) {
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, from: [9.5, 8.5]}]\n"),
-            "inline.yaml:6:31: expect.halts[0].from: the range is empty: lo = 9.5 is greater "
+            "inline.yaml:6:30: expect.halts[0].from: the range is empty: lo = 9.5 is greater "
             "than hi = 8.5");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, duration: [1]}]\n"),
-            "inline.yaml:6:35: expect.halts[0].duration: expected a range [lo, hi] of two "
+            "inline.yaml:6:34: expect.halts[0].duration: expected a range [lo, hi] of two "
             "numbers, found a list of 1 value");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, duration: 1.5}]\n"),
-            "inline.yaml:6:35: expect.halts[0].duration: expected a range [lo, hi] of two "
+            "inline.yaml:6:34: expect.halts[0].duration: expected a range [lo, hi] of two "
             "numbers, found 1.5");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, from: [-1, 2]}]\n"),
-            "inline.yaml:6:32: expect.halts[0].from[0]: must be a finite number >= 0 and <= "
+            "inline.yaml:6:31: expect.halts[0].from[0]: must be a finite number >= 0 and <= "
             "10000000, found -1");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{from: [1, 2]}]\n"),
-            "inline.yaml:6:12: expect.halts[0]: missing required key \"robot\"");
+            "inline.yaml:6:11: expect.halts[0]: missing required key \"robot\"");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halts: [{robot: Jay, form: [1, 2]}]\n"),
-            "inline.yaml:6:12: expect.halts[0]: unknown key \"form\" (did you mean \"from\"?)");
+            "inline.yaml:6:24: expect.halts[0]: unknown key \"form\" (did you mean \"from\"?)");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Jay, after: 30, before: 25}\n"),
-            "inline.yaml:6:33: expect.arrives.after: 30 is greater than before (25)");
+            "inline.yaml:6:32: expect.arrives.after: 30 is greater than before (25)");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  arrives: {robot: Jay, before: -1}\n"),
-            "inline.yaml:6:34: expect.arrives.before: must be a finite number >= 0 and <= "
+            "inline.yaml:6:33: expect.arrives.before: must be a finite number >= 0 and <= "
             "10000000, found -1");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  detours: {Jay: [3, 1]}\n"),
             "inline.yaml:6:18: expect.detours.Jay: the range is empty: min = 3 is greater than "
@@ -356,12 +356,12 @@ TEST(WorldExpect, NewKindsRejectBadRanges) {
             "inline.yaml:6:18: expect.detours.Jay: expected a count or a range [min, max] of two "
             "integers, found a list of 3 values");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: Stella}\n"),
-            "inline.yaml:6:19: expect.waits_for.Jay: expected a list of robot names, found the "
-            "string \"Stella\"");
+            "inline.yaml:6:20: expect.waits_for.Jay: expected a list of robot names, found "
+            "\"Stella\"");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: [Jay]}\n"),
-            "inline.yaml:6:20: expect.waits_for.Jay[0]: a robot cannot wait for itself");
+            "inline.yaml:6:21: expect.waits_for.Jay[0]: a robot cannot wait for itself");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: {Jay: [Stella, Stella]}\n"),
-            "inline.yaml:6:28: expect.waits_for.Jay[1]: \"Stella\" is listed twice");
+            "inline.yaml:6:29: expect.waits_for.Jay[1]: \"Stella\" is listed twice");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  waits_for: [Jay]\n"),
             "inline.yaml:6:14: expect.waits_for: expected a map, found a list of 1 value");
   EXPECT_EQ(errorOf(kTwoRobots + "expect:\n  halt: []\n"),
