@@ -67,8 +67,8 @@ SweepPlan planSweep(const SweepSetup& setup) {
   for (const SweepWorld& w : setup.worlds) {
     const auto [it, fresh] = worldPaths.emplace(w.name, w.path);
     if (!fresh)
-      optionError(w.path, "has the same world name \"" + w.name + "\" as " + it->second +
-                              " (runs are keyed by world name)");
+      optionError(w.path, "has the same world name \"" + printableText(w.name) + "\" as " +
+                              it->second + " (runs are keyed by world name)");
   }
   // world names become file names (best_<world>.yaml, plots/<world>_<metric>.png): two names
   // that the sanitising or a case-insensitive file system makes one would overwrite each other

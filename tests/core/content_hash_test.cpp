@@ -3,6 +3,7 @@
 #include "fleet/core/content_hash.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -22,7 +23,8 @@ TEST(ContentHash, Fnv1aReferenceValues) {
 }
 
 TEST(ContentHash, FilesByTheirBytes) {
-  const std::string path = ::testing::TempDir() + "content_hash_test.map";
+  const std::string path =
+      ::testing::TempDir() + "content_hash_test_" + std::to_string(getpid()) + ".map";
   std::ofstream(path, std::ios::binary) << "foobar";
   EXPECT_EQ(contentHash(path), "85944171f73967e8");
   // one byte more than the 64 KiB read buffer, and a NUL inside

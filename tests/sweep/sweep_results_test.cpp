@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -80,7 +82,7 @@ TEST(SweepResults, PrintableTextEscapesControlBytesAndBadUtf8) {
 
 // results.csv of one parameter with a good row, then `bad` as line 3, then another good row
 std::string corruptResults(const std::string& name, const std::string& bad) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
   std::ofstream out(path, std::ios::binary);
   out << resultsHeader({"weights.turn"}) << "\n"
       << resultsLine(row("w", {"0"}, 3)) << bad << "\n"
@@ -114,10 +116,10 @@ TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
             ::testing::TempDir() +
                 "sweep_results_number.csv:3:16: performance_index: expected a number, found "
                 "\"x1\"");
-  EXPECT_EQ(strictError(corruptResults("sweep_results_fields.csv", "w,1,ok")),
-            ::testing::TempDir() + "sweep_results_fields.csv:3:1: has 3 fields, expected 11");
+  const std::string fields = corruptResults("sweep_results_fields.csv", "w,1,ok");
+  EXPECT_EQ(strictError(fields), fields + ":3:1: has 3 fields, expected 11");
   // a header of garbage: line 1, from the first byte that differs
-  const std::string header = ::testing::TempDir() + "sweep_results_header.csv";
+  const std::string header = corruptResults("sweep_results_header.csv", "");
   std::ofstream(header, std::ios::binary) << "worl\x01\xfe\n";
   try {
     readResults(header, resultsHeader({"weights.turn"}));
@@ -131,11 +133,11 @@ TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
         << error.what();
   }
   // an unterminated last line (a killed shard) is still only dropped
-  const std::string torn = ::testing::TempDir() + "sweep_results_torn.csv";
+  const std::string torn = corruptResults("sweep_results_torn.csv", "");
   std::ofstream(torn, std::ios::binary) << resultsHeader({"weights.turn"}) << "\n"
                                         << resultsLine(row("w", {"0"}, 3)) << "w,1,o";
   EXPECT_EQ(readResults(torn, resultsHeader({"weights.turn"}), true).tornLines, 1u);
-  for (const std::string& p : {binary, header, torn}) std::remove(p.c_str());
+  for (const std::string& p : {binary, number, fields, header, torn}) std::remove(p.c_str());
 }
 
 TEST(SweepBest, IneligibleRunsNeverWinAndTiesGoToTheFirstRow) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -128,7 +130,7 @@ RunResult fakeRow(const std::string& value) {
 }
 
 TEST(SweepSession, ResumeRerunsAWorldWhoseInputFilesChanged) {
-  const std::string dir = ::testing::TempDir() + "sweep_session_inputs";
+  const std::string dir = ::testing::TempDir() + "sweep_session_inputs_" + std::to_string(getpid());
   std::filesystem::remove_all(dir);
   SweepSetup s = setupWith({"coordination.idle=0,1"});
   s.worlds[0].inputs = {{"map", "maps/a.map", "00000000000000aa"}};
