@@ -112,10 +112,10 @@ TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
       << e;
   for (const char c : e) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << e;
   // a bad number: at the column where its field starts
-  EXPECT_EQ(strictError(corruptResults("sweep_results_number.csv", "w,1,ok,3.5,2,0,x1,0,0,0,17")),
-            ::testing::TempDir() +
-                "sweep_results_number.csv:3:16: performance_index: expected a number, found "
-                "\"x1\"");
+  const std::string number =
+      corruptResults("sweep_results_number.csv", "w,1,ok,3.5,2,0,x1,0,0,0,17");
+  EXPECT_EQ(strictError(number),
+            number + ":3:16: performance_index: expected a number, found \"x1\"");
   const std::string fields = corruptResults("sweep_results_fields.csv", "w,1,ok");
   EXPECT_EQ(strictError(fields), fields + ":3:1: has 3 fields, expected 11");
   // a header of garbage: line 1, from the first byte that differs
