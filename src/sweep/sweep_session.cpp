@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "fleet/core/content_hash.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_overrides.hpp"
 
@@ -47,7 +48,13 @@ std::string fileSafe(const std::string& name) {
   for (const char c : name)
     out +=
         (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  return out.empty() ? "_" : out;
+  if (out.empty()) return "_";
+  // a long name keeps its start and gets a hash of the whole name: best_<world>.yaml and
+  // plots/<world>_<metric>.png stay far below the 255-byte file name limit
+  constexpr std::size_t kMaxFileSafe = 96;
+  if (out.size() > kMaxFileSafe)
+    out = out.substr(0, kMaxFileSafe - 17) + "-" + hex64(fnv1a64(name));
+  return out;
 }
 
 SweepPlan planSweep(const SweepSetup& setup) {

@@ -198,5 +198,16 @@ TEST(SweepSession, AWorldsInputsAreItsMapAndScenarioWithTheirContentHashes) {
   std::remove(world.c_str());
 }
 
+TEST(SweepSession, FileSafeNamesStayShortAndApart) {
+  EXPECT_EQ(fileSafe("x y/../z"), "x_y_.._z");
+  EXPECT_EQ(fileSafe(""), "_");
+  const std::string a(300, 'a');
+  const std::string b = std::string(299, 'a') + "b";
+  EXPECT_EQ(fileSafe(a).size(), 96u);
+  EXPECT_EQ(fileSafe(a).substr(0, 80), std::string(79, 'a') + "-");
+  EXPECT_NE(fileSafe(a), fileSafe(b));                              // the hash tells them apart
+  EXPECT_EQ(fileSafe(std::string(96, 'c')), std::string(96, 'c'));  // at the limit: as is
+}
+
 }  // namespace
 }  // namespace fleet

@@ -94,7 +94,8 @@ SweepSetup readManifest(const std::string& path);
 /// read, parameters, samples, seed).
 bool sameSweep(const SweepSetup& a, const SweepSetup& b);
 
-/// A file name part for a world name: letters, digits, `-`, `_` and `.` kept, others `_`.
+/// A file name part for a world name: letters, digits, `-`, `_` and `.` kept, others `_`; a
+/// result over 96 bytes is cut to 79 and gets `-` and the name's FNV-1a 64 hash (16 hex).
 std::string fileSafe(const std::string& name);
 
 }  // namespace fleet
