@@ -1,5 +1,7 @@
 #include "fleet/core/content_hash.hpp"
 
+#include "fleet/core/diagnostic.hpp"
+
 #include <sys/stat.h>
 
 #include <array>
@@ -115,6 +117,17 @@ std::string sha256OfFile(const std::string& path) {
   std::fclose(f);
   if (failed) throw std::runtime_error(path + ": cannot hash: read error");
   return h.hex();
+}
+
+std::string contentHash(const std::string& path) {
+  try {
+    return sha256OfFile(path);
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    const std::string prefix = path + ": cannot hash: ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw InputError(Diagnostic{{path, 0, 0}, "", why});
+  }
 }
 
 }  // namespace fleet

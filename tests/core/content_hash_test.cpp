@@ -1,10 +1,13 @@
 #include "fleet/core/content_hash.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <string>
 
+#include "fleet/core/diagnostic.hpp"
 #include "fleet/core/safe_file_name.hpp"
 
 namespace fleet {
@@ -60,6 +63,27 @@ TEST(SafeFileName, SafeNamesAreKeptOthersSanitisedWithAHash) {
   // non-ASCII bytes are replaced (the hash keeps names apart)
   EXPECT_NE(safeFileName("Jäy"), safeFileName("Jöy"));
   EXPECT_EQ(safeFileName("J\xc3\xa4y").rfind("J__y-", 0), 0u);
+}
+
+TEST(ContentHash, InputFilesByTheirBytesOrAnInputError) {
+  const std::string path =
+      ::testing::TempDir() + "content_hash_test_" + std::to_string(getpid()) + ".map";
+  std::ofstream(path, std::ios::binary) << "abc";
+  EXPECT_EQ(contentHash(path), sha256Hex("abc"));
+  // one byte more than the 64 KiB read buffer, and a NUL inside
+  std::string big(65537, 'x');
+  big[100] = '\0';
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << big;
+  EXPECT_EQ(contentHash(path), sha256Hex(big));
+  std::remove(path.c_str());
+  EXPECT_THROW(contentHash(::testing::TempDir() + "content_hash_missing.map"), InputError);
+  EXPECT_THROW(contentHash(::testing::TempDir()), InputError);  // a directory
+  try {
+    contentHash("/dev/zero");  // would never end if read
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: not a regular file");
+  }
 }
 
 }  // namespace
