@@ -15,6 +15,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/planning/grid_planner.hpp"
 #include "fleet/world/movingai.hpp"
+#include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet::app {
@@ -97,22 +98,11 @@ Cell mapCell(const std::string& text, const std::string& option, const Frame& fr
 // `fleet plan --map M --scen S`: one CSV row per scenario query
 int planScenarios(const PlanOptions& o) {
   const MovingAiMap map = loadMovingAiMap(o.map);
-  const auto queries = loadMovingAiScenarios(o.scen);
-  const int w = map.blocked.width();
+  const MovingAiScenarioFile scen = loadMovingAiScenarioFile(o.scen);
+  const std::vector<MovingAiQuery>& queries = scen.queries;
   const int h = map.blocked.height();
+  checkScenarioRows(scen, map.blocked.width(), h);  // located at the row's field
   const GridGraph graph(map.blocked, {}, 1.0, GridWeights{});
-  for (std::size_t row = 0; row < queries.size(); ++row) {
-    const MovingAiQuery& q = queries[row];
-    for (auto [x, y, name] :
-         {std::tuple{q.startX, q.startY, "start"}, std::tuple{q.goalX, q.goalY, "goal"}}) {
-      if (x >= w || y >= h)
-        throw InputError(Diagnostic{{o.scen, static_cast<int>(row) + 2, 0},
-                                    std::string(name),
-                                    "cell (" + std::to_string(x) + "," + std::to_string(y) +
-                                        ") is outside the " + std::to_string(w) + "x" +
-                                        std::to_string(h) + " map " + o.map});
-    }
-  }
   std::printf("row,start_x,start_y,goal_x,goal_y,cost,expansions,micros\n");
   for (std::size_t row = 0; row < queries.size(); ++row) {
     const MovingAiQuery& q = queries[row];

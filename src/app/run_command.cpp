@@ -36,6 +36,7 @@
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/sweep/sweep_params.hpp"
+#include "fleet/world/limits.hpp"
 #include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"
@@ -195,8 +196,10 @@ std::pair<int, int> parseSize(const std::string& text) {
     argumentError("--size", "expected WxH, e.g. 800x800, got \"" + text + "\"");
   const auto w = parseIntegers(text.substr(0, x), 1, "--size", "WxH");
   const auto h = parseIntegers(text.substr(x + 1), 1, "--size", "WxH");
-  if (w[0] < 16 || h[0] < 16 || w[0] > 8192 || h[0] > 8192)
-    argumentError("--size", "each side must be 16..8192 pixels, got " + text);
+  if (w[0] < limits::kMinFrameSide || h[0] < limits::kMinFrameSide ||
+      w[0] > limits::kMaxFrameSide || h[0] > limits::kMaxFrameSide)
+    argumentError("--size", "each side must be " + std::to_string(limits::kMinFrameSide) + ".." +
+                                std::to_string(limits::kMaxFrameSide) + " pixels, got " + text);
   return {w[0], h[0]};
 }
 
