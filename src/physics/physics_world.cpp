@@ -7,7 +7,10 @@
 //   2. hidden-obstacle blocks (cells not already covered, merged), source 1;
 //   3. robots by id: dynamic bodies, one square box fixture of side `size`, zero gravity,
 //      fixed rotation, no damping, no friction/restitution, never asleep;
-//   4. drops, created by dropObstacle() between steps, source 2 (cells not already covered).
+//   4. the grid's border: four static walls (kBorderThickness thick) just outside the map,
+//      so a robot pushed towards the edge (e.g. by a drop onto it) stays inside the world;
+//      a contact with them is a robot-obstacle contact whose `other` is -1;
+//   5. drops, created by dropObstacle() between steps, source 2 (cells not already covered).
 // Every obstacle block is one static body with one box fixture of the block's exact extent
 // ([lo.x - 0.5, hi.x + 0.5] x [lo.y - 0.5, hi.y + 0.5]). Box2D adds its polygon skin
 // (b2_polygonRadius = 0.01) around every polygon, so two shapes "touch" when their exact
@@ -29,6 +32,15 @@
 // by the next step.
 //
 // Each step uses 8 velocity and 3 position iterations; time() is the running sum of the dt's.
+// Box2D clamps a body's move to b2_maxTranslation (2 m) per step and the double integration
+// above does not sweep: the caller keeps every step's move small (Simulation sub-steps so no
+// robot moves more than a quarter of its size per step), so contacts are seen.
+//
+// A frozen robot (freeze(), a trapped robot) is a static body from then on: it never moves,
+// other robots collide with it, and it touches no obstacle any more (static-static).
+//
+// Contacts: every begin-contact is counted; the first kMaxRecordedContacts are also kept as
+// events (a long run whose robots keep touching and leaving does not grow memory per step).
 
 #include <box2d/box2d.h>
 #include <algorithm>
@@ -51,6 +63,10 @@ constexpr int kPositionIterations = 3;
 // User data (body and fixture `pointer`): (index << 2) | tag; 0 means "not ours".
 constexpr std::uintptr_t kRobotTag = 1;
 constexpr std::uintptr_t kObstacleTag = 2;
+constexpr std::uintptr_t kBorderTag = 3;  // index 0; reported as obstacle -1
+
+// Thickness (cells) of the walls around the grid.
+constexpr float kBorderThickness = 2.0f;
 
 std::uintptr_t encode(std::uintptr_t tag, int index) {
   return (static_cast<std::uintptr_t>(index) << 2) | tag;
@@ -75,8 +91,9 @@ Vec2 fromB2(const b2Vec2& v) {
 // Records begin-contacts between robots and between a robot and an obstacle block.
 class ContactRecorder : public b2ContactListener {
  public:
-  ContactRecorder(std::vector<ContactEvent>& out, const double& stepStart)
-      : out_(out), stepStart_(stepStart) {}
+  ContactRecorder(std::vector<ContactEvent>& out, std::uint64_t& robotRobot,
+                  std::uint64_t& robotObstacle, const double& stepStart)
+      : out_(out), robotRobot_(robotRobot), robotObstacle_(robotObstacle), stepStart_(stepStart) {}
 
   void BeginContact(b2Contact* contact) override {
     const std::uintptr_t a = dataOf(contact->GetFixtureA());
@@ -87,22 +104,32 @@ class ContactRecorder : public b2ContactListener {
       event.kind = ContactEvent::Kind::RobotRobot;
       event.robot = std::min(indexOf(a), indexOf(b));
       event.other = std::max(indexOf(a), indexOf(b));
-    } else if (tagOf(a) == kRobotTag && tagOf(b) == kObstacleTag) {
+    } else if (tagOf(a) == kRobotTag && isWall(b)) {
       event.kind = ContactEvent::Kind::RobotObstacle;
       event.robot = indexOf(a);
-      event.other = indexOf(b);
-    } else if (tagOf(a) == kObstacleTag && tagOf(b) == kRobotTag) {
+      event.other = wallIndex(b);
+    } else if (isWall(a) && tagOf(b) == kRobotTag) {
       event.kind = ContactEvent::Kind::RobotObstacle;
       event.robot = indexOf(b);
-      event.other = indexOf(a);
+      event.other = wallIndex(a);
     } else {
       return;
     }
-    out_.push_back(event);
+    ++(event.kind == ContactEvent::Kind::RobotRobot ? robotRobot_ : robotObstacle_);
+    if (out_.size() < PhysicsWorld::kMaxRecordedContacts) out_.push_back(event);
   }
 
  private:
+  static bool isWall(std::uintptr_t data) {
+    return tagOf(data) == kObstacleTag || tagOf(data) == kBorderTag;
+  }
+  static int wallIndex(std::uintptr_t data) {
+    return tagOf(data) == kBorderTag ? -1 : indexOf(data);
+  }
+
   std::vector<ContactEvent>& out_;
+  std::uint64_t& robotRobot_;
+  std::uint64_t& robotObstacle_;
   const double& stepStart_;
 };
 
@@ -159,20 +186,24 @@ struct PhysicsWorld::Impl {
 
   void addBlocks(const std::vector<ObstacleBlock>& newBlocks);
   void addCells(const std::vector<Cell>& cells, int source, int eventIndex);
+  void addBorder(int width, int height);
   int checkedRobot(int robot) const;
 
   // Members in construction order: the recorder outlives the Box2D world that points to it.
   std::vector<ContactEvent> contacts;
+  std::uint64_t robotRobotContacts = 0;
+  std::uint64_t robotObstacleContacts = 0;
   double time = 0.0;
   double stepStart = 0.0;  // time() at the start of the step in progress
-  ContactRecorder recorder{contacts, stepStart};
+  ContactRecorder recorder{contacts, robotRobotContacts, robotObstacleContacts, stepStart};
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<DropEvent> events;
   Grid<std::uint8_t> covered;  // 1 where some obstacle block already covers the cell
   std::vector<ObstacleBlock> blocks;
   std::vector<b2Body*> robots;
-  std::vector<Vec2> positions;   // authoritative robot centres (double)
-  std::vector<Vec2> velocities;  // velocity for the next step / of the last step
+  std::vector<Vec2> positions;       // authoritative robot centres (double)
+  std::vector<Vec2> velocities;      // velocity for the next step / of the last step
+  std::vector<std::uint8_t> frozen;  // 1 once freeze() made the robot static
 };
 
 PhysicsWorld::Impl::Impl(const WorldSpec& spec)
@@ -213,6 +244,39 @@ PhysicsWorld::Impl::Impl(const WorldSpec& spec)
     robots.push_back(body);
     positions.push_back(centreOf(robot.start));
     velocities.push_back(Vec2::Zero());
+    frozen.push_back(0);
+  }
+  addBorder(spec.width(), spec.height());
+}
+
+void PhysicsWorld::Impl::addBorder(int width, int height) {
+  // four walls: left and right span the full height plus the corners, bottom and top the width
+  const float w = static_cast<float>(width);
+  const float h = static_cast<float>(height);
+  const float t = kBorderThickness;
+  struct Wall {
+    float cx, cy, hx, hy;  // centre and half extents
+  };
+  const Wall walls[] = {
+      {-0.5f - t / 2, (h - 1) / 2, t / 2, h / 2 + t},     // left
+      {w - 0.5f + t / 2, (h - 1) / 2, t / 2, h / 2 + t},  // right
+      {(w - 1) / 2, -0.5f - t / 2, w / 2, t / 2},         // bottom
+      {(w - 1) / 2, h - 0.5f + t / 2, w / 2, t / 2},      // top
+  };
+  for (const Wall& wall : walls) {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    def.position.Set(wall.cx, wall.cy);
+    def.userData.pointer = encode(kBorderTag, 0);
+    b2Body* body = world.CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(wall.hx, wall.hy);
+    b2FixtureDef fixture;
+    fixture.shape = &box;
+    fixture.friction = 0.0f;
+    fixture.restitution = 0.0f;
+    fixture.userData.pointer = def.userData.pointer;
+    body->CreateFixture(&fixture);
   }
 }
 
@@ -283,7 +347,23 @@ void PhysicsWorld::dropObstacle(int eventIndex) {
 }
 
 void PhysicsWorld::setVelocity(int robot, const Vec2& velocity) {
-  impl_->velocities[static_cast<std::size_t>(impl_->checkedRobot(robot))] = velocity;
+  const auto i = static_cast<std::size_t>(impl_->checkedRobot(robot));
+  if (impl_->frozen[i] == 0) impl_->velocities[i] = velocity;
+}
+
+void PhysicsWorld::freeze(int robot) {
+  const auto i = static_cast<std::size_t>(impl_->checkedRobot(robot));
+  if (impl_->frozen[i] != 0) return;
+  impl_->frozen[i] = 1;
+  impl_->velocities[i] = Vec2::Zero();
+  b2Body* body = impl_->robots[i];
+  body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  body->SetTransform(toB2(impl_->positions[i]), 0.0f);
+  body->SetType(b2_staticBody);
+}
+
+bool PhysicsWorld::frozen(int robot) const {
+  return impl_->frozen[static_cast<std::size_t>(impl_->checkedRobot(robot))] != 0;
 }
 
 void PhysicsWorld::step(double dt) {
@@ -291,6 +371,7 @@ void PhysicsWorld::step(double dt) {
     throw std::invalid_argument("PhysicsWorld::step: dt must be finite and >= 0");
   Impl& m = *impl_;
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    if (m.frozen[i] != 0) continue;
     b2Body* body = m.robots[i];
     const b2Vec2 position = toB2(m.positions[i]);
     if (!(body->GetPosition() == position)) body->SetTransform(position, 0.0f);
@@ -301,6 +382,7 @@ void PhysicsWorld::step(double dt) {
   m.world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
   m.time += dt;
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    if (m.frozen[i] != 0) continue;
     const b2Body* body = m.robots[i];
     if (touchesAnything(body)) {
       m.positions[i] = fromB2(body->GetPosition());
@@ -329,6 +411,14 @@ int PhysicsWorld::robotCount() const {
 
 const std::vector<ContactEvent>& PhysicsWorld::contacts() const {
   return impl_->contacts;
+}
+
+std::uint64_t PhysicsWorld::robotRobotContacts() const {
+  return impl_->robotRobotContacts;
+}
+
+std::uint64_t PhysicsWorld::robotObstacleContacts() const {
+  return impl_->robotObstacleContacts;
 }
 
 const std::vector<ObstacleBlock>& PhysicsWorld::obstacleBlocks() const {

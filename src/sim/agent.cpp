@@ -30,6 +30,8 @@ const char* toString(RobotMode mode) {
       return "unreachable";
     case RobotMode::Deadlocked:
       return "deadlocked";
+    case RobotMode::Trapped:
+      return "trapped";
   }
   return "unknown";
 }
@@ -43,7 +45,9 @@ RobotAgent::RobotAgent(int id, const WorldSpec& world)
           GridGraph(world.blocked, world.elevation, world.cellSize, world.weights), spec_.goal)),
       follower_(spec_.speed),
       coordination_(world.coordination),
-      pad_(1.5 * world.sim.dt) {}
+      pad_(1.5 * world.sim.dt) {
+  atGoal_ = spec_.start == spec_.goal;
+}
 
 void RobotAgent::planInitial(double time, MessageBus& bus) {
   const GridPlan plan = planner_->plan(spec_.start);
@@ -56,7 +60,7 @@ void RobotAgent::planInitial(double time, MessageBus& bus) {
 
 bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, double time,
                                 MessageBus& bus) {
-  if (mode_ == RobotMode::Arrived || mode_ == RobotMode::Unreachable) return false;
+  if (mode_ == RobotMode::Arrived || stuckForGood()) return false;
   const Discrepancies found = senseAndUpdate(sensor_, position, world, belief_);
   if (found.empty()) return false;
   planner_->setBlocked(found.nowBlocked, true);
@@ -110,8 +114,7 @@ void RobotAgent::followPath(const GridPlan& plan, const Vec2& position, double t
   for (Cell c : plan.path) waypoints.push_back(centreOf(c));
   follower_.setPath(waypoints);
   paths_.push_back({time, reason, plan.path, plan.cost, plan.expansions});
-  if (mode_ != RobotMode::Arrived)
-    mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+  if (mode_ != RobotMode::Arrived) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
   // the timed path: cumulative distance / speed from now (seed step 2)
   PathMessage message;
   message.speed = spec_.speed;
@@ -159,7 +162,7 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
     const auto [cell, heading] = spaceTimeAnchor(position);
     message.anchor = cell;
     message.heading = heading;
-    message.movable = mode_ != RobotMode::Unreachable && !belief_[cell];
+    message.movable = !stuckForGood() && !belief_[cell];
     if (message.movable) message.model = planner_->costToGo();
     message.schedule = scheduleFrom(position, time);
     message.repaired = repairedSinceRound_;
@@ -269,8 +272,7 @@ void RobotAgent::propose(const Vec2& position, double time, const CoordinationSp
   std::vector<int> immovable;
   std::string key;
   for (const RobotTrack& t : all) {
-    const bool movable =
-        t.robot == id_ ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
+    const bool movable = t.robot == id_ ? !stuckForGood() : othersPaths_.at(t.robot).movable;
     if (!movable) immovable.push_back(t.robot);
     key.push_back(movable ? 'm' : 'i');
     appendTrackKey(t, key);
@@ -338,7 +340,7 @@ bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time
     const bool did = mine ? repairedNow_ : othersPaths_.at(t.robot).repaired;
     const bool planned = mine ? onSchedule_ : othersPaths_.at(t.robot).onSchedule;
     if (did && !planned) return false;
-    const bool movable = mine ? mode_ != RobotMode::Unreachable : othersPaths_.at(t.robot).movable;
+    const bool movable = mine ? !stuckForGood() : othersPaths_.at(t.robot).movable;
     if (did && movable)
       repaired.push_back(t.robot);
     else
@@ -491,8 +493,7 @@ double RobotAgent::adopt() {
       const auto k = static_cast<std::size_t>(
           std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
       followSchedule(adopted_.schedules[k], "spacetime");
-      if (mode_ == RobotMode::Deadlocked)
-        mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+      if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
       deadlocked_ = false;
       return adopted_.group.front() == id_ ? adopted_.performanceIndex : 0.0;
     }
@@ -506,8 +507,7 @@ double RobotAgent::adopt() {
         std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
     followSchedule(adopted_.schedules[k],
                    adopted_.method == PlanMethod::Diagram ? "waits" : "spacetime");
-    if (mode_ == RobotMode::Deadlocked)
-      mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+    if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
     deadlocked_ = false;
   } else {
     // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
@@ -532,7 +532,7 @@ void RobotAgent::adoptWaitsOnly(const ProposalMessage* best) {
   if (deadlocked_ && (mode_ == RobotMode::Moving || mode_ == RobotMode::Halted)) {
     mode_ = RobotMode::Deadlocked;  // halted until a later round finds it a way
   } else if (!deadlocked_ && mode_ == RobotMode::Deadlocked) {
-    mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+    mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
   }
   const auto me = std::find(adopted_.group.begin(), adopted_.group.end(), id_);
   if (best != nullptr && adopted_.group.size() > 1 && me != adopted_.group.end()) {
@@ -558,7 +558,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   };
   for (const RobotTrack& t : roundTracks_) {
     const PathMessage* m = t.robot == id_ ? nullptr : &othersPaths_.at(t.robot);
-    const bool movable = m == nullptr ? mode_ != RobotMode::Unreachable : m->movable;
+    const bool movable = m == nullptr ? !stuckForGood() : m->movable;
     const std::shared_ptr<const CostToGo> model =
         m == nullptr ? (movable ? planner_->costToGo() : nullptr) : m->model;
     if (!movable || model == nullptr) {
@@ -611,7 +611,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
         adopted_ = adopted;
         followSchedule(plan->paths[k], "fallback");
         if (mode_ == RobotMode::Deadlocked)
-          mode_ = follower_.done() ? RobotMode::Arrived : RobotMode::Moving;
+          mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
         deadlocked_ = false;
         return;
       }
@@ -648,6 +648,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
 }
 
 void RobotAgent::followSchedule(const TimedPath& schedule, const char* reason) {
+  if (mode_ == RobotMode::Trapped) return;  // it stands inside an obstacle for good
   plannedHalts_.clear();
   holds_.clear();
   nextHold_ = 0;
@@ -699,9 +700,7 @@ Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
       return Vec2::Zero();
     }
     mode_ = RobotMode::Moving;
-    const Vec2 v = follower_.command(position, dt, false, stopAt);
-    if (follower_.done()) mode_ = RobotMode::Arrived;
-    return v;
+    return follower_.command(position, dt, false, stopAt);
   }
   for (const auto& [from, to] : plannedHalts_)
     if (time + 1e-9 >= from && time + 1e-9 < to) {
@@ -709,9 +708,22 @@ Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
       return Vec2::Zero();
     }
   mode_ = RobotMode::Moving;
-  const Vec2 v = follower_.command(position, dt, false);
-  if (follower_.done()) mode_ = RobotMode::Arrived;  // lands on the goal during this step
-  return v;
+  return follower_.command(position, dt, false);  // arrival: settle() after the physics step
+}
+
+void RobotAgent::settle(const Vec2& position) {
+  atGoal_ = (position - centreOf(spec_.goal)).norm() <= kArrivalTolerance;
+  if (mode_ == RobotMode::Moving && follower_.done() && atGoal_) mode_ = RobotMode::Arrived;
+}
+
+void RobotAgent::trap() {
+  mode_ = RobotMode::Trapped;
+  follower_.setPath({});
+  plannedHalts_.clear();
+  holds_.clear();
+  nextHold_ = 0;
+  onSchedule_ = false;
+  deadlocked_ = false;
 }
 
 }  // namespace fleet

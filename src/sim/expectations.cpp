@@ -70,11 +70,13 @@ void checkRobot(const RobotExpectSpec& e, const RobotSummary& r, Checker& check)
       check.fail(prefix + "reaches_goal", boolText(*e.reachesGoal), got);
   }
   if (e.maxArrivalTime) {
-    if (!r.reachedGoal)
+    if (!r.reachedGoal || !r.arrivalTime)
       check.fail(prefix + "arrival_time", "<= " + formatNumber(*e.maxArrivalTime),
-                 r.unreachable ? "none (goal unreachable)" : "none (did not arrive)");
+                 r.unreachable ? "none (goal unreachable)"
+                 : r.trapped   ? "none (trapped)"
+                               : "none (did not arrive)");
     else
-      check.atMost(prefix + "arrival_time", *e.maxArrivalTime, r.arrivalTime);
+      check.atMost(prefix + "arrival_time", *e.maxArrivalTime, *r.arrivalTime);
   }
   if (e.maxIdleTime) check.atMost(prefix + "idle_time", *e.maxIdleTime, r.idleTime);
   if (e.minReplans) check.atLeast(prefix + "replans", *e.minReplans, r.replans);

@@ -4,7 +4,11 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <stdexcept>
 #include <thread>
+
+#include "fleet/world/physics_substeps.hpp"
 
 namespace fleet {
 namespace {
@@ -25,7 +29,18 @@ class PhysicsProbe final : public WorldProbe {
 };
 
 bool stopped(RobotMode m) {
-  return m == RobotMode::Halted || m == RobotMode::Unreachable || m == RobotMode::Deadlocked;
+  return m == RobotMode::Halted || m == RobotMode::Unreachable || m == RobotMode::Deadlocked ||
+         m == RobotMode::Trapped;
+}
+
+// a robot whose run is over: at its goal or halted for good
+bool over(RobotMode m) {
+  return m == RobotMode::Arrived || m == RobotMode::Unreachable || m == RobotMode::Deadlocked ||
+         m == RobotMode::Trapped;
+}
+
+int clampedCount(std::uint64_t n) {
+  return static_cast<int>(std::min<std::uint64_t>(n, std::numeric_limits<int>::max()));
 }
 
 }  // namespace
@@ -41,6 +56,10 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
       bus_(static_cast<int>(world.robots.size())),
       workerThreads_(std::max(1u, workerThreads)) {
   const double dt = world_.sim.dt;
+  // the loader rejects these worlds with a located error; this guards other callers
+  if (const std::optional<std::string> why = substepProblem(world_))
+    throw std::invalid_argument(*why);
+  substeps_ = static_cast<int>(physicsSubsteps(world_));
   maxSteps_ = static_cast<std::uint64_t>(std::ceil(world_.sim.maxTime / dt - 1e-9));
   senseEvery_ = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(1.0 / (world_.sim.sensorRate * dt))));
@@ -204,57 +223,70 @@ void Simulation::step() {
   const double now = time();
   // drops due by now appear before anyone senses
   bool dropped = false;
+  bool trapped = false;
   while (nextEvent_ < world_.events.size() && world_.events[nextEvent_].at <= now + 1e-9) {
     physics_->dropObstacle(static_cast<int>(nextEvent_));
     dropsDone_.push_back(static_cast<int>(nextEvent_));
+    trapped = trapUnder(world_.events[nextEvent_].obstacle.cells) || trapped;
     ++nextEvent_;
     dropped = true;
   }
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
   // a repaired path is re-broadcast and its group re-coordinates from where everyone stands
-  if (sense(dropped) && agents_.size() > 1) coordinate();
-  // velocity layer, then physics
-  std::vector<Vec2> commands(agents_.size());
-  std::vector<Vec2> before(agents_.size());
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    const int id = static_cast<int>(i);
-    before[i] = physics_->position(id);
-    commands[i] = agents_[i]->command(before[i], now, dt);
-    physics_->setVelocity(id, commands[i]);
-    schedule_.record(now, id, before[i], commands[i]);
+  // (also when a robot was trapped: it stands for good where the others may plan to pass)
+  if ((sense(dropped) || trapped) && agents_.size() > 1) coordinate();
+  // velocity layer, then physics, in `substeps_` sub-steps (physics_substeps.hpp): the
+  // follower steers every sub-step and no robot moves more than a quarter of its size in one
+  const double h = dt / substeps_;
+  const double end = static_cast<double>(steps_ + 1) * dt;
+  for (int k = 0; k < substeps_; ++k) {
+    const double t = k == 0 ? now : now + k * h;
+    const double tEnd = k + 1 == substeps_ ? end : now + (k + 1) * h;
+    std::vector<Vec2> from(agents_.size());
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      const int id = static_cast<int>(i);
+      from[i] = physics_->position(id);
+      const Vec2 command = agents_[i]->command(from[i], t, h);
+      physics_->setVelocity(id, command);
+      schedule_.record(t, id, from[i], command);
+    }
+    physics_->step(h);
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      const Vec2 at = physics_->position(static_cast<int>(i));
+      RobotSummary& r = summary_.robots[i];
+      r.pathLength += (at - from[i]).norm();
+      agents_[i]->settle(at);
+      if (agents_[i]->mode() == RobotMode::Arrived && !r.reachedGoal) {
+        r.reachedGoal = true;
+        r.arrivalTime = tEnd;
+      }
+    }
   }
-  physics_->step(dt);
   ++steps_;
-  const double end = time();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const int id = static_cast<int>(i);
     const Vec2 after = physics_->position(id);
     RobotSummary& r = summary_.robots[i];
-    r.pathLength += (after - before[i]).norm();
     const RobotMode mode = agents_[i]->mode();
-    if (mode == RobotMode::Arrived && !r.reachedGoal) {
-      r.reachedGoal = true;
-      r.arrivalTime = end;
-    }
     // halts: intervals spent stopped before the goal
     if (stopped(mode) && haltStart_[i] < 0) haltStart_[i] = now;
     if (!stopped(mode) && haltStart_[i] >= 0) {
       r.halts.push_back({haltStart_[i], now});
       haltStart_[i] = -1.0;
     }
-    if (recordTrace_) trace_.push_back({end, id, after, commands[i], mode});
+    // the body's actual velocity at the end of the step (Box2D's after a contact)
+    if (recordTrace_) trace_.push_back({end, id, after, physics_->velocity(id), mode});
   }
-  const bool allDone = std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
-    return a->mode() == RobotMode::Arrived || a->mode() == RobotMode::Unreachable ||
-           a->mode() == RobotMode::Deadlocked;
-  });
+  const bool allDone =
+      std::all_of(agents_.begin(), agents_.end(), [](const auto& a) { return over(a->mode()); });
   if (allDone) {
     const auto any = [&](RobotMode m) {
       return std::any_of(agents_.begin(), agents_.end(),
                          [m](const auto& a) { return a->mode() == m; });
     };
     finish(any(RobotMode::Deadlocked)    ? "deadlock"
+           : any(RobotMode::Trapped)     ? "trapped"
            : any(RobotMode::Unreachable) ? "unreachable"
                                          : "ok");
   } else if (steps_ >= maxSteps_) {
@@ -276,18 +308,32 @@ void Simulation::finish(const std::string& status) {
     }
     r.unreachable = agents_[i]->mode() == RobotMode::Unreachable;
     r.deadlocked = agents_[i]->mode() == RobotMode::Deadlocked;
+    r.trapped = agents_[i]->mode() == RobotMode::Trapped;
     r.replans = agents_[i]->replans();
-    if (!r.reachedGoal) r.arrivalTime = end;
+    if (!r.reachedGoal) r.arrivalTime.reset();  // never arrived: no arrival time
     r.idleTime = 0.0;
     for (const HaltInterval& h : r.halts) r.idleTime += h.to - h.from;
-    if (r.reachedGoal) summary_.makespan = std::max(summary_.makespan, r.arrivalTime);
+    if (r.arrivalTime) summary_.makespan = std::max(summary_.makespan, *r.arrivalTime);
   }
-  for (const ContactEvent& c : physics_->contacts()) {
-    if (c.kind == ContactEvent::Kind::RobotRobot)
-      ++summary_.robotRobotContacts;
-    else
-      ++summary_.robotObstacleContacts;
+  summary_.robotRobotContacts = clampedCount(physics_->robotRobotContacts());
+  summary_.robotObstacleContacts = clampedCount(physics_->robotObstacleContacts());
+}
+
+bool Simulation::trapUnder(const std::vector<Cell>& cells) {
+  // trapped: the drop blocks the cell the robot's centre is in (its body is then mostly
+  // inside the obstacle and it cannot leave); it halts for good and its body is held there
+  bool any = false;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const int id = static_cast<int>(i);
+    if (agents_[i]->mode() == RobotMode::Trapped) continue;
+    const Cell here = cellContaining(physics_->position(id));
+    if (std::find(cells.begin(), cells.end(), here) == cells.end()) continue;
+    agents_[i]->trap();
+    physics_->freeze(id);
+    if (haltStart_[i] < 0) haltStart_[i] = time();
+    any = true;
   }
+  return any;
 }
 
 std::vector<TimedPath> Simulation::schedule() const {

@@ -11,6 +11,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
+#include "fleet/world/physics_substeps.hpp"
 #include "world/yaml_reader.hpp"
 
 namespace fleet {
@@ -540,7 +541,8 @@ RobotExpectSpec readRobotExpect(const FieldNode& node, std::string name) {
 ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robots) {
   const MapReader m(node, {"status", "all_arrive", "max_makespan", "robot_robot_contacts",
                            "robot_obstacle_contacts", "robots"});
-  static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock"};
+  static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock",
+                                                   "trapped"};
   ExpectSpec e;
   e.present = true;
   e.status = readChoice(m, "status", kStatuses, "status");
@@ -602,6 +604,8 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
   if (const std::optional<FieldNode> n = m.find("coordination"))
     readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
+  if (const std::optional<std::string> why = substepProblem(spec))  // dt too coarse for a speed
+    m.find("sim").value_or(top).failAs("sim.dt", *why);
   if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
   if (const std::optional<FieldNode> n = m.find("expect"))
     spec.expect = readExpect(*n, spec.robots);

@@ -412,5 +412,84 @@ TEST(PhysicsWorld, GoldenStateHash) {
   EXPECT_NEAR(contacts[1].time, 4.5167, 1e-3);
 }
 
+// The grid's border is a wall: a robot driven at the edge stops there and the contact is a
+// robot-obstacle contact with the border (other = -1).
+TEST(PhysicsWorld, TheGridsBorderIsAWall) {
+  WorldSpec w = emptyWorld(6, 4);
+  addRobot(w, {0, 1});
+  addRobot(w, {5, 3});
+  PhysicsWorld world(w);
+  for (int i = 0; i < 120; ++i) {
+    world.setVelocity(0, {-1.0, 0.0});
+    world.setVelocity(1, {1.0, 1.0});
+    world.step(kDt);
+  }
+  EXPECT_NEAR(world.position(0).x() - 0.4, -0.5, kSkinTolerance + 0.01);
+  EXPECT_NEAR(world.position(1).x() + 0.4, 5.5, kSkinTolerance + 0.01);
+  EXPECT_NEAR(world.position(1).y() + 0.4, 3.5, kSkinTolerance + 0.01);
+  ASSERT_FALSE(world.contacts().empty());
+  for (const ContactEvent& c : world.contacts()) {
+    EXPECT_EQ(c.kind, ContactEvent::Kind::RobotObstacle);
+    EXPECT_EQ(c.other, -1);
+  }
+  EXPECT_EQ(world.robotObstacleContacts(), world.contacts().size());
+  EXPECT_TRUE(world.obstacleBlocks().empty());  // the border is not a block of cells
+}
+
+// A robot pushed by another towards the edge stops at the border, inside the grid.
+TEST(PhysicsWorld, ARobotCannotBePushedOffTheGrid) {
+  WorldSpec w = emptyWorld(10, 3);
+  addRobot(w, {1, 1});
+  addRobot(w, {3, 1});
+  PhysicsWorld world(w);
+  for (int i = 0; i < 240; ++i) {
+    world.setVelocity(0, Vec2::Zero());
+    world.setVelocity(1, {-1.0, 0.0});
+    world.step(kDt);
+    ASSERT_GE(world.position(0).x() - 0.4, -0.5 - kSkinTolerance - 0.01) << "step " << i;
+  }
+  EXPECT_LT(world.position(0).x(), 0.0);  // it was pushed all the way to the border
+  EXPECT_EQ(world.robotRobotContacts(), 1u);
+  EXPECT_GE(world.robotObstacleContacts(), 1u);
+}
+
+// A frozen robot does not move, is not moved, and others still collide with it.
+TEST(PhysicsWorld, AFrozenRobotStaysAndStillBlocks) {
+  WorldSpec w = emptyWorld(10, 3);
+  addRobot(w, {5, 1});
+  addRobot(w, {2, 1});
+  PhysicsWorld world(w);
+  world.freeze(0);
+  EXPECT_TRUE(world.frozen(0));
+  EXPECT_FALSE(world.frozen(1));
+  for (int i = 0; i < 240; ++i) {
+    world.setVelocity(0, {1.0, 0.0});  // ignored
+    world.setVelocity(1, {1.0, 0.0});
+    world.step(kDt);
+  }
+  EXPECT_EQ(world.position(0), Vec2(5.0, 1.0));
+  EXPECT_EQ(world.velocity(0), Vec2::Zero());
+  EXPECT_NEAR(world.position(1).x(), 5.0 - 0.8, kSkinTolerance + 0.01);  // pushed against it
+  EXPECT_EQ(world.robotRobotContacts(), 1u);
+}
+
+// Contacts are counted without limit but kept as events only up to kMaxRecordedContacts, so
+// a long run of touch-and-leave does not grow memory per step.
+TEST(PhysicsWorld, ContactEventsAreCappedButCounted) {
+  WorldSpec w = emptyWorld(4, 3);
+  addRobot(w, {0, 1});
+  PhysicsWorld world(w);
+  const std::uint64_t touches = PhysicsWorld::kMaxRecordedContacts + 100;
+  std::uint64_t steps = 0;
+  while (world.robotObstacleContacts() < touches && steps < 100 * touches) {
+    // into the border and out again, 0.3 cells each way
+    world.setVelocity(0, {steps % 4 < 2 ? -9.0 : 9.0, 0.0});
+    world.step(kDt);
+    ++steps;
+  }
+  EXPECT_EQ(world.robotObstacleContacts(), touches);
+  EXPECT_EQ(world.contacts().size(), PhysicsWorld::kMaxRecordedContacts);
+}
+
 }  // namespace
 }  // namespace fleet

@@ -25,8 +25,9 @@ TEST(Simulation, ReportScenariosArriveWithoutContacts) {
     EXPECT_EQ(s.robotObstacleContacts, 0);
     for (const RobotSummary& r : s.robots) {
       EXPECT_TRUE(r.reachedGoal) << r.name;
-      EXPECT_GT(r.arrivalTime, 0.0);
-      EXPECT_LE(r.arrivalTime, s.makespan);
+      ASSERT_TRUE(r.arrivalTime.has_value());
+      EXPECT_GT(*r.arrivalTime, 0.0);
+      EXPECT_LE(*r.arrivalTime, s.makespan);
     }
   }
 }

@@ -103,7 +103,7 @@ TEST(WorldExpect, FullBlock) {
 }
 
 TEST(WorldExpect, EveryStatus) {
-  for (const char* status : {"ok", "timeout", "unreachable", "deadlock"}) {
+  for (const char* status : {"ok", "timeout", "unreachable", "deadlock", "trapped"}) {
     const WorldSpec w =
         parseWorld(kTwoRobots + "expect: {status: " + status + "}\n", "inline.yaml");
     EXPECT_EQ(w.expect.status, status);
@@ -195,10 +195,10 @@ TEST(WorldExpect, MinReplansAboveMax) {
 TEST(WorldExpect, BadStatus) {
   EXPECT_EQ(errorOf(kTwoRobots + "expect: {status: okay}\n"),
             "inline.yaml:5:18: expect.status: unknown status \"okay\" (did you mean \"ok\"?); "
-            "expected one of \"ok\", \"timeout\", \"unreachable\", \"deadlock\"");
+            "expected one of \"ok\", \"timeout\", \"unreachable\", \"deadlock\", \"trapped\"");
   EXPECT_EQ(errorOf(kTwoRobots + "expect: {status: finished}\n"),
             "inline.yaml:5:18: expect.status: unknown status \"finished\"; expected one of "
-            "\"ok\", \"timeout\", \"unreachable\", \"deadlock\"");
+            "\"ok\", \"timeout\", \"unreachable\", \"deadlock\", \"trapped\"");
   EXPECT_EQ(errorOf(kTwoRobots + "expect: {status: [ok]}\n"),
             "inline.yaml:5:18: expect.status: expected a string, found a list of 1 value");
 }

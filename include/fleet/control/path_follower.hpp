@@ -19,10 +19,14 @@ class PathFollower {
   /// Starts a new path (waypoints in cell units; the first is where the robot is now).
   void setPath(std::vector<Vec2> waypoints);
   /// The velocity (cells/s) to command for the next step of dt seconds from `position`:
-  /// zero when halted or done; otherwise the one that lands exactly on the path point
+  /// zero when halted, without a path, or done at the path's end; done elsewhere (pushed off,
+  /// or held back), the one back to the end at the fixed speed; otherwise the one that lands
+  /// exactly on the path point
   /// `progress() + speed * dt` along it (never past the last waypoint, so no overshoot).
   /// Advances progress() unless halted. Small drift is corrected within the step; a robot
-  /// pushed more than 0.05 cells off its path point returns to it at the fixed speed first.
+  /// pushed more than 0.05 cells off its path point carries on from there if it was pushed
+  /// forward along its path (within 0.05 of a point ahead), else returns to the path point at
+  /// the fixed speed first.
   /// It never walks past `stopAt` (cells along the path): a halt planned there.
   Vec2 command(const Vec2& position, double dt, bool halted,
                double stopAt = std::numeric_limits<double>::infinity());

@@ -2,6 +2,7 @@
 
 // The true world as Box2D bodies. Only src/physics/ includes Box2D; this header does not.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -28,13 +29,14 @@ struct ContactEvent {
   double time = 0.0;  ///< simulated seconds
   Kind kind = Kind::RobotRobot;
   int robot = 0;  ///< robot id (index in WorldSpec::robots); the lower id for RobotRobot
-  int other = 0;  ///< the other robot's id, or the obstacle block's index
+  int other = 0;  ///< the other robot's id, the obstacle block's index, or -1: the grid's border
 };
 
 /// Box2D world: robots are dynamic bodies with square fixtures (side = robot size, cells),
 /// zero gravity, fixed rotation, velocity set every step; obstacles are static bodies, blocked
-/// cells merged into rectangles. Units: 1 Box2D metre = 1 cell. Bodies are created in a fixed
-/// order (obstacle blocks row-major, then robots by id), so runs are reproducible.
+/// cells merged into rectangles; the grid's border is a static wall around the map, so no
+/// body ever leaves the world. Units: 1 Box2D metre = 1 cell. Bodies are created in a fixed
+/// order (obstacle blocks row-major, the border, then robots by id), so runs are reproducible.
 class PhysicsWorld {
  public:
   /// Builds the true world: prior-map cells (`WorldSpec::blocked`) and hidden obstacles as
@@ -51,18 +53,31 @@ class PhysicsWorld {
   void setVelocity(int robot, const Vec2& velocity);
   /// Advances by dt seconds (one fixed step) and records the contacts that began.
   void step(double dt);
+  /// Holds a robot where it stands for good (a trapped robot): its body becomes static, its
+  /// velocity zero; other robots still collide with it.
+  void freeze(int robot);
+  /// True once freeze(robot) was called.
+  bool frozen(int robot) const;
 
   /// Simulated time: the sum of the steps taken.
   double time() const;
   /// A robot's centre (cells).
   Vec2 position(int robot) const;
-  /// A robot's velocity (cells/s).
+  /// A robot's velocity (cells/s): during a step without contact the commanded one (which it
+  /// followed exactly), after a step in contact the one Box2D's solver left it with.
   Vec2 velocity(int robot) const;
   /// Number of robots.
   int robotCount() const;
 
-  /// Every contact that began so far, in the order Box2D reported them.
+  /// The first kMaxRecordedContacts contacts that began, in the order Box2D reported them
+  /// (the counts below count every one: memory does not grow with a long run's contacts).
   const std::vector<ContactEvent>& contacts() const;
+  /// Every robot-robot begin-contact so far.
+  std::uint64_t robotRobotContacts() const;
+  /// Every robot-obstacle (or robot-border) begin-contact so far.
+  std::uint64_t robotObstacleContacts() const;
+  /// How many contact events contacts() keeps.
+  static constexpr std::size_t kMaxRecordedContacts = 4096;
   /// The obstacle blocks created so far (index = ContactEvent::other for RobotObstacle).
   const std::vector<ObstacleBlock>& obstacleBlocks() const;
 

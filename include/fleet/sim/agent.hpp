@@ -33,7 +33,11 @@ enum class RobotMode : std::uint8_t {
   Arrived,      ///< at its goal
   Unreachable,  ///< its goal cannot be reached on what it knows: halted for good
   Deadlocked,   ///< neither waiting nor a detour gets it past another robot: halted
+  Trapped,      ///< a drop blocked the cell its centre is in: inside an obstacle, halted for good
 };
+
+/// How close (cells, Euclidean) a robot's centre must be to its goal cell's centre to arrive.
+inline constexpr double kArrivalTolerance = 0.1;
 
 /// Lower-case name of a mode as written in trace.csv (`moving`, `halted`, ...).
 const char* toString(RobotMode mode);
@@ -108,8 +112,15 @@ class RobotAgent {
   /// (0 when alone).
   double adopt();
   /// The velocity for the step from `time` to `time + dt` (cells/s): zero while a halt of the
-  /// adopted profile covers `time`; marks arrival when the path is done.
+  /// adopted profile covers `time`; once the path is done but the body is not at the goal
+  /// (pushed, or held back by a contact), the velocity back to the goal at its speed.
   Vec2 command(const Vec2& position, double time, double dt);
+  /// After a physics step: where the body is. It arrives (mode Arrived) only when its path is
+  /// done and its centre is within kArrivalTolerance of its goal cell's centre.
+  void settle(const Vec2& position);
+  /// A drop blocked the cell it stands in: it halts for good in mode Trapped (its body is
+  /// inside an obstacle and cannot leave; the others plan around it).
+  void trap();
   /// Halt intervals (absolute seconds) of the adopted profile.
   const std::vector<std::pair<double, double>>& plannedHalts() const { return plannedHalts_; }
   /// The proposal it adopted last (empty group when it had nobody to coordinate with).
@@ -141,6 +152,12 @@ class RobotAgent {
   const PathFollower& follower() const { return follower_; }
 
  private:
+  // Unreachable or Trapped: it will not move again
+  bool stuckForGood() const {
+    return mode_ == RobotMode::Unreachable || mode_ == RobotMode::Trapped;
+  }
+  // the mode once its path is done: Arrived only at the goal
+  RobotMode doneMode() const { return atGoal_ ? RobotMode::Arrived : RobotMode::Moving; }
   // the cell it plans from (the one it is heading for, or the one it left when that is now
   // blocked) and the heading it enters it with
   std::pair<Cell, int> anchor(const Vec2& position) const;
@@ -180,6 +197,7 @@ class RobotAgent {
   std::unique_ptr<GridPlanner> planner_;
   PathFollower follower_;
   RobotMode mode_ = RobotMode::Moving;
+  bool atGoal_ = false;  // its centre was within kArrivalTolerance of the goal (settle())
   std::vector<PathRecord> paths_;
   std::map<int, PathMessage> othersPaths_;
   std::map<int, ProposalMessage> proposals_;  // by proposer, from the current round

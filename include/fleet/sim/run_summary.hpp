@@ -2,6 +2,7 @@
 
 // What a run produced, as written to summary.json.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,15 +16,16 @@ struct HaltInterval {
 
 /// One robot's outcome.
 struct RobotSummary {
-  std::string name;                 ///< robot name
-  bool reachedGoal = false;         ///< true if it arrived
-  bool unreachable = false;         ///< true if its goal became unreachable (it halted)
-  bool deadlocked = false;          ///< true if it ended halted in a deadlock
-  double arrivalTime = 0.0;         ///< seconds; the end time if it never arrived
-  double pathLength = 0.0;          ///< cells actually travelled
-  double idleTime = 0.0;            ///< seconds halted before arriving
-  int replans = 0;                  ///< D* repairs after sensed changes
-  std::vector<HaltInterval> halts;  ///< when it halted
+  std::string name;                   ///< robot name
+  bool reachedGoal = false;           ///< true if it arrived
+  bool unreachable = false;           ///< true if its goal became unreachable (it halted)
+  bool deadlocked = false;            ///< true if it ended halted in a deadlock
+  bool trapped = false;               ///< true if a drop blocked the cell it stood in (halted)
+  std::optional<double> arrivalTime;  ///< seconds; empty (null) if it never arrived
+  double pathLength = 0.0;            ///< cells actually travelled
+  double idleTime = 0.0;              ///< seconds halted before arriving
+  int replans = 0;                    ///< D* repairs after sensed changes
+  std::vector<HaltInterval> halts;    ///< when it halted
   /// Whom its latest planned waits yield to: the robots of its group it would have met had
   /// nobody waited (empty when it was not told to wait).
   std::vector<std::string> waitsFor;
@@ -54,7 +56,7 @@ struct GroupSummary {
 /// The outcome of a run.
 struct RunSummary {
   std::string world;                    ///< world name
-  std::string status = "ok";            ///< ok | timeout | unreachable | deadlock
+  std::string status = "ok";            ///< ok | timeout | unreachable | trapped | deadlock
   double time = 0.0;                    ///< simulated seconds at the end
   double makespan = 0.0;                ///< latest arrival time (seconds)
   int robotRobotContacts = 0;           ///< Box2D begin-contacts between robots

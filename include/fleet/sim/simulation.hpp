@@ -23,7 +23,7 @@ struct TraceRow {
   double time = 0.0;                   ///< simulated seconds
   int robot = 0;                       ///< robot id
   Vec2 position;                       ///< cells
-  Vec2 velocity;                       ///< cells/s (the command of the step that ended)
+  Vec2 velocity;                       ///< cells/s: the body's actual velocity at the step's end
   RobotMode mode = RobotMode::Moving;  ///< mode after the step
 };
 
@@ -41,18 +41,22 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// One fixed step: drops due, message delivery, sensing and repair, velocity commands,
-  /// the physics step, arrivals. Does nothing once finished().
+  /// One fixed step: drops due (trapping the robots whose cell a drop blocks), message
+  /// delivery, sensing and repair, then substeps() physics sub-steps of velocity commands,
+  /// physics and arrivals. Does nothing once finished().
   void step();
   /// Steps until finished(); returns the summary.
   const RunSummary& run();
-  /// True when every robot arrived or is unreachable, or sim.max_time was reached.
+  /// True when every robot arrived or is unreachable, deadlocked or trapped, or sim.max_time
+  /// was reached.
   bool finished() const { return finished_; }
 
   /// Simulated seconds (step count x dt).
   double time() const;
   /// Steps taken.
   std::uint64_t steps() const { return steps_; }
+  /// Physics sub-steps per step (physicsSubsteps(): 1 for the default worlds).
+  int substeps() const { return substeps_; }
   /// The world being run.
   const WorldSpec& world() const { return world_; }
   /// The true world.
@@ -77,6 +81,8 @@ class Simulation {
   bool sense(bool force);
   void coordinate();
   void finish(const std::string& status);
+  // traps every robot standing in one of `cells` (just dropped); true if any was
+  bool trapUnder(const std::vector<Cell>& cells);
   // runs f(i) for every agent index on up to workerThreads_ threads
   void forEachAgent(const std::function<void(std::size_t)>& f) const;
   std::string withNames(const std::string& text, const std::vector<int>& ids) const;
@@ -88,6 +94,7 @@ class Simulation {
   std::vector<std::unique_ptr<RobotAgent>> agents_;
   std::uint64_t steps_ = 0;
   std::uint64_t maxSteps_ = 0;
+  int substeps_ = 1;
   std::uint64_t senseEvery_ = 1;
   std::size_t nextEvent_ = 0;
   std::vector<int> dropsDone_;
