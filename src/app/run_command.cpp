@@ -139,8 +139,8 @@ void printSummary(const RunSummary& s, double wallSeconds, double planSeconds,
                         : r.trapped     ? "trapped"
                                         : "en route";
     std::printf("  %-10s %s at %.2f s, travelled %.2f cells, idle %.2f s, %d replan%s\n",
-                r.name.c_str(), state, r.arrivalTime.value_or(s.time), r.pathLength, r.idleTime, r.replans,
-                r.replans == 1 ? "" : "s");
+                r.name.c_str(), state, r.arrivalTime.value_or(s.time), r.pathLength, r.idleTime,
+                r.replans, r.replans == 1 ? "" : "s");
   }
   if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
   std::printf(

@@ -605,7 +605,7 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
     readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
   if (const std::optional<std::string> why = substepProblem(spec))  // dt too coarse for a speed
-    m.find("sim").value_or(top).failAs("sim.dt", *why);
+    m.find("sim").value_or(m.find("robots").value_or(top)).failAs("sim.dt", *why);
   if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
   if (const std::optional<FieldNode> n = m.find("expect"))
     spec.expect = readExpect(*n, spec.robots);
