@@ -36,7 +36,15 @@ void ScheduleRecorder::record(double time, int robot, const Vec2& position, cons
     // the last step did not follow the command (the physics pushed the robot): that step
     // becomes a segment of its own, from the previous state to this one
     if (track.last.time > track.points.back().time) track.points.push_back(track.last);
-    track.points.push_back(here);
+    const std::size_t n = track.points.size();
+    if (n >= 2 && !differ(track.points[n - 2].position, position, kPositionTolerance) &&
+        !differ(track.points[n - 1].position, position, kPositionTolerance)) {
+      // still standing where the last segment stood (wedged: commanded on, held by a contact):
+      // that standing segment just gets longer, so a long wedge keeps memory flat
+      track.points.back() = here;
+    } else {
+      track.points.push_back(here);
+    }
     track.velocity = velocity;
   } else if (differ(velocity, track.velocity, kVelocityTolerance)) {
     track.points.push_back(here);

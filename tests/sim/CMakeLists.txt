@@ -4,3 +4,4 @@ fleet_test(team_planning_test SOURCES team_planning_test.cpp DEPS fleet::sim fle
 fleet_test(schedule_recorder_test SOURCES schedule_recorder_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(substep_test SOURCES substep_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(trapped_test SOURCES trapped_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(step_memory_test SOURCES step_memory_test.cpp DEPS fleet::sim fleet::world)
