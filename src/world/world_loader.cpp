@@ -17,6 +17,7 @@
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/text_rules.hpp"
+#include "fleet/world/physics_substeps.hpp"
 #include "world/yaml_reader.hpp"
 
 namespace fleet {
@@ -764,7 +765,8 @@ ExpectSpec readExpect(const FieldNode& node, const std::vector<RobotSpec>& robot
   const MapReader m(
       node, {"status", "all_arrive", "max_makespan", "robot_robot_contacts",
              "robot_obstacle_contacts", "robots", "halts", "arrives", "waits_for", "detours"});
-  static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock"};
+  static constexpr std::string_view kStatuses[] = {"ok", "timeout", "unreachable", "deadlock",
+                                                   "trapped"};
   ExpectSpec e;
   e.present = true;
   e.status = readChoice(m, "status", kStatuses, "status");
@@ -846,6 +848,8 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
     readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
   checkRobotSteps(spec, m);
+  if (const std::optional<std::string> why = substepProblem(spec))  // dt too coarse for a speed
+    m.find("sim").value_or(m.find("robots").value_or(top)).failAs("sim.dt", *why);
   if (const std::optional<FieldNode> n = m.find("render")) readRender(*n, spec.render);
   if (const std::optional<FieldNode> n = m.find("expect"))
     spec.expect = readExpect(*n, spec.robots);

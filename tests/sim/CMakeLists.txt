@@ -3,3 +3,6 @@ fleet_test(simulation_test SOURCES simulation_test.cpp DEPS fleet::sim fleet::wo
 fleet_test(team_planning_test SOURCES team_planning_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(schedule_recorder_test SOURCES schedule_recorder_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(run_outputs_test SOURCES run_outputs_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(substep_test SOURCES substep_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(trapped_test SOURCES trapped_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(step_memory_test SOURCES step_memory_test.cpp DEPS fleet::sim fleet::world)
