@@ -121,11 +121,14 @@ void checkArrival(const ArrivalExpectSpec& e, const RobotSummary& r, Checker& ch
     expected += " at or before " + formatNumber(*e.before) + " s";
   else if (e.after)
     expected += " at or after " + formatNumber(*e.after) + " s";
-  if (!r.reachedGoal) {
-    check.fail(what, expected, r.unreachable ? "none (goal unreachable)" : "none (did not arrive)");
+  if (!r.reachedGoal || !r.arrivalTime) {
+    check.fail(what, expected,
+               r.trapped       ? "none (trapped)"
+               : r.unreachable ? "none (goal unreachable)"
+                               : "none (did not arrive)");
     return;
   }
-  const double t = r.arrivalTime;
+  const double t = *r.arrivalTime;
   const bool early = e.after && !(t >= *e.after);
   const bool late = e.before && !(t <= *e.before);
   if (!early && !late) return;
