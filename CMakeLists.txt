@@ -86,6 +86,7 @@ fleet_module(control
 fleet_module(sim
   SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
           src/sim/expectations.cpp src/sim/schedule_recorder.cpp
+          src/sim/coordination_round.cpp src/sim/coordination_json.cpp
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)

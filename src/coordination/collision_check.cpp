@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 // Exact collision check between timed paths.
 //
@@ -26,6 +28,10 @@
 //             interval's midpoint (finite intervals only);
 //   Footprint otherwise.
 // Swap is tested first because a head-on exchange always passes through a shared cell too.
+//
+// Place: the midpoint of the two centres at the time of deepest overlap, the least Chebyshev
+// distance between the centres (the footprints are squares), earliest if tied — for the
+// report's crossing (10,10) at t = 10, where the first contact is at t = 9.55.
 
 namespace fleet {
 namespace {
@@ -77,7 +83,35 @@ struct OpenInterval {
   double bestTime = 0.0;         // earliest time of that minimum
   Vec2 velA = Vec2::Zero();      // velocities on the piece containing bestTime
   Vec2 velB = Vec2::Zero();
+  double deepest = kInfinity;    // least Chebyshev centre distance seen so far
+  double deepestTime = 0.0;      // earliest time of that least distance
 };
+
+// The earliest tau in [lo, hi] minimising max(|d0.x + w.x tau|, |d0.y + w.y tau|) (convex,
+// piecewise linear: the minimum is at an end or where a component or their difference or
+// sum vanishes), and that minimum.
+std::pair<double, double> deepestOnPiece(const Vec2& d0, const Vec2& w, double lo, double hi) {
+  const auto depth = [&](double tau) {
+    return std::max(std::abs(d0.x() + w.x() * tau), std::abs(d0.y() + w.y() * tau));
+  };
+  std::vector<double> candidates{lo, hi};
+  const auto root = [&](double a, double b) {  // a + b tau = 0
+    if (b != 0.0) candidates.push_back(std::clamp(-a / b, lo, hi));
+  };
+  root(d0.x(), w.x());
+  root(d0.y(), w.y());
+  root(d0.x() - d0.y(), w.x() - w.y());
+  root(d0.x() + d0.y(), w.x() + w.y());
+  std::sort(candidates.begin(), candidates.end());
+  double best = candidates.front();
+  double bestDepth = depth(best);
+  for (double tau : candidates)
+    if (const double d = depth(tau); d < bestDepth - 1e-12) {
+      best = tau;
+      bestDepth = d;
+    }
+  return {best, bestDepth};
+}
 
 struct PairMotion {
   const RobotTrack& a;
@@ -111,7 +145,8 @@ CollisionFinding makeFinding(const PairMotion& m, const OpenInterval& iv) {
   f.kind = classify(m, iv);
   f.start = iv.start;
   f.end = iv.end;
-  f.place = 0.5 * (m.posA(iv.start) + m.posB(iv.start));
+  f.deepest = iv.deepestTime;
+  f.place = 0.5 * (m.posA(iv.deepestTime) + m.posB(iv.deepestTime));
   return f;
 }
 
@@ -137,7 +172,8 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
 
   OpenInterval cur;
   bool open = false;
-  auto add = [&](double s, double e, double dist2, double tMin, const Vec2& va, const Vec2& vb) {
+  auto add = [&](double s, double e, double dist2, double tMin, const Vec2& va, const Vec2& vb,
+                 double depth, double tDeep) {
     if (open && s <= cur.end + kMergeGap) {
       cur.end = std::max(cur.end, e);
     } else {
@@ -153,6 +189,10 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
       cur.velA = va;
       cur.velB = vb;
     }
+    if (depth < cur.deepest - 1e-12) {
+      cur.deepest = depth;
+      cur.deepestTime = tDeep;
+    }
   };
 
   Vec2 pa0 = m.posA(0.0);
@@ -163,7 +203,8 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
     if (k + 1 == times.size()) {
       // both have arrived: the displacement is constant from here on
       if (std::abs(d0.x()) < h && std::abs(d0.y()) < h)
-        add(t0, kInfinity, d0.squaredNorm(), t0, Vec2::Zero(), Vec2::Zero());
+        add(t0, kInfinity, d0.squaredNorm(), t0, Vec2::Zero(), Vec2::Zero(),
+            std::max(std::abs(d0.x()), std::abs(d0.y())), t0);
       break;
     }
     const double t1 = times[k + 1];
@@ -182,7 +223,9 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
       const double tau = ww > 0.0 ? std::clamp(-d0.dot(w) / ww, lo, hi) : lo;
       const double s = lo == 0.0 ? t0 : t0 + lo * dt;
       const double e = hi == 1.0 ? t1 : t0 + hi * dt;
-      add(s, e, (d0 + tau * w).squaredNorm(), t0 + tau * dt, (pa1 - pa0) / dt, (pb1 - pb0) / dt);
+      const auto [deepTau, depth] = deepestOnPiece(d0, w, lo, hi);
+      add(s, e, (d0 + tau * w).squaredNorm(), t0 + tau * dt, (pa1 - pa0) / dt, (pb1 - pb0) / dt,
+          depth, t0 + deepTau * dt);
     }
     pa0 = pa1;
     pb0 = pb1;

@@ -99,53 +99,115 @@ void drawVertical(Image& image, const std::string& s, int x, int y, int size,
   }
 }
 
+// Font sizes and spacings of a diagram drawn in an image whose smaller side is `s` pixels.
+struct Metrics {
+  int titleSize, labelSize, tickSize, pad, gap, tickLen, frame;
+  explicit Metrics(int s)
+      : titleSize(std::max(11, s / 30)),
+        labelSize(std::max(11, s / 42)),
+        tickSize(std::max(10, s / 50)),
+        pad(std::max(4, s / 50)),
+        gap(std::max(3, s / 130)),
+        tickLen(std::max(3, s / 130)),
+        frame(std::max(1, s / 400)) {}
+};
+
 }  // namespace
+
+DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
+                            const TextPainter& text) {
+  width = std::max(1, width);
+  height = std::max(1, height);
+  const Metrics m(std::min(width, height));
+  const double xMax = plot.xMax > 0 ? plot.xMax : 1.0;
+  const double yMax = plot.yMax > 0 ? plot.yMax : 1.0;
+  const bool xSecondary = plot.xSecondaryScale > 0.0;
+  const bool ySecondary = plot.ySecondaryScale > 0.0;
+  DiagramLayout out;
+  // vertical layout first: the y ticks depend on the plot height, the left margin on them
+  int top = m.pad +
+            (plot.title.empty() ? textLineHeight(m.tickSize) / 2 : textLineHeight(m.titleSize) + m.gap);
+  if (xSecondary)
+    top += (plot.xSecondaryLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
+           textLineHeight(m.tickSize) + m.gap + m.tickLen;
+  const int bottom = m.tickLen + m.gap + textLineHeight(m.tickSize) +
+                     (plot.xLabel.empty() ? 0 : m.gap + textLineHeight(m.labelSize)) + m.pad;
+  const int plotH = std::max(1, height - top - bottom);
+  const int yCount = std::clamp(plotH / (m.tickSize * 3), 2, 10);
+  const double yStep = niceStep(yMax, yCount);
+  int yTickWidth = 0;
+  for (const double v : ticks(yMax, yStep))
+    yTickWidth = std::max(yTickWidth, text.measure(tickLabel(v, yStep), m.tickSize));
+  const int left = m.pad + (plot.yLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
+                   yTickWidth + m.gap + m.tickLen;
+  const double y2Max = yMax * plot.ySecondaryScale;
+  const double y2Step = ySecondary ? niceStep(y2Max, yCount) : 1.0;
+  int y2TickWidth = 0;
+  if (ySecondary)
+    for (const double v : ticks(y2Max, y2Step))
+      y2TickWidth = std::max(y2TickWidth, text.measure(tickLabel(v, y2Step), m.tickSize));
+  const int provisionalW = std::max(1, width - left - m.pad);
+  const int xCount = std::clamp(provisionalW / (m.tickSize * 4), 2, 10);
+  const double xStep = niceStep(xMax, xCount);
+  const std::vector<double> xTicks = ticks(xMax, xStep);
+  const int lastHalf = text.measure(tickLabel(xTicks.back(), xStep), m.tickSize) / 2;
+  int right = std::max(m.pad, lastHalf + m.gap);
+  if (ySecondary)
+    right = std::max(right, m.pad +
+                                (plot.ySecondaryLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
+                                y2TickWidth + m.gap + m.tickLen);
+  const int plotW = std::max(1, width - left - right);
+  out.left = left;
+  out.top = top;
+  out.plotWidth = plotW;
+  out.plotHeight = plotH;
+  const auto mapX = [&](double x) { return left + x / xMax * plotW; };
+  const auto mapY = [&](double y) { return top + plotH - y / yMax * plotH; };
+  for (const double v : xTicks) out.x.push_back({v, tickLabel(v, xStep), mapX(v)});
+  for (const double v : ticks(yMax, yStep)) out.y.push_back({v, tickLabel(v, yStep), mapY(v)});
+  if (xSecondary) {
+    const double x2Max = xMax * plot.xSecondaryScale;
+    const double x2Step = niceStep(x2Max, xCount);
+    for (const double v : ticks(x2Max, x2Step))
+      out.xSecondary.push_back({v, tickLabel(v, x2Step), mapX(v / plot.xSecondaryScale)});
+  }
+  if (ySecondary)
+    for (const double v : ticks(y2Max, y2Step))
+      out.ySecondary.push_back({v, tickLabel(v, y2Step), mapY(v / plot.ySecondaryScale)});
+  return out;
+}
 
 Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPainter& text) {
   Image image = Image::filled(std::max(1, width), std::max(1, height), 255, 255, 255);
   width = image.width;
   height = image.height;
   const int s = std::min(width, height);
-  const int titleSize = std::max(11, s / 30);
-  const int labelSize = std::max(11, s / 42);
-  const int tickSize = std::max(10, s / 50);
-  const int pad = std::max(4, s / 50);
-  const int gap = std::max(3, s / 130);
-  const int tickLen = std::max(3, s / 130);
-  const int frame = std::max(1, s / 400);
+  const Metrics metrics(s);
+  const int titleSize = metrics.titleSize;
+  const int labelSize = metrics.labelSize;
+  const int tickSize = metrics.tickSize;
+  const int pad = metrics.pad;
+  const int gap = metrics.gap;
+  const int tickLen = metrics.tickLen;
+  const int frame = metrics.frame;
   const double xMax = plot.xMax > 0 ? plot.xMax : 1.0;
   const double yMax = plot.yMax > 0 ? plot.yMax : 1.0;
-
-  // vertical layout first: the y ticks depend on the plot height, the left margin on them
-  const int top =
-      pad + (plot.title.empty() ? textLineHeight(tickSize) / 2 : textLineHeight(titleSize) + gap);
-  const int bottom = tickLen + gap + textLineHeight(tickSize) +
-                     (plot.xLabel.empty() ? 0 : gap + textLineHeight(labelSize)) + pad;
-  const int plotH = std::max(1, height - top - bottom);
-  const double yStep = niceStep(yMax, std::clamp(plotH / (tickSize * 3), 2, 10));
-  const std::vector<double> yTicks = ticks(yMax, yStep);
-  int yTickWidth = 0;
-  for (const double v : yTicks)
-    yTickWidth = std::max(yTickWidth, text.measure(tickLabel(v, yStep), tickSize));
-  const int left = pad + (plot.yLabel.empty() ? 0 : textLineHeight(labelSize) + gap) + yTickWidth +
-                   gap + tickLen;
-  const int provisionalW = std::max(1, width - left - pad);
-  const double xStep = niceStep(xMax, std::clamp(provisionalW / (tickSize * 4), 2, 10));
-  const std::vector<double> xTicks = ticks(xMax, xStep);
-  const int lastHalf = text.measure(tickLabel(xTicks.back(), xStep), tickSize) / 2;
-  const int right = std::max(pad, lastHalf + gap);
-  const int plotW = std::max(1, width - left - right);
+  const DiagramLayout layout = diagramLayout(plot, width, height, text);
+  const int left = layout.left;
+  const int top = layout.top;
+  const int plotW = layout.plotWidth;
+  const int plotH = layout.plotHeight;
 
   auto mapX = [&](double x) { return left + x / xMax * plotW; };
   auto mapY = [&](double y) { return top + plotH - y / yMax * plotH; };
 
   // grid under everything, snapped to whole pixels so it stays crisp
-  for (const double v : xTicks) {
-    const int c = static_cast<int>(std::floor(mapX(v)));
+  for (const DiagramTick& t : layout.x) {
+    const int c = static_cast<int>(std::floor(t.pixel));
     if (c > left && c < left + plotW) fillRect(image, c, top, c + 1, top + plotH, kGrid);
   }
-  for (const double v : yTicks) {
-    const int r = static_cast<int>(std::floor(mapY(v)));
+  for (const DiagramTick& t : layout.y) {
+    const int r = static_cast<int>(std::floor(t.pixel));
     if (r > top && r < top + plotH) fillRect(image, left, r, left + plotW, r + 1, kGrid);
   }
 
@@ -192,23 +254,40 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   fillRect(image, left - frame, top + plotH, left + plotW + frame, top + plotH + frame, kFrame);
   fillRect(image, left - frame, top, left, top + plotH, kFrame);
   fillRect(image, left + plotW, top, left + plotW + frame, top + plotH, kFrame);
-  for (const double v : xTicks) {
-    int c = static_cast<int>(std::floor(mapX(v)));
+  for (const DiagramTick& t : layout.x) {
+    int c = static_cast<int>(std::floor(t.pixel));
     if (c <= left) c = left - frame;  // the 0 tick continues the frame line
     const int y0 = top + plotH + frame;
     fillRect(image, c, y0, c + frame, y0 + tickLen, kFrame);
-    const std::string label = tickLabel(v, xStep);
-    text.draw(image, label, c - text.measure(label, tickSize) / 2,
+    text.draw(image, t.label, c - text.measure(t.label, tickSize) / 2,
               y0 + tickLen + gap + textAscent(tickSize), tickSize, kInk);
   }
-  for (const double v : yTicks) {
-    int r = static_cast<int>(std::floor(mapY(v)));
+  for (const DiagramTick& t : layout.y) {
+    int r = static_cast<int>(std::floor(t.pixel));
     if (r <= top) r = top - frame;  // the top tick continues the frame line
     const int x1 = left - frame;
     fillRect(image, x1 - tickLen, r, x1, r + frame, kFrame);
-    const std::string label = tickLabel(v, yStep);
-    text.draw(image, label, x1 - tickLen - gap - text.measure(label, tickSize),
+    text.draw(image, t.label, x1 - tickLen - gap - text.measure(t.label, tickSize),
               r + textAscent(tickSize) / 2, tickSize, kInk);
+  }
+  // secondary scales: outward ticks on the top and right edges
+  for (const DiagramTick& t : layout.xSecondary) {
+    int c = static_cast<int>(std::floor(t.pixel));
+    if (c <= left) c = left - frame;
+    const int y1 = top - frame;
+    fillRect(image, c, y1 - tickLen, c + frame, y1, kFrame);
+    text.draw(image, t.label, c - text.measure(t.label, tickSize) / 2,
+              y1 - tickLen - gap - (textLineHeight(tickSize) - textAscent(tickSize)), tickSize,
+              kInk);
+  }
+  int y2Width = 0;
+  for (const DiagramTick& t : layout.ySecondary) {
+    int r = static_cast<int>(std::floor(t.pixel));
+    if (r <= top) r = top - frame;
+    const int x0 = left + plotW + frame;
+    fillRect(image, x0, r, x0 + tickLen, r + frame, kFrame);
+    text.draw(image, t.label, x0 + tickLen + gap, r + textAscent(tickSize) / 2, tickSize, kInk);
+    y2Width = std::max(y2Width, text.measure(t.label, tickSize));
   }
 
   // schedule: thick anti-aliased polyline with dots at both ends
@@ -288,6 +367,17 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   if (!plot.yLabel.empty()) {
     const int tw = text.measure(plot.yLabel, labelSize) + 2;
     drawVertical(image, plot.yLabel, pad, top + (plotH - tw) / 2, labelSize, text, kInk);
+  }
+  if (!layout.xSecondary.empty() && !plot.xSecondaryLabel.empty()) {
+    const int tw = text.measure(plot.xSecondaryLabel, labelSize);
+    const int base = top - frame - tickLen - gap - textLineHeight(tickSize) - gap -
+                     (textLineHeight(labelSize) - textAscent(labelSize));
+    text.draw(image, plot.xSecondaryLabel, left + (plotW - tw) / 2, base, labelSize, kInk);
+  }
+  if (!layout.ySecondary.empty() && !plot.ySecondaryLabel.empty()) {
+    const int tw = text.measure(plot.ySecondaryLabel, labelSize) + 2;
+    drawVertical(image, plot.ySecondaryLabel, left + plotW + frame + tickLen + gap + y2Width + gap,
+                 top + (plotH - tw) / 2, labelSize, text, kInk);
   }
   return image;
 }

@@ -291,9 +291,11 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
                                   const std::vector<RobotTrack>& all, double time) {
   ProposalMessage proposal;
   deadlocked_ = false;
+  blockedGroup_.clear();
   for (const TeamGroup& g : blocked)
     if (std::find(g.robots.begin(), g.robots.end(), id_) != g.robots.end()) {
       deadlocked_ = true;
+      blockedGroup_ = g.robots;
       proposal.reason = g.profile.reason;
       proposal.reasonRobots = g.profile.reasonRobots;
     }
@@ -623,6 +625,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
       std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
   if (inGroup) {
     deadlocked_ = true;
+    blockedGroup_ = spacetimeGroup_;
     adopted = ownProposal_;
     adopted.found = false;
     adopted.method = PlanMethod::Fallback;

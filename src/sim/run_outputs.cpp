@@ -38,6 +38,7 @@ std::string summaryJson(const RunSummary& s) {
                       {"path_length", r.pathLength},
                       {"idle_time", r.idleTime},
                       {"replans", r.replans},
+                      {"detours", r.detours},
                       {"halts", halts},
                       {"waits_for", r.waitsFor}});
   }
@@ -108,65 +109,7 @@ std::string pathsJson(const Simulation& sim) {
   return out.dump(2) + "\n";
 }
 
-std::string coordinationJson(const Simulation& sim) {
-  const auto& robots = sim.world().robots;
-  Json collisions = Json::array();
-  Json groups = Json::array();
-  if (!sim.agents().empty()) {
-    for (const CollisionFinding& c : sim.agents().front()->predictedCollisions()) {
-      collisions.push_back({{"robots", {robots[c.robotA].name, robots[c.robotB].name}},
-                            {"kind", toString(c.kind)},
-                            {"start", c.start},
-                            {"end", std::isfinite(c.end) ? Json(c.end) : Json(nullptr)},
-                            {"place", {c.place.x(), c.place.y()}}});
-    }
-  }
-  std::vector<std::string> allNames;
-  for (const RobotSpec& r : robots) allNames.push_back(r.name);
-  for (const auto& agent : sim.agents()) {
-    const ProposalMessage& p = agent->adopted();
-    if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
-    Json names = Json::array();
-    Json axisSteps = Json::array();
-    Json halts = Json::object();
-    for (std::size_t i = 0; i < p.group.size(); ++i) {
-      const std::string& name = robots[p.group[i]].name;
-      names.push_back(name);
-      halts[name] = i < p.haltedSteps.size() ? Json(p.haltedSteps[i]) : Json::array();
-    }
-    if (!(p.stepSeconds > 0.0)) {
-      // planned in space-time (or by the fallback): schedules, no diagram
-      Json group = {{"robots", names}, {"method", toString(p.method)}};
-      if (!p.reason.empty()) group["reason"] = withRobotNames(p.reason, p.reasonRobots, allNames);
-      group.update(Json{{"found", p.found},
-                        {"start_time", p.startTime},
-                        {"orders_tried", p.ordersTried},
-                        {"performance_index", p.performanceIndex}});
-      groups.push_back(group);
-      continue;
-    }
-    for (const RobotTrack& t : agent->groupTracks())
-      axisSteps.push_back(stepsToArrive(t, p.stepSeconds));
-    // prioritised: one two-dimensional diagram (own progress x time) per robot
-    const std::size_t dimensions = p.search == CoordinationMethod::Prioritised ? 2 : p.group.size();
-    Json group = {{"robots", names}, {"method", toString(p.method)}};
-    if (p.method == PlanMethod::Diagram) group["search"] = toString(p.search);
-    if (!p.reason.empty()) group["reason"] = withRobotNames(p.reason, p.reasonRobots, allNames);
-    group.update(Json{{"found", p.found},
-                      {"start_time", p.startTime},
-                      {"step_seconds", p.stepSeconds},
-                      {"diagram", {{"dimensions", dimensions}, {"axis_steps", axisSteps}}},
-                      {"performance_index", p.performanceIndex},
-                      {"halted_steps", halts}});
-    groups.push_back(group);
-  }
-  const Json out = {{"world", sim.world().name},
-                    {"rounds", sim.coordinationRounds()},
-                    {"collisions_if_nobody_waits", collisions},
-                    {"groups", groups},
-                    {"deadlocked", sim.summary().deadlocked}};
-  return out.dump(2) + "\n";
-}
+// coordinationJson: coordination_json.cpp
 
 std::string scheduleJson(const std::vector<TimedPath>& robots,
                          const std::vector<std::string>& names) {

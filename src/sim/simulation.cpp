@@ -70,12 +70,11 @@ double Simulation::time() const {
 
 bool Simulation::sense(bool force) {
   if (!force && steps_ % senseEvery_ != 0) return false;
-  bool repaired = false;
+  repairedNow_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    repaired = agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(),
-                                          bus_) ||
-               repaired;
-  return repaired;
+    if (agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(), bus_))
+      repairedNow_.push_back(static_cast<int>(i));
+  return !repairedNow_.empty();
 }
 
 void Simulation::coordinate() {
@@ -111,47 +110,7 @@ void Simulation::coordinate() {
   summary_.performanceIndex = total;
   ++coordinationRounds_;
   summary_.coordinationRounds = coordinationRounds_;
-  // each group as its lowest-id member adopted it
-  summary_.groups.clear();
-  for (const auto& agent : agents_) {
-    const ProposalMessage& p = agent->adopted();
-    if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
-    GroupSummary g;
-    for (int r : p.group) g.robots.push_back(world_.robots[r].name);
-    g.method = toString(p.method);
-    if (p.method == PlanMethod::Diagram) g.search = toString(p.search);
-    g.ordersTried = p.ordersTried;
-    for (const HeardProposal& h : agent->heardProposals())
-      g.proposals.push_back({world_.robots[h.proposer].name, h.found, h.performanceIndex,
-                             toString(h.method), h.ordersTried});
-    g.reason = withNames(p.reason, p.reasonRobots);
-    g.found = p.found;
-    g.performanceIndex = p.performanceIndex;
-    summary_.groups.push_back(std::move(g));
-  }
-  for (const auto& agent : agents_) {
-    std::vector<std::string>& waitsFor = summary_.robots[agent->id()].waitsFor;
-    waitsFor.clear();
-    if (agent->plannedHalts().empty()) continue;
-    const auto& group = agent->adopted().group;
-    for (const CollisionFinding& f : agent->predictedCollisions()) {
-      const int other = f.robotA == agent->id()   ? f.robotB
-                        : f.robotB == agent->id() ? f.robotA
-                                                  : -1;
-      if (other < 0 || std::find(group.begin(), group.end(), other) == group.end()) continue;
-      const std::string& name = world_.robots[other].name;
-      if (std::find(waitsFor.begin(), waitsFor.end(), name) == waitsFor.end())
-        waitsFor.push_back(name);
-    }
-  }
-  summary_.deadlocked.clear();
-  summary_.deadlockReason.clear();
-  for (const auto& agent : agents_)
-    if (agent->deadlocked()) {
-      summary_.deadlocked.push_back(world_.robots[agent->id()].name);
-      if (summary_.deadlockReason.empty())
-        summary_.deadlockReason = withNames(agent->adopted().reason, agent->adopted().reasonRobots);
-    }
+  recordRound(positions, now);
 }
 
 std::string withRobotNames(const std::string& text, const std::vector<int>& ids,
@@ -213,7 +172,8 @@ void Simulation::step() {
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
   // a repaired path is re-broadcast and its group re-coordinates from where everyone stands
-  if (sense(dropped) && agents_.size() > 1) coordinate();
+  // (a robot alone too: its round is recorded with its trigger)
+  if (sense(dropped)) coordinate();
   // velocity layer, then physics
   std::vector<Vec2> commands(agents_.size());
   std::vector<Vec2> before(agents_.size());
@@ -282,6 +242,7 @@ void Simulation::finish(const std::string& status) {
     for (const HaltInterval& h : r.halts) r.idleTime += h.to - h.from;
     if (r.reachedGoal) summary_.makespan = std::max(summary_.makespan, r.arrivalTime);
   }
+  updateWaitsFor();
   for (const ContactEvent& c : physics_->contacts()) {
     if (c.kind == ContactEvent::Kind::RobotRobot)
       ++summary_.robotRobotContacts;

@@ -40,9 +40,33 @@ TEST(CollisionCheck, ReportCrossingIsAVertexCollisionAtTheCentreAroundTenSeconds
   // d(t) = (2t - 20, 0): overlap while |2t - 20| < 0.9
   EXPECT_NEAR(f[0].start, 9.55, 1e-9);
   EXPECT_NEAR(f[0].end, 10.45, 1e-9);
-  EXPECT_LT((f[0].place - Vec2(10, 10)).norm(), 0.5);
+  // placed where they overlap most (the report's figure 4), not at the first contact
+  EXPECT_NEAR(f[0].deepest, 10.0, 1e-9);
   EXPECT_NEAR(f[0].place.x(), 10.0, 1e-9);
-  EXPECT_NEAR(f[0].place.y(), 9.55, 1e-9);
+  EXPECT_NEAR(f[0].place.y(), 10.0, 1e-9);
+}
+
+TEST(CollisionCheck, PlaceIsTheDeepestOverlapNotTheFirstContact) {
+  // a robot crossing another one's path at a right angle, the other passing slightly off
+  // centre: Chebyshev distance max(|2 - t|, |t - 2.3|) is least at t = 2.15
+  const RobotTrack east = makeTrack(0, line({0, 0}, {1, 0}, 5), 1.0, 0.8);
+  const RobotTrack north = makeTrack(1, line({2, -2.3}, {0, 1}, 5), 1.0, 0.8);
+  const auto f = findCollisions({east, north}, 0.1);
+  ASSERT_EQ(f.size(), 1u);
+  // d(t) = (t - 2, 2.3 - t): overlap while both |.| < 0.9, t in (1.4, 2.9)
+  EXPECT_NEAR(f[0].start, 1.4, 1e-9);
+  EXPECT_NEAR(f[0].end, 2.9, 1e-9);
+  EXPECT_NEAR(f[0].deepest, 2.15, 1e-9);
+  EXPECT_NEAR(f[0].place.x(), 0.5 * (2.15 + 2.0), 1e-9);
+  EXPECT_NEAR(f[0].place.y(), 0.5 * (0.0 + 2.15 - 2.3), 1e-9);
+  // robots side by side all the way: every time is as deep, the earliest is taken
+  const auto lane = [](int robot, double y) {
+    return makeTrack(robot, line({0, y}, {1, 0}, 5), 1.0, 0.9);
+  };
+  const auto side = findCollisions({lane(0, 0), lane(1, 1)}, 0.2);
+  ASSERT_EQ(side.size(), 1u);
+  EXPECT_EQ(side[0].deepest, 0.0);
+  EXPECT_NEAR(side[0].place.y(), 0.5, 1e-12);
 }
 
 TEST(CollisionCheck, DelayingStellaBeyondTheFootprintWidthRemovesTheCollision) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "fleet/world/world_loader.hpp"
 
@@ -16,7 +18,13 @@ TEST(CoordinationImage, CrossingGivesOnePlotWhoseScheduleAvoidsTheRegion) {
   ASSERT_EQ(plots.size(), 1u);
   const DiagramPlot& p = plots[0];
   EXPECT_EQ(p.title, "Jay vs Stella");
-  EXPECT_NEAR(p.xMax, 20 * std::sqrt(2.0), 1e-9);
+  // axes: each robot's time along its own path (20 s at sqrt(2) cells/s), cells secondary
+  EXPECT_NEAR(p.xMax, 20.0, 1e-9);
+  EXPECT_NEAR(p.yMax, 20.0, 1e-9);
+  EXPECT_EQ(p.xLabel, "Stella: time along own path (s)");
+  EXPECT_EQ(p.yLabel, "Jay: time along own path (s)");
+  EXPECT_NEAR(p.xSecondaryScale, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(p.ySecondaryScale, std::sqrt(2.0), 1e-12);
   ASSERT_GE(p.schedule.size(), 2u);
   EXPECT_NEAR(p.schedule.back().x(), p.xMax, 1e-9);
   EXPECT_NEAR(p.schedule.back().y(), p.yMax, 1e-9);
@@ -43,6 +51,53 @@ TEST(CoordinationImage, NothingToPlotForALoneRobot) {
   Simulation sim(world);
   EXPECT_TRUE(coordinationPlots(sim).empty());
   EXPECT_FALSE(writeCoordinationPng(sim, ::testing::TempDir() + "never.png"));
+  EXPECT_EQ(explainingRound(sim), -1);
+  EXPECT_TRUE(writeCoordinationPngs(sim, ::testing::TempDir()).empty());
+}
+
+TEST(CoordinationImage, CrossingDiagramShowsStellasOneSecondHaltAtNineSeconds) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/crossing.yaml");
+  Simulation sim(world);
+  EXPECT_EQ(explainingRound(sim), 0);
+  const auto plots = coordinationPlots(sim, 40);
+  ASSERT_EQ(plots.size(), 1u);
+  // x is Stella's time: the schedule stays at x = 9 s while Jay's time runs from 9 to 10 s
+  bool halt = false;
+  const auto& q = plots[0].schedule;
+  for (std::size_t k = 1; k < q.size(); ++k)
+    halt = halt || (std::abs(q[k].x() - 9.0) < 1e-6 && std::abs(q[k - 1].x() - 9.0) < 1e-6 &&
+                    q[k].y() > q[k - 1].y() + 0.5);
+  EXPECT_TRUE(halt);
+}
+
+// The crossing with Stella slower and a block dropped on Jay's diagonal at t = 1: the halt is
+// planned in the round after the repair, so coordination.png shows that round; the start
+// had no diagram (nobody had to wait), so there is no other picture.
+TEST(CoordinationImage, TheRoundThatPlannedTheHaltIsCoordinationPng) {
+  const WorldSpec world = parseWorld(R"(
+name: crossing_drop
+grid: {width: 21, height: 21}
+events:
+  - {at: 1.0, drop: {rect: [4, 4, 7, 7], color: purple}}
+robots:
+  - {name: Jay, color: red, start: [0, 0], goal: [20, 20], speed: 1.4142135623730951,
+     sensor_range: 30, line_of_sight: false}
+  - {name: Stella, color: green, start: [20, 0], goal: [0, 20], speed: 1.05}
+)",
+                                     "crossing_drop.yaml");
+  Simulation sim(world);
+  sim.run();
+  ASSERT_EQ(sim.rounds().size(), 2u);
+  const int shown = explainingRound(sim);
+  EXPECT_EQ(shown, 1);
+  const std::string dir = ::testing::TempDir() + "coordination_rounds";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::string> files = writeCoordinationPngs(sim, dir);
+  EXPECT_EQ(files, std::vector<std::string>{"coordination.png"});
+  for (const std::string& f : files) EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  const auto plots = coordinationPlots(sim);
+  ASSERT_FALSE(plots.empty());
+  EXPECT_NE(plots[0].title.find("round " + std::to_string(shown)), std::string::npos);
 }
 
 }  // namespace

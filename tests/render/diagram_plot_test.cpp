@@ -123,6 +123,48 @@ TEST(DiagramPlot, LabelsAndTicksAreDrawnInTheMargins) {
   EXPECT_GT(tickInk, 30);
 }
 
+TEST(DiagramPlot, AxesInSecondsWithCellsAsTheSecondaryScale) {
+  const TextPainter text;
+  DiagramPlot plot = handMade();  // 20 s on both axes
+  const DiagramLayout bare = diagramLayout(plot, 600, 600, text);
+  EXPECT_TRUE(bare.xSecondary.empty());
+  EXPECT_TRUE(bare.ySecondary.empty());
+  plot.xSecondaryScale = std::sqrt(2.0);  // cells per second
+  plot.ySecondaryScale = 2.0;
+  plot.xSecondaryLabel = "Stella: cells";
+  plot.ySecondaryLabel = "Jay: cells";
+  const DiagramLayout l = diagramLayout(plot, 600, 600, text);
+  // primary ticks: seconds from 0 to 20, at their place on the plot
+  ASSERT_GE(l.x.size(), 3u);
+  EXPECT_EQ(l.x.front().value, 0.0);
+  EXPECT_NEAR(l.x.back().value, 20.0, 1e-9);
+  EXPECT_EQ(l.x.back().label, "20");
+  EXPECT_NEAR(l.x.back().pixel, l.left + l.plotWidth, 1e-9);
+  EXPECT_NEAR(l.y.back().pixel, l.top, 1e-9);
+  // secondary: cells, up to 20 sqrt(2) = 28.3 and 40, placed where that distance is walked
+  ASSERT_GE(l.xSecondary.size(), 3u);
+  EXPECT_LE(l.xSecondary.back().value, 20 * std::sqrt(2.0) + 1e-9);
+  EXPECT_GT(l.xSecondary.back().value, 20.0);
+  for (const DiagramTick& t : l.xSecondary)
+    EXPECT_NEAR(t.pixel, l.left + t.value / std::sqrt(2.0) / 20.0 * l.plotWidth, 1e-9) << t.label;
+  EXPECT_NEAR(l.ySecondary.back().value, 40.0, 1e-9);
+  EXPECT_EQ(l.ySecondary.back().label, "40");
+  EXPECT_NEAR(l.ySecondary.back().pixel, l.top, 1e-9);
+  // room above and to the right for them
+  EXPECT_GT(l.top, bare.top);
+  EXPECT_LT(l.plotWidth, bare.plotWidth);
+  // and they are drawn: ink right of the plot area that the bare plot does not have
+  const Image with = plotDiagram(plot, 600, 600, text);
+  const Image without = plotDiagram(handMade(), 600, 600, text);
+  const auto inkRightOf = [](const Image& image, const DiagramLayout& at) {
+    int ink = 0;
+    for (int y = at.top; y < at.top + at.plotHeight; ++y)
+      for (int x = at.left + at.plotWidth + 4; x < image.width; ++x) ink += image.at(x, y)[0] < 128;
+    return ink;
+  };
+  EXPECT_GT(inkRightOf(with, l), inkRightOf(without, bare) + 30);
+}
+
 TEST(DiagramPlot, Deterministic) {
   const TextPainter text;
   EXPECT_EQ(plotDiagram(handMade(), 400, 300, text).rgba,

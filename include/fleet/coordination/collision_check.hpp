@@ -24,7 +24,9 @@ struct CollisionFinding {
   double start = 0.0;           ///< first time the footprints overlap (s)
   double end = 0.0;             ///< last time they overlap (s); +infinity if they still overlap
                                 ///< once both have arrived
-  Vec2 place;                   ///< midpoint of the two robots at `start` (cells)
+  double deepest = 0.0;         ///< time of deepest overlap in [start, end] (s): the least
+                                ///< Chebyshev distance of the centres (earliest if tied)
+  Vec2 place;                   ///< midpoint of the two robots at `deepest` (cells)
 };
 
 /// Every pair of tracks whose footprints overlap at some time when both move at their speed

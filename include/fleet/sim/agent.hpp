@@ -124,6 +124,18 @@ class RobotAgent {
   const std::vector<RobotTrack>& groupTracks() const { return groupTracks_; }
   /// True when its last round left it in a group without a profile, parked.
   bool deadlocked() const { return deadlocked_; }
+  /// The group without a profile its last round left it in (empty unless deadlocked()).
+  const std::vector<int>& blockedGroup() const { return blockedGroup_; }
+  /// The robots its last round planned in space-time (ascending; empty if none).
+  const std::vector<int>& spaceTimeGroup() const { return spacetimeGroup_; }
+  /// True when its last round re-planned only the robots that repaired.
+  bool replannedOnlyRepaired() const { return incremental_; }
+  /// Every robot's track in its last round (its own remaining path and what it heard).
+  const std::vector<RobotTrack>& roundTracks() const { return roundTracks_; }
+  /// Its adopted plan from `position` at `time` as a schedule (halts included).
+  TimedPath plannedSchedule(const Vec2& position, double time) const {
+    return scheduleFrom(position, time);
+  }
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
@@ -190,6 +202,7 @@ class RobotAgent {
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
   bool deadlocked_ = false;                 // in a blocked group, parked
+  std::vector<int> blockedGroup_;           // that group (for the outputs)
   mutable GroupCache groupCache_;           // a memo: group profiles of this round, by their tracks
   CoordinationSpec coordination_;           // the world's coordination settings
   double pad_ = 0.0;                        // seconds of slack around others' schedules (execution)

@@ -23,9 +23,11 @@ struct RobotSummary {
   double pathLength = 0.0;          ///< cells actually travelled
   double idleTime = 0.0;            ///< seconds halted before arriving
   int replans = 0;                  ///< D* repairs after sensed changes
+  int detours = 0;                  ///< coordination rounds whose adopted plan took it off its own path
   std::vector<HaltInterval> halts;  ///< when it halted
-  /// Whom its latest planned waits yield to: the robots of its group it would have met had
-  /// nobody waited (empty when it was not told to wait).
+  /// Whom its halts yield to, in order of first appearance: over every round, each halt
+  /// that began before a later round re-planned it, the robots that pass the region it waits
+  /// to enter while it waits (RoundHalt::yieldsTo).
   std::vector<std::string> waitsFor;
 };
 
@@ -62,7 +64,9 @@ struct RunSummary {
   double performanceIndex = 0.0;        ///< J of the adopted coordination (0 without)
   int framesWritten = 0;                ///< PNG frames written
   int coordinationRounds = 0;           ///< times the team coordinated (t = 0 and after repairs)
-  std::vector<GroupSummary> groups;     ///< the latest round's groups of two or more robots
+  /// The groups whose plans are in force after the latest round (two or more robots, or
+  /// left without a plan: `found` false and the reason)
+  std::vector<GroupSummary> groups;
   std::vector<std::string> deadlocked;  ///< robots halted in a deadlock (latest round)
   std::string deadlockReason;           ///< why (the first deadlocked robot's group)
   std::vector<RobotSummary> robots;     ///< in robot id order

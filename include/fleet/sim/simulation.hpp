@@ -12,6 +12,7 @@
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/physics/physics_world.hpp"
 #include "fleet/sim/agent.hpp"
+#include "fleet/sim/coordination_round.hpp"
 #include "fleet/sim/run_summary.hpp"
 #include "fleet/sim/schedule_recorder.hpp"
 #include "fleet/world/world_spec.hpp"
@@ -67,6 +68,8 @@ class Simulation {
   const RunSummary& summary() const { return summary_; }
   /// Coordination rounds run so far (one at t = 0, one after each repair).
   int coordinationRounds() const { return coordinationRounds_; }
+  /// Every coordination round so far, oldest first (what each decided and why).
+  const std::vector<CoordinationRound>& rounds() const { return rounds_; }
   /// Keep a trace row per robot per step (default on).
   void setRecordTrace(bool on) { recordTrace_ = on; }
   /// Each robot's executed motion so far as timed waypoints (schedule.json), closed at the
@@ -76,6 +79,10 @@ class Simulation {
  private:
   bool sense(bool force);
   void coordinate();
+  // the record of the round coordinate() just ran; summary groups, waits_for, detours
+  void recordRound(const std::vector<Vec2>& positions, double now);
+  // waits_for of every robot from the halts of every round that were not superseded
+  void updateWaitsFor();
   void finish(const std::string& status);
   // runs f(i) for every agent index on up to workerThreads_ threads
   void forEachAgent(const std::function<void(std::size_t)>& f) const;
@@ -98,6 +105,9 @@ class Simulation {
   bool finished_ = false;
   int coordinationRounds_ = 0;
   RunSummary summary_;
+  std::vector<CoordinationRound> rounds_;  // every coordination round
+  std::vector<RoundGroup> groupsInForce_;  // the groups whose plans are being followed
+  std::vector<int> repairedNow_;           // robots that repaired in this step's sensing
   TeamMemos memos_;                // answers the agents share within a round
   std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
 };
