@@ -83,8 +83,8 @@ struct OpenInterval {
   double bestTime = 0.0;         // earliest time of that minimum
   Vec2 velA = Vec2::Zero();      // velocities on the piece containing bestTime
   Vec2 velB = Vec2::Zero();
-  double deepest = kInfinity;    // least Chebyshev centre distance seen so far
-  double deepestTime = 0.0;      // earliest time of that least distance
+  double deepest = kInfinity;  // least Chebyshev centre distance seen so far
+  double deepestTime = 0.0;    // earliest time of that least distance
 };
 
 // The earliest tau in [lo, hi] minimising max(|d0.x + w.x tau|, |d0.y + w.y tau|) (convex,

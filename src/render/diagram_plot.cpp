@@ -125,8 +125,8 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
   const bool ySecondary = plot.ySecondaryScale > 0.0;
   DiagramLayout out;
   // vertical layout first: the y ticks depend on the plot height, the left margin on them
-  int top = m.pad +
-            (plot.title.empty() ? textLineHeight(m.tickSize) / 2 : textLineHeight(m.titleSize) + m.gap);
+  int top = m.pad + (plot.title.empty() ? textLineHeight(m.tickSize) / 2
+                                        : textLineHeight(m.titleSize) + m.gap);
   if (xSecondary)
     top += (plot.xSecondaryLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
            textLineHeight(m.tickSize) + m.gap + m.tickLen;
@@ -153,9 +153,9 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
   const int lastHalf = text.measure(tickLabel(xTicks.back(), xStep), m.tickSize) / 2;
   int right = std::max(m.pad, lastHalf + m.gap);
   if (ySecondary)
-    right = std::max(right, m.pad +
-                                (plot.ySecondaryLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
-                                y2TickWidth + m.gap + m.tickLen);
+    right = std::max(
+        right, m.pad + (plot.ySecondaryLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
+                   y2TickWidth + m.gap + m.tickLen);
   const int plotW = std::max(1, width - left - right);
   out.left = left;
   out.top = top;

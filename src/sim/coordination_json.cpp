@@ -39,7 +39,8 @@ Json groupJson(const RoundGroup& g, const std::vector<std::string>& names) {
     Json axisSteps = Json::array();
     for (const RobotTrack& t : g.tracks) axisSteps.push_back(stepsToArrive(t, g.stepSeconds));
     // prioritised: one two-dimensional diagram (own progress x time) per robot
-    const std::size_t dimensions = g.search == CoordinationMethod::Prioritised ? 2 : g.robots.size();
+    const std::size_t dimensions =
+        g.search == CoordinationMethod::Prioritised ? 2 : g.robots.size();
     Json halts = Json::object();
     for (std::size_t i = 0; i < g.robots.size(); ++i)
       halts[names[g.robots[i]]] = i < g.haltedSteps.size() ? Json(g.haltedSteps[i]) : Json::array();
@@ -50,7 +51,8 @@ Json groupJson(const RoundGroup& g, const std::vector<std::string>& names) {
   if (!g.proposals.empty()) {
     Json proposals = Json::array();
     for (const HeardProposal& p : g.proposals) {
-      Json one = {{"proposer", names[p.proposer]}, {"found", p.found}, {"method", toString(p.method)}};
+      Json one = {
+          {"proposer", names[p.proposer]}, {"found", p.found}, {"method", toString(p.method)}};
       if (p.found) one["performance_index"] = p.performanceIndex;
       if (p.method == PlanMethod::SpaceTime) one["orders_tried"] = p.ordersTried;
       proposals.push_back(one);
@@ -101,7 +103,8 @@ std::string coordinationJson(const Simulation& sim) {
   Json groups = Json::array();
   if (!sim.rounds().empty()) {
     const CoordinationRound& latest = sim.rounds().back();
-    for (const CollisionFinding& c : latest.collisions) collisions.push_back(collisionJson(c, names));
+    for (const CollisionFinding& c : latest.collisions)
+      collisions.push_back(collisionJson(c, names));
     for (const RoundGroup& g : latest.groups) groups.push_back(groupJson(g, names));
   }
   Json rounds = Json::array();

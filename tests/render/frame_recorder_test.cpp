@@ -83,8 +83,8 @@ TEST(FrameRecorder, PredictedCollisionIsMarkedUntilItsTime) {
   const std::string dir = ::testing::TempDir() + "frames_crossing_marker";
   recordRun(world, dir, 200);
   const SceneCamera top = defaultCamera(world.width(), world.height(), SceneCamera::Kind::Top);
-  // the marker sits near (10, 9.55); sample just below the centre, off both paths' lines
-  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {10.0, 9.4, 0.24});
+  // the marker sits on (10, 10), the deepest overlap; sample inside it, below the centre
+  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {10.0, 9.75, 0.24});
   const Rgb stella = world.robots[1].color;
   const PngInfo early = readPng(frameName(dir, 40));   // t = 4 s: still ahead
   const PngInfo later = readPng(frameName(dir, 150));  // t = 15 s: past

@@ -41,14 +41,14 @@ struct DiagramTick {
 
 /// Where plotDiagram puts the plot area and the ticks of each axis.
 struct DiagramLayout {
-  int left = 0;                           ///< plot area's left edge (pixels)
-  int top = 0;                            ///< plot area's top edge
-  int plotWidth = 1;                      ///< plot area's width
-  int plotHeight = 1;                     ///< plot area's height
-  std::vector<DiagramTick> x;             ///< bottom axis
-  std::vector<DiagramTick> y;             ///< left axis
-  std::vector<DiagramTick> xSecondary;    ///< top edge (empty without a secondary scale)
-  std::vector<DiagramTick> ySecondary;    ///< right edge (empty without a secondary scale)
+  int left = 0;                         ///< plot area's left edge (pixels)
+  int top = 0;                          ///< plot area's top edge
+  int plotWidth = 1;                    ///< plot area's width
+  int plotHeight = 1;                   ///< plot area's height
+  std::vector<DiagramTick> x;           ///< bottom axis
+  std::vector<DiagramTick> y;           ///< left axis
+  std::vector<DiagramTick> xSecondary;  ///< top edge (empty without a secondary scale)
+  std::vector<DiagramTick> ySecondary;  ///< right edge (empty without a secondary scale)
 };
 
 /// The layout plotDiagram draws `plot` with at `width` x `height`.

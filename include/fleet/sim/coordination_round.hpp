@@ -41,19 +41,19 @@ struct RoundRobot {
 
 /// One group a round coordinated (two or more robots, or a group left without a plan).
 struct RoundGroup {
-  std::vector<int> robots;                                  ///< member ids, ascending
-  PlanMethod method = PlanMethod::Diagram;                  ///< how its plan was made
-  CoordinationMethod search = CoordinationMethod::None;     ///< the diagram's search
-  bool found = false;                                       ///< a collision-free plan exists
-  double performanceIndex = 0.0;                            ///< its J
-  std::string reason;                                       ///< why (robots as {k})
-  std::vector<int> reasonRobots;                            ///< ids the reason names
-  int ordersTried = 0;                                      ///< space-time orders tried
-  std::vector<HeardProposal> proposals;                     ///< every proposal received
-  double startTime = 0.0;                                   ///< step 0 of the profile (s)
-  double stepSeconds = 0.0;                                 ///< diagram step; 0: no diagram
-  std::vector<std::vector<int>> haltedSteps;                ///< diagram moves each member halts
-  std::vector<RobotTrack> tracks;                           ///< the diagram's tracks (members)
+  std::vector<int> robots;                               ///< member ids, ascending
+  PlanMethod method = PlanMethod::Diagram;               ///< how its plan was made
+  CoordinationMethod search = CoordinationMethod::None;  ///< the diagram's search
+  bool found = false;                                    ///< a collision-free plan exists
+  double performanceIndex = 0.0;                         ///< its J
+  std::string reason;                                    ///< why (robots as {k})
+  std::vector<int> reasonRobots;                         ///< ids the reason names
+  int ordersTried = 0;                                   ///< space-time orders tried
+  std::vector<HeardProposal> proposals;                  ///< every proposal received
+  double startTime = 0.0;                                ///< step 0 of the profile (s)
+  double stepSeconds = 0.0;                              ///< diagram step; 0: no diagram
+  std::vector<std::vector<int>> haltedSteps;             ///< diagram moves each member halts
+  std::vector<RobotTrack> tracks;                        ///< the diagram's tracks (members)
   /// True when the group has a coordination diagram to draw.
   bool hasDiagram() const { return found && stepSeconds > 0.0 && tracks.size() == robots.size(); }
 };
@@ -69,11 +69,11 @@ const char* toString(RoundTrigger trigger);
 
 /// One coordination round.
 struct CoordinationRound {
-  int index = 0;                              ///< 0 for the start, then 1, 2, ...
-  double time = 0.0;                          ///< simulated seconds when it ran
-  RoundTrigger trigger = RoundTrigger::Start; ///< why it ran
-  std::vector<int> repaired;                  ///< robots whose repair triggered it
-  std::vector<int> unreachable;               ///< of those, robots that found no path
+  int index = 0;                               ///< 0 for the start, then 1, 2, ...
+  double time = 0.0;                           ///< simulated seconds when it ran
+  RoundTrigger trigger = RoundTrigger::Start;  ///< why it ran
+  std::vector<int> repaired;                   ///< robots whose repair triggered it
+  std::vector<int> unreachable;                ///< of those, robots that found no path
   /// `team` when the whole team was planned, `repaired` when only the robots that repaired
   /// were re-planned among the others' schedules (the others kept their plans).
   std::string scope = "team";

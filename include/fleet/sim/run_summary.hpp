@@ -26,8 +26,8 @@ struct RobotSummary {
   int detours = 0;                  ///< coordination rounds whose adopted plan took it off its own path
   std::vector<HaltInterval> halts;  ///< when it halted
   /// Whom its halts yield to, in order of first appearance: over every round, each halt
-  /// that began before a later round re-planned it, the robots that pass the region it waits
-  /// to enter while it waits (RoundHalt::yieldsTo).
+  /// that began before a later round re-planned it, the robots that pass first the region it
+  /// waits to enter (RoundHalt::yieldsTo).
   std::vector<std::string> waitsFor;
 };
 

@@ -105,11 +105,12 @@ class Simulation {
   bool finished_ = false;
   int coordinationRounds_ = 0;
   RunSummary summary_;
+  TeamMemos memos_;                // answers the agents share within a round
+  std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
+
   std::vector<CoordinationRound> rounds_;  // every coordination round
   std::vector<RoundGroup> groupsInForce_;  // the groups whose plans are being followed
   std::vector<int> repairedNow_;           // robots that repaired in this step's sensing
-  TeamMemos memos_;                // answers the agents share within a round
-  std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
 };
 
 }  // namespace fleet
