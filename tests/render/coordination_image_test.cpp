@@ -102,3 +102,37 @@ robots:
 
 }  // namespace
 }  // namespace fleet
+
+namespace fleet {
+namespace {
+
+// The crossing with Stella a little slower (they would still meet at the start) and one cell
+// dropped on Jay's diagonal at t = 1: both rounds have a diagram; the halt that was carried
+// out is round 1's, so coordination.png is round 1 and the start goes to coordination_0.png.
+TEST(CoordinationImage, EveryOtherRoundWithADiagramGetsItsOwnPicture) {
+  const WorldSpec world = parseWorld(R"(
+name: crossing_one_cell_drop
+grid: {width: 21, height: 21}
+events:
+  - {at: 1.0, drop: {rect: [5, 5, 5, 5], color: purple}}
+robots:
+  - {name: Jay, color: red, start: [0, 0], goal: [20, 20], speed: 1.4142135623730951,
+     sensor_range: 30, line_of_sight: false}
+  - {name: Stella, color: green, start: [20, 0], goal: [0, 20], speed: 1.3}
+)",
+                                     "crossing_one_cell_drop.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  ASSERT_EQ(sim.rounds().size(), 2u);
+  ASSERT_EQ(s.robots[0].halts.size(), 1u);  // Jay halts once, as round 1 planned
+  EXPECT_EQ(explainingRound(sim), 1);
+  EXPECT_FALSE(coordinationPlots(sim, sim.rounds()[0], 20).empty());
+  const std::string dir = ::testing::TempDir() + "coordination_two_rounds";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::string> files = writeCoordinationPngs(sim, dir);
+  EXPECT_EQ(files, (std::vector<std::string>{"coordination.png", "coordination_0.png"}));
+  for (const std::string& f : files) EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+}
+
+}  // namespace
+}  // namespace fleet
