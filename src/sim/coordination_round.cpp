@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "fleet/sim/simulation.hpp"
@@ -98,8 +99,17 @@ std::vector<Cell> centreCells(const std::vector<Vec2>& points) {
   return out;
 }
 
-// a plan leaves the D* path `dstar` (its cells, start to goal) unless its centre cells are
-// the path's cells from one of them on, to the goal, in order
+// length of a cell sequence (centre to centre)
+double lengthOf(std::vector<Cell>::const_iterator from, std::vector<Cell>::const_iterator to) {
+  double total = 0.0;
+  for (auto c = from; c != to && std::next(c) != to; ++c)
+    total += (centreOf(*std::next(c)) - centreOf(*c)).norm();
+  return total;
+}
+
+// a plan leaves the D* path `dstar` (its cells, start to goal) when its centre cells start off
+// the path, or, from the path cell they start at, go another and longer way than the path's
+// (another way of the same length is one of the D* path's equals, not a detour)
 bool leavesPath(const std::vector<Cell>& plan, const std::vector<Cell>& dstar) {
   if (plan.empty()) return false;
   std::vector<Cell> path;
@@ -107,7 +117,8 @@ bool leavesPath(const std::vector<Cell>& plan, const std::vector<Cell>& dstar) {
     if (path.empty() || !(path.back() == c)) path.push_back(c);
   const auto at = std::find(path.begin(), path.end(), plan.front());
   if (at == path.end()) return true;
-  return !std::equal(plan.begin(), plan.end(), at, path.end());
+  if (std::equal(plan.begin(), plan.end(), at, path.end())) return false;
+  return lengthOf(plan.begin(), plan.end()) > lengthOf(at, path.end()) + 1e-6;
 }
 
 // every pair with at least one of `robots` whose tracks collide if nobody waits
@@ -206,7 +217,7 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
       continue;
     }
     if (p.group.empty() || p.group.front() != id) continue;
-    if (p.group.size() < 2 && p.found) continue;  // alone: nothing coordinated
+    if (p.method == PlanMethod::Alone) continue;  // nothing coordinated
     round.groups.push_back(groupOf(*agent));
   }
   std::stable_sort(round.groups.begin(), round.groups.end(),
@@ -261,11 +272,11 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   }
 
   // the groups in force: this round's, and, when it re-planned only the robots that
-  // repaired, the earlier groups none of them belongs to
+  // repaired, the earlier groups some robot still follows (not all of them re-planned)
   std::vector<RoundGroup> inForce;
   if (onlyRepaired)
     for (const RoundGroup& g : groupsInForce_)
-      if (std::none_of(g.robots.begin(), g.robots.end(),
+      if (!std::all_of(g.robots.begin(), g.robots.end(),
                        [&](int r) { return inList(replannedGroup, r); }))
         inForce.push_back(g);
   for (const RoundGroup& g : round.groups) inForce.push_back(g);

@@ -205,5 +205,42 @@ TEST(CoordinationRounds, DetoursAreCountedWhereARobotStepsAside) {
   for (const RobotSummary& r : crossing.run().robots) EXPECT_EQ(r.detours, 0) << r.name;
 }
 
+TEST(CoordinationRounds, ARepairInASpaceTimePlanReplansOnlyTheRobotThatRepaired) {
+  // corner_swap is planned in space-time; a block dropped on Ana's way at t = 2 makes her
+  // repair, and only she is re-planned, among the others' schedules
+  const WorldSpec world = parseWorld(R"(
+name: corner_swap_drop
+grid: {width: 20, height: 20}
+events:
+  - {at: 2.0, drop: {rect: [4, 4, 5, 5], color: purple}}
+robots:
+  - {name: Ana, color: red, start: [0, 0], goal: [19, 19]}
+  - {name: Ben, color: blue, start: [19, 19], goal: [0, 0]}
+  - {name: Cai, color: green, start: [19, 0], goal: [0, 19]}
+  - {name: Dee, color: orange, start: [0, 19], goal: [19, 0]}
+)",
+                                     "corner_swap_drop.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  ASSERT_EQ(s.status, "ok");
+  const auto& rounds = sim.rounds();
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].scope, "team");
+  EXPECT_EQ(rounds[1].repaired, std::vector<int>{0});
+  EXPECT_EQ(rounds[1].scope, "repaired");
+  ASSERT_EQ(rounds[1].groups.size(), 1u);
+  EXPECT_EQ(rounds[1].groups[0].robots, std::vector<int>{0});
+  EXPECT_EQ(rounds[1].groups[0].method, PlanMethod::SpaceTime);
+  EXPECT_TRUE(rounds[1].robots[0].replanned);
+  for (int r = 1; r < 4; ++r) EXPECT_FALSE(rounds[1].robots[r].replanned);
+  // her new path's collisions if nobody waited are hers only
+  for (const CollisionFinding& c : rounds[1].collisions) EXPECT_EQ(c.robotA, 0);
+  // the others still follow the start's group plan: it stays in the summary
+  const bool teamGroup = std::any_of(s.groups.begin(), s.groups.end(), [](const GroupSummary& g) {
+    return g.robots.size() == 4 && g.method == "spacetime";
+  });
+  EXPECT_TRUE(teamGroup);
+}
+
 }  // namespace
 }  // namespace fleet

@@ -64,8 +64,9 @@ struct RunSummary {
   double performanceIndex = 0.0;        ///< J of the adopted coordination (0 without)
   int framesWritten = 0;                ///< PNG frames written
   int coordinationRounds = 0;           ///< times the team coordinated (t = 0 and after repairs)
-  /// The groups whose plans are in force after the latest round (two or more robots, or
-  /// left without a plan: `found` false and the reason)
+  /// The groups whose plans some robot follows after the latest round: two or more robots,
+  /// a robot re-planned alone in space-time after its repair, or a group left without a plan
+  /// (`found` false and the reason)
   std::vector<GroupSummary> groups;
   std::vector<std::string> deadlocked;  ///< robots halted in a deadlock (latest round)
   std::string deadlockReason;           ///< why (the first deadlocked robot's group)
