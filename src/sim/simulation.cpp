@@ -109,12 +109,11 @@ double Simulation::time() const {
 bool Simulation::sense(bool force) {
   if (!force && steps_ % senseEvery_ != 0) return false;
   const AddElapsed timer(thinking_.plan);
-  bool repaired = false;
+  repairedNow_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    repaired = agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(),
-                                          bus_) ||
-               repaired;
-  return repaired;
+    if (agents_[i]->senseAndRepair(*probe_, physics_->position(static_cast<int>(i)), time(), bus_))
+      repairedNow_.push_back(static_cast<int>(i));
+  return !repairedNow_.empty();
 }
 
 void Simulation::coordinate() {
@@ -151,47 +150,7 @@ void Simulation::coordinate() {
   summary_.performanceIndex = total;
   ++coordinationRounds_;
   summary_.coordinationRounds = coordinationRounds_;
-  // each group as its lowest-id member adopted it
-  summary_.groups.clear();
-  for (const auto& agent : agents_) {
-    const ProposalMessage& p = agent->adopted();
-    if (p.group.size() < 2 || p.group.front() != agent->id()) continue;
-    GroupSummary g;
-    for (int r : p.group) g.robots.push_back(world_.robots[r].name);
-    g.method = toString(p.method);
-    if (p.method == PlanMethod::Diagram) g.search = toString(p.search);
-    g.ordersTried = p.ordersTried;
-    for (const HeardProposal& h : agent->heardProposals())
-      g.proposals.push_back({world_.robots[h.proposer].name, h.found, h.performanceIndex,
-                             toString(h.method), h.ordersTried});
-    g.reason = withNames(p.reason, p.reasonRobots);
-    g.found = p.found;
-    g.performanceIndex = p.performanceIndex;
-    summary_.groups.push_back(std::move(g));
-  }
-  for (const auto& agent : agents_) {
-    std::vector<std::string>& waitsFor = summary_.robots[agent->id()].waitsFor;
-    waitsFor.clear();
-    if (agent->plannedHalts().empty()) continue;
-    const auto& group = agent->adopted().group;
-    for (const CollisionFinding& f : agent->predictedCollisions()) {
-      const int other = f.robotA == agent->id()   ? f.robotB
-                        : f.robotB == agent->id() ? f.robotA
-                                                  : -1;
-      if (other < 0 || std::find(group.begin(), group.end(), other) == group.end()) continue;
-      const std::string& name = world_.robots[other].name;
-      if (std::find(waitsFor.begin(), waitsFor.end(), name) == waitsFor.end())
-        waitsFor.push_back(name);
-    }
-  }
-  summary_.deadlocked.clear();
-  summary_.deadlockReason.clear();
-  for (const auto& agent : agents_)
-    if (agent->deadlocked()) {
-      summary_.deadlocked.push_back(world_.robots[agent->id()].name);
-      if (summary_.deadlockReason.empty())
-        summary_.deadlockReason = withNames(agent->adopted().reason, agent->adopted().reasonRobots);
-    }
+  recordRound(positions, now);
 }
 
 std::string withRobotNames(const std::string& text, const std::vector<int>& ids,
@@ -255,8 +214,9 @@ void Simulation::step() {
   bus_.flush();
   for (auto& agent : agents_) agent->receive(bus_);
   // a repaired path is re-broadcast and its group re-coordinates from where everyone stands
+  // (a robot alone too: its round is recorded with its trigger)
   // (also when a robot was trapped: it stands for good where the others may plan to pass)
-  if ((sense(dropped) || trapped) && agents_.size() > 1) coordinate();
+  if (sense(dropped) || trapped) coordinate();
   // velocity layer, then physics, in `substeps_` sub-steps (physics_substeps.hpp): the
   // follower steers every sub-step and no robot moves more than a quarter of its size in one
   const double h = dt / substeps_;
@@ -340,6 +300,7 @@ void Simulation::finish(const std::string& status) {
     for (const HaltInterval& h : r.halts) r.idleTime += h.to - h.from;
     if (r.arrivalTime) summary_.makespan = std::max(summary_.makespan, *r.arrivalTime);
   }
+  updateWaitsFor();
   summary_.robotRobotContacts = clampedCount(physics_->robotRobotContacts());
   summary_.robotObstacleContacts = clampedCount(physics_->robotObstacleContacts());
 }

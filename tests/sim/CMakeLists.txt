@@ -6,3 +6,4 @@ fleet_test(run_outputs_test SOURCES run_outputs_test.cpp DEPS fleet::sim fleet::
 fleet_test(substep_test SOURCES substep_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(trapped_test SOURCES trapped_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(step_memory_test SOURCES step_memory_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(coordination_round_test SOURCES coordination_round_test.cpp DEPS fleet::sim fleet::world nlohmann_json::nlohmann_json)

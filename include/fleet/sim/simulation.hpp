@@ -12,6 +12,7 @@
 #include "fleet/comms/message_bus.hpp"
 #include "fleet/physics/physics_world.hpp"
 #include "fleet/sim/agent.hpp"
+#include "fleet/sim/coordination_round.hpp"
 #include "fleet/sim/run_summary.hpp"
 #include "fleet/sim/schedule_recorder.hpp"
 #include "fleet/world/world_spec.hpp"
@@ -87,6 +88,8 @@ class Simulation {
   const RunSummary& summary() const { return summary_; }
   /// Coordination rounds run so far (one at t = 0, one after each repair).
   int coordinationRounds() const { return coordinationRounds_; }
+  /// Every coordination round so far, oldest first (what each decided and why).
+  const std::vector<CoordinationRound>& rounds() const { return rounds_; }
   /// Keep a trace row per robot per step (default on).
   void setRecordTrace(bool on) { recordTrace_ = on; }
   /// Hands every trace row to `sink` as it is made (nullptr: none); independent of
@@ -101,6 +104,10 @@ class Simulation {
  private:
   bool sense(bool force);
   void coordinate();
+  // the record of the round coordinate() just ran; summary groups, waits_for, detours
+  void recordRound(const std::vector<Vec2>& positions, double now);
+  // waits_for of every robot from the halts of every round that were not superseded
+  void updateWaitsFor();
   void finish(const std::string& status);
   // traps every robot standing in one of `cells` (just dropped); true if any was
   bool trapUnder(const std::vector<Cell>& cells);
@@ -130,6 +137,10 @@ class Simulation {
   RunSummary summary_;
   TeamMemos memos_;                // answers the agents share within a round
   std::vector<double> haltStart_;  // per robot: when the current halt began, <0 if moving
+
+  std::vector<CoordinationRound> rounds_;  // every coordination round
+  std::vector<RoundGroup> groupsInForce_;  // the groups whose plans are being followed
+  std::vector<int> repairedNow_;           // robots that repaired in this step's sensing
 };
 
 }  // namespace fleet
