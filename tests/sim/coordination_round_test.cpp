@@ -132,8 +132,6 @@ TEST(CoordinationRounds, ThreeRobotsWaitOnlyForThoseThatPassFirst) {
       EXPECT_FALSE(lists(robotNamed(s, b).waitsFor, a->name)) << a->name << " and " << b;
   }
   // Stella goes after Jay: Jay's list does not name her
-  const double jayAt = jay.arrivalTime;
-  (void)jayAt;
   EXPECT_FALSE(lists(jay.waitsFor, "Stella"));
   EXPECT_TRUE(lists(stella.waitsFor, "Jay") || lists(stella.waitsFor, "Mira"));
 }
