@@ -94,6 +94,7 @@ fleet_module(render
           src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
           src/render/frame_recorder.cpp src/render/coordination_image.cpp src/render/terrain.cpp
           src/render/sweep_plot.cpp src/render/plot_canvas.cpp
+          src/render/hud.cpp
   DEPS fleet::core fleet::sim fleet::coordination Threads::Threads)
 # only render/ sees GL, OSMesa, libpng and FreeType
 target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)

@@ -1,7 +1,8 @@
 # Report figure 3: single-robot D* in a dynamic world. As single_static, plus a purple
 # obstacle dropped at t = 4 s onto the detour Jay planned (it covers cell (12,8), which every
 # optimal path around the pink block passes). It is not in his prior map: he senses it,
-# calls MODIFY-COST and replans (old path green, new path red).
+# calls MODIFY-COST and replans. The frames draw the path he first planned in green
+# (render.old_path_color) and what is left of his current path in red, his colour.
 name: single_dynamic
 grid: {width: 21, height: 21, cell_size: 1.0}
 obstacles:
@@ -10,7 +11,7 @@ events:
   - {at: 4.0, drop: {rect: [12, 6, 13, 8], color: purple}}
 robots:
   - {name: Jay, color: red, start: [0, 0], goal: [20, 20]}
-render: {width: 800, height: 800, fps: 10, view: perspective}
+render: {width: 800, height: 800, fps: 10, view: perspective, old_path_color: green}
 # regression expectations (`fleet run --check`): Jay senses the drop and repairs at least once
 expect:
   status: ok

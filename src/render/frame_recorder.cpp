@@ -15,7 +15,7 @@ constexpr std::size_t kMaxQueuedFrames = 8;  // bounds memory when encoding lags
 FrameRecorder::FrameRecorder(const Simulation& sim, const FrameOptions& options)
     : sim_(sim),
       options_(options),
-      builder_(sim, options.view),
+      builder_(sim, options.view, options.width, options.height),
       renderer_(options.width, options.height) {
   std::error_code ec;
   std::filesystem::create_directories(options_.dir, ec);

@@ -222,7 +222,7 @@ bool same(const SceneBox& a, const SceneBox& b) {
 bool same(const SceneCamera& a, const SceneCamera& b) {
   return a.kind == b.kind && a.eye == b.eye && a.target == b.target && a.up == b.up &&
          a.fovYDegrees == b.fovYDegrees && a.halfHeight == b.halfHeight &&
-         a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+         a.halfWidth == b.halfWidth && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
 }
 
 // Does `scene` (with its first `staticCount` boxes static) have the static content `key`?
@@ -230,6 +230,8 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   if (key.gridWidth != scene.gridWidth || key.gridHeight != scene.gridHeight ||
       !same(key.background, scene.background) || !same(key.floor, scene.floor) ||
       !same(key.gridLine, scene.gridLine) || !same(key.camera, scene.camera) ||
+      key.viewport.x != scene.viewport.x || key.viewport.y != scene.viewport.y ||
+      key.viewport.width != scene.viewport.width || key.viewport.height != scene.viewport.height ||
       key.terrain != scene.terrain || key.boxes.size() != staticCount) {
     return false;
   }
@@ -487,15 +489,24 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
 
 void Renderer::Impl::render(const Scene& scene, Image& image) {
   Current current(*this);
+  // the view's rectangle (the rest of the image, e.g. the HUD panel, keeps the background)
+  PixelRect port{0, 0, width, height};
+  if (!scene.viewport.empty()) {
+    port.x = std::clamp(scene.viewport.x, 0, width - 1);
+    port.y = std::clamp(scene.viewport.y, 0, height - 1);
+    port.width = std::min(scene.viewport.width, width - port.x);
+    port.height = std::min(scene.viewport.height, height - port.y);
+  }
   View view;
   view.camera = scene.camera;
-  view.width = width;
-  view.height = height;
-  view.matrix = viewProjection(scene.camera, static_cast<double>(width) / height);
+  view.width = port.width;
+  view.height = port.height;
+  view.matrix = viewProjection(scene.camera, static_cast<double>(port.width) / port.height);
   const double pixelScale = height / kReferenceHeight;
   const std::size_t staticCount = std::min(scene.staticBoxCount, scene.boxes.size());
 
-  glViewport(0, 0, width, height);
+  // GL counts viewport rows from the bottom
+  glViewport(port.x, height - port.bottom(), port.width, port.height);
   // Vertices arrive in clip coordinates: both matrices stay identity.
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -525,6 +536,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       staticKey.floor = scene.floor;
       staticKey.gridLine = scene.gridLine;
       staticKey.camera = scene.camera;
+      staticKey.viewport = scene.viewport;
       staticKey.terrain = scene.terrain;
       staticKey.boxes.assign(scene.boxes.begin(),
                              scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));

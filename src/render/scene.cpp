@@ -56,8 +56,8 @@ Eigen::Matrix4d ortho(double left, double right, double bottom, double top, doub
 
 // True when every point projects inside [-margin, margin] in x and y and in front of the eye.
 bool framesAll(const SceneCamera& camera, const std::array<Eigen::Vector3d, 8>& points,
-               double margin) {
-  const Eigen::Matrix4d vp = viewProjection(camera, 1.0);
+               double margin, double aspect) {
+  const Eigen::Matrix4d vp = viewProjection(camera, aspect);
   for (const auto& p : points) {
     const Eigen::Vector4d clip = vp * p.homogeneous();
     if (clip.w() <= camera.nearPlane) return false;
@@ -71,15 +71,17 @@ bool framesAll(const SceneCamera& camera, const std::array<Eigen::Vector3d, 8>& 
 }  // namespace
 
 SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind, double minZ,
-                          double maxZ) {
+                          double maxZ, double aspect) {
+  aspect = aspect > 0.0 ? aspect : 1.0;
   const double w = std::max(gridWidth, 1);
   const double h = std::max(gridHeight, 1);
   SceneCamera camera;
   camera.kind = kind;
   camera.target = Eigen::Vector3d((w - 1.0) / 2.0, (h - 1.0) / 2.0, 0.0);
   if (kind == SceneCamera::Kind::Top) {
-    // Square images: the larger side plus a small margin fills the height.
-    camera.halfHeight = std::max(w, h) / 2.0 + 0.75;
+    // The grid plus a small margin fits whatever the view's aspect (see viewProjection).
+    camera.halfHeight = h / 2.0 + 0.75;
+    camera.halfWidth = w / 2.0 + 0.75;
     camera.eye = camera.target + Eigen::Vector3d(0, 0, kTopEyeHeight);
     camera.up = Eigen::Vector3d(0, 1, 0);
     camera.nearPlane = 1.0;
@@ -105,7 +107,7 @@ SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind,
     camera.eye = camera.target + direction * mid;
     camera.nearPlane = std::max(0.05, mid * 0.05);
     camera.farPlane = mid * 4.0;
-    if (framesAll(camera, corners, 0.94)) {
+    if (framesAll(camera, corners, 0.94, aspect)) {
       hi = mid;
     } else {
       lo = mid;
@@ -122,7 +124,7 @@ Eigen::Matrix4d viewProjection(const SceneCamera& camera, double aspect) {
     // Straight down onto the target; eye and up are not used.
     const Eigen::Vector3d eye = camera.target + Eigen::Vector3d(0, 0, kTopEyeHeight);
     const Eigen::Matrix4d view = lookAt(eye, camera.target, Eigen::Vector3d(0, 1, 0));
-    const double hh = camera.halfHeight;
+    const double hh = std::max(camera.halfHeight, camera.halfWidth / aspect);
     return ortho(-hh * aspect, hh * aspect, -hh, hh, camera.nearPlane, camera.farPlane) * view;
   }
   return perspective(camera.fovYDegrees, aspect, camera.nearPlane, camera.farPlane) *
@@ -136,6 +138,33 @@ Eigen::Vector3d projectToPixel(const SceneCamera& camera, int width, int height,
   const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
   // glViewport(0, 0, width, height), rows counted from the top.
   return Eigen::Vector3d((ndc.x() + 1.0) / 2.0 * width, (1.0 - ndc.y()) / 2.0 * height, ndc.z());
+}
+
+Eigen::Vector3d projectToPixel(const SceneCamera& camera, const PixelRect& viewport,
+                               const Eigen::Vector3d& point) {
+  const Eigen::Vector3d p = projectToPixel(camera, viewport.width, viewport.height, point);
+  return Eigen::Vector3d(p.x() + viewport.x, p.y() + viewport.y, p.z());
+}
+
+PixelRect boxFootprint(const SceneCamera& camera, const PixelRect& viewport, const SceneBox& box) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  const Eigen::Vector3d half = box.size / 2.0;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner =
+        box.centre + Eigen::Vector3d((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                     (i & 4) ? half.z() : -half.z());
+    const Eigen::Vector3d p = projectToPixel(camera, viewport, corner);
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  }
+  PixelRect r;
+  r.x = static_cast<int>(std::floor(x0));
+  r.y = static_cast<int>(std::floor(y0));
+  r.width = static_cast<int>(std::ceil(x1)) - r.x;
+  r.height = static_cast<int>(std::ceil(y1)) - r.y;
+  return r;
 }
 
 }  // namespace fleet

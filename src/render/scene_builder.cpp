@@ -11,7 +11,8 @@ namespace fleet {
 namespace {
 
 constexpr double kObstacleHeight = 0.9;
-constexpr double kPathLift = 0.03;  // paths float just above the floor
+constexpr std::size_t kAutoLabelRobots = 30;  // render.labels: auto labels up to this many
+constexpr double kPathLift = 0.03;            // paths float just above the floor
 
 // lowest and highest terrain under the cells x0..x1, y0..y1 (centres and corners)
 std::pair<double, double> terrainRange(const SceneTerrain& t, Cell lo, Cell hi) {
@@ -96,13 +97,22 @@ Rgba toRgba(const Rgb& c, float alpha) {
   return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha};
 }
 
-SceneBuilder::SceneBuilder(const Simulation& sim, SceneCamera::Kind view)
+SceneBuilder::SceneBuilder(const Simulation& sim, SceneCamera::Kind view, int width, int height)
     : sim_(sim), terrain_(makeSceneTerrain(sim.world().elevation, sim.world().cellSize)) {
   const WorldSpec& w = sim.world();
   // the top-down view draws the terrain hill-shaded at z = 0; objects stand on z = 0 there
   raised_ = view == SceneCamera::Kind::Perspective ? terrain_.get() : nullptr;
+  const int imageWidth = width > 0 ? width : w.render.width;
+  const int imageHeight = height > 0 ? height : w.render.height;
+  const bool top = view == SceneCamera::Kind::Top;
+  // the top view must show the grid plus defaultCamera's 0.75-cell margin on each side
+  layout_ = frameLayout(imageWidth, imageHeight, top ? w.width() + 1.5 : 0.0,
+                        top ? w.height() + 1.5 : 0.0, w.robots.size());
+  const double aspect = static_cast<double>(layout_.view.width) / layout_.view.height;
   camera_ = defaultCamera(w.width(), w.height(), view, raised_ ? terrain_->minHeight : 0.0,
-                          raised_ ? terrain_->maxHeight : 0.0);
+                          raised_ ? terrain_->maxHeight : 0.0, aspect);
+  labels_ = w.render.labels == "true" ||
+            (w.render.labels == "auto" && top && w.robots.size() <= kAutoLabelRobots);
   // listed obstacles in their colours; the remaining blocked cells (the map) in slate gray
   Grid<std::uint8_t> listed(w.width(), w.height(), 0);
   for (const ObstacleSpec& o : w.obstacles) {
@@ -141,6 +151,8 @@ Scene SceneBuilder::build() const {
     addCellBoxes(w.events[e].obstacle.cells, w.width(), w.height(),
                  toRgba(w.events[e].obstacle.color), raised_, scene.boxes);
   // goals, robots, paths
+  scene.viewport = layout_.view;
+  std::vector<std::size_t> robotBoxes;  // index of each robot's box
   for (const auto& agent : sim_.agents()) {
     const RobotSpec& r = w.robots[agent->id()];
     SceneBox goal;
@@ -154,15 +166,22 @@ Scene SceneBuilder::build() const {
     robot.centre = {p.x(), p.y(), r.size / 2 + groundAt(p.x(), p.y())};
     robot.size = {r.size, r.size, r.size};
     robot.color = toRgba(r.color);
+    robotBoxes.push_back(scene.boxes.size());  // its goal is the box before it
     robot.outlined = agent->mode() == RobotMode::Halted ||
                      agent->mode() == RobotMode::Unreachable ||
                      agent->mode() == RobotMode::Deadlocked;
     scene.boxes.push_back(robot);
 
+    // superseded paths: the first (render.paths: first_and_current), every one (all) or none
     const auto& paths = agent->paths();
-    for (std::size_t i = 0; i + 1 < paths.size(); ++i)
-      scene.lines.push_back(
-          {onGround(cellPoints(paths[i].cells), kPathLift, raised_), faded(toRgba(r.color)), 2.5f});
+    const std::size_t superseded = paths.empty() ? 0 : paths.size() - 1;
+    const std::size_t shown = w.render.paths == "all"       ? superseded
+                              : w.render.paths == "current" ? 0
+                                                            : std::min<std::size_t>(superseded, 1);
+    const Rgba old =
+        w.render.oldPathColor ? toRgba(*w.render.oldPathColor, 0.8f) : faded(toRgba(r.color));
+    for (std::size_t i = 0; i < shown; ++i)
+      scene.lines.push_back({onGround(cellPoints(paths[i].cells), kPathLift, raised_), old, 2.5f});
     if (!paths.empty() && agent->mode() != RobotMode::Arrived) {
       // the current path from where the robot is now
       std::vector<Eigen::Vector2d> remaining;
@@ -185,19 +204,28 @@ Scene SceneBuilder::build() const {
       scene.boxes.push_back(marker);
     }
   }
-  // HUD: world, time, each robot's state
-  char line[160];
-  scene.hud.push_back(w.name);
+  // HUD: world, time, each robot's name, colour, state and where it is in the image
+  SceneHud& hud = scene.hud;
+  hud.title = w.name;
+  char line[64];
   std::snprintf(line, sizeof line, "t = %.1f s", sim_.time());
-  scene.hud.push_back(line);
-  for (const auto& agent : sim_.agents()) {
-    const char* state = toString(agent->mode());
-    const auto& paths = agent->paths();
+  hud.time = line;
+  hud.panel = layout_.panel;
+  hud.mapView = layout_.view;
+  hud.labels = labels_;
+  for (std::size_t k = 0; k < sim_.agents().size(); ++k) {
+    const RobotAgent& agent = *sim_.agents()[k];
+    const char* state = toString(agent.mode());
+    const auto& paths = agent.paths();
     if (paths.size() > 1 && sim_.time() - paths.back().time < 0.5 &&
-        agent->mode() == RobotMode::Moving)
+        agent.mode() == RobotMode::Moving)
       state = "replanning";
-    std::snprintf(line, sizeof line, "%s: %s", w.robots[agent->id()].name.c_str(), state);
-    scene.hud.push_back(line);
+    const SceneBox& robot = scene.boxes[robotBoxes[k]];
+    HudRobot entry{w.robots[agent.id()].name, robot.color, state,
+                   boxFootprint(camera_, layout_.view, robot)};
+    hud.keepClear.push_back(entry.footprint);
+    hud.keepClear.push_back(boxFootprint(camera_, layout_.view, scene.boxes[robotBoxes[k] - 1]));
+    hud.robots.push_back(std::move(entry));
   }
   return scene;
 }

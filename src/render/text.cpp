@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -87,6 +90,34 @@ void blendPixel(std::uint8_t* p, const Rgba& color, float coverage) {
   p[3] = toByte(a + p[3] / 255.0f * keep);
 }
 
+// A hollow box standing in for a character the font lacks (`size` pixels high text).
+Glyph boxGlyph(int size) {
+  Glyph g;
+  g.width = std::max(3, static_cast<int>(std::lround(0.55 * size)));
+  g.rows = std::max(4, static_cast<int>(std::lround(0.72 * size)));
+  g.left = std::max(1, static_cast<int>(std::lround(0.08 * size)));
+  g.top = g.rows;
+  g.advance = static_cast<long>(g.width + 2 * g.left) * 64;
+  const int t = std::max(1, size / 14);  // stroke
+  g.coverage.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.rows), 0);
+  for (int r = 0; r < g.rows; ++r)
+    for (int c = 0; c < g.width; ++c)
+      if (r < t || r >= g.rows - t || c < t || c >= g.width - t)
+        g.coverage[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.width) +
+                   static_cast<std::size_t>(c)] = 255;
+  return g;
+}
+
+// Tells stderr once per process and code point that the font lacks a glyph.
+void reportMissingGlyph(const std::string& font, char32_t codePoint) {
+  static std::mutex mutex;
+  static std::set<char32_t> reported;
+  const std::lock_guard lock(mutex);
+  if (!reported.insert(codePoint).second) return;
+  std::fprintf(stderr, "fleet: font %s has no glyph for U+%04X; drawn as a box\n", font.c_str(),
+               static_cast<unsigned>(codePoint));
+}
+
 // Fixed 26.6 to whole pixels, rounding to nearest (arithmetic shift floors negatives).
 int roundPixels(long v) {
   return static_cast<int>((v + 32) >> 6);
@@ -122,8 +153,11 @@ struct TextPainter::Impl {
     if (auto it = glyphs.find(key); it != glyphs.end()) return it->second;
     setSize(pixelSize);
     Glyph g;
-    g.index = FT_Get_Char_Index(face, codePoint);  // 0 (the .notdef box) when missing
-    if (FT_Load_Glyph(face, g.index, FT_LOAD_RENDER) == 0) {
+    g.index = FT_Get_Char_Index(face, codePoint);  // 0 when the font lacks it
+    if (g.index == 0) {
+      reportMissingGlyph(path, codePoint);
+      g = boxGlyph(pixelSize);
+    } else if (FT_Load_Glyph(face, g.index, FT_LOAD_RENDER) == 0) {
       const FT_GlyphSlot slot = face->glyph;
       const FT_Bitmap& bm = slot->bitmap;
       g.width = static_cast<int>(bm.width);
@@ -201,6 +235,12 @@ void TextPainter::draw(Image& image, const std::string& text, int x, int baselin
     }
     pen += g.advance;
   }
+}
+
+bool TextPainter::covers(const std::string& text) const {
+  for (const char32_t cp : decodeUtf8(text))
+    if (cp >= 0x20 && cp != 0x7F && FT_Get_Char_Index(impl_->face, cp) == 0) return false;
+  return true;
 }
 
 int TextPainter::measure(const std::string& text, int pixelSize) const {

@@ -469,7 +469,7 @@ void readSim(const FieldNode& node, SimSpec& sim) {
 }
 
 void readRender(const FieldNode& node, RenderSpec& render) {
-  const MapReader m(node, {"width", "height", "fps", "view"});
+  const MapReader m(node, {"width", "height", "fps", "view", "old_path_color", "paths", "labels"});
   render.width = m.integer("width", render.width, 1, kMaxImageSide);
   render.height = m.integer("height", render.height, 1, kMaxImageSide);
   render.fps = m.number("fps", render.fps, NumberRange::positive(kMaxFps));
@@ -481,6 +481,30 @@ void readRender(const FieldNode& node, RenderSpec& render) {
       if (const std::optional<std::string> near = nearestWord(render.view, kViews))
         message += " (did you mean \"" + *near + "\"?)";
       view->fail(message + "; expected \"perspective\" or \"top\"");
+    }
+  }
+  if (m.find("old_path_color")) render.oldPathColor = m.color("old_path_color", Rgb{});
+  if (const std::optional<FieldNode> paths = m.find("paths")) {
+    render.paths = paths->asString();
+    static constexpr std::string_view kPaths[] = {"first_and_current", "all", "current"};
+    if (std::find(std::begin(kPaths), std::end(kPaths), render.paths) == std::end(kPaths)) {
+      std::string message = "unknown paths \"" + render.paths + "\"";
+      if (const std::optional<std::string> near = nearestWord(render.paths, kPaths))
+        message += " (did you mean \"" + *near + "\"?)";
+      paths->fail(message + "; expected \"first_and_current\", \"all\" or \"current\"");
+    }
+  }
+  if (const std::optional<FieldNode> labels = m.find("labels")) {
+    const YAML::Node& n = labels->node();
+    static constexpr std::string_view kBools[] = {"true",  "True",  "TRUE",
+                                                  "false", "False", "FALSE"};
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      render.labels = "auto";
+    } else if (n.IsScalar() &&
+               std::find(std::begin(kBools), std::end(kBools), n.Scalar()) != std::end(kBools)) {
+      render.labels = labels->asBool() ? "true" : "false";  // a quoted "true" fails here
+    } else {
+      labels->fail("expected auto, true or false, found " + labels->describe());
     }
   }
 }

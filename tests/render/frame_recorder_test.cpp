@@ -45,6 +45,13 @@ int recordRun(const WorldSpec& world, const std::string& dir, int size,
   return frames.finish();
 }
 
+// where a world point lands in size x size top-view frames of `world` (beside the HUD panel)
+Eigen::Vector3d topPixel(const WorldSpec& world, int size, const Eigen::Vector3d& point) {
+  Simulation sim(world);
+  const SceneBuilder builder(sim, SceneCamera::Kind::Top, size, size);
+  return projectToPixel(builder.camera(), builder.viewport(), point);
+}
+
 // is the pixel close to the colour (0..255)?
 bool near(const std::uint8_t* px, Rgb c, int tolerance) {
   return std::abs(px[0] - c.r) <= tolerance && std::abs(px[1] - c.g) <= tolerance &&
@@ -62,12 +69,11 @@ TEST(FrameRecorder, FramesAtTheWorldsRateShowTheRobotAndTheDrop) {
   EXPECT_EQ(first.width, 200);
   EXPECT_EQ(first.height, 200);
   // the robot's colour at its projected position in the first frame
-  const SceneCamera top = defaultCamera(world.width(), world.height(), SceneCamera::Kind::Top);
-  const Eigen::Vector3d jay = projectToPixel(top, 200, 200, {0.0, 0.0, 0.4});
+  const Eigen::Vector3d jay = topPixel(world, 200, {0.0, 0.0, 0.4});
   EXPECT_TRUE(near(first.image.at(int(jay.x()), int(jay.y())), world.robots[0].color, 40));
   // the drop's colour: absent before t = 4 s, present after, at the drop's centre
   const Cell d = world.events[0].obstacle.cells[world.events[0].obstacle.cells.size() / 2];
-  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {double(d.x), double(d.y), 0.9});
+  const Eigen::Vector3d at = topPixel(world, 200, {double(d.x), double(d.y), 0.9});
   const Rgb purple = world.events[0].obstacle.color;
   const PngInfo before = readPng(frameName(dir, 39));  // t = 3.9 s
   const PngInfo after = readPng(frameName(dir, 41));   // t = 4.1 s
@@ -82,9 +88,8 @@ TEST(FrameRecorder, PredictedCollisionIsMarkedUntilItsTime) {
   const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/crossing.yaml");
   const std::string dir = ::testing::TempDir() + "frames_crossing_marker";
   recordRun(world, dir, 200);
-  const SceneCamera top = defaultCamera(world.width(), world.height(), SceneCamera::Kind::Top);
   // the marker sits near (10, 9.55); sample just below the centre, off both paths' lines
-  const Eigen::Vector3d at = projectToPixel(top, 200, 200, {10.0, 9.4, 0.24});
+  const Eigen::Vector3d at = topPixel(world, 200, {10.0, 9.4, 0.24});
   const Rgb stella = world.robots[1].color;
   const PngInfo early = readPng(frameName(dir, 40));   // t = 4 s: still ahead
   const PngInfo later = readPng(frameName(dir, 150));  // t = 15 s: past

@@ -27,11 +27,66 @@ TEST(Scene, TopViewPutsRowZeroAtTheBottomAndColumnZeroLeft) {
   EXPECT_GT(first.y(), 400.0);
   EXPECT_GT(last.x(), 700.0);
   EXPECT_LT(last.y(), 400.0);
-  // The whole floor is visible with the 0.75-cell margin: halfHeight = 21/2 + 0.75.
-  EXPECT_DOUBLE_EQ(camera.halfHeight, 11.25);
+  // The whole floor is visible with the 0.75-cell margin: halfWidth = 21/2 + 0.75 sets the
+  // scale of a square image (halfHeight = 11/2 + 0.75 would cut the sides off).
+  EXPECT_DOUBLE_EQ(camera.halfWidth, 11.25);
+  EXPECT_DOUBLE_EQ(camera.halfHeight, 6.25);
   const Eigen::Vector3d corner = projectToPixel(camera, 800, 800, {-0.5, -0.5, 0});
   EXPECT_NEAR(corner.x(), 400.0 - 10.5 / 11.25 * 400.0, 1e-9);
   EXPECT_NEAR(corner.y(), 400.0 + 5.5 / 11.25 * 400.0, 1e-9);
+}
+
+TEST(Scene, TopViewFitsTheMapToAnyAspect) {
+  const SceneCamera camera = defaultCamera(21, 11, SceneCamera::Kind::Top);
+  // a wide 800 x 400 image: the height (11 + 1.5 cells) limits, cells are 400 / 12.5 px
+  const Eigen::Vector3d a = projectToPixel(camera, 800, 400, {0, 0, 0});
+  const Eigen::Vector3d b = projectToPixel(camera, 800, 400, {1, 1, 0});
+  EXPECT_NEAR(b.x() - a.x(), 400 / 12.5, 1e-9);
+  EXPECT_NEAR(a.y() - b.y(), 400 / 12.5, 1e-9);
+  // a narrow 300 x 400 one: the width (21 + 1.5 cells) limits
+  const Eigen::Vector3d c = projectToPixel(camera, 300, 400, {0, 0, 0});
+  const Eigen::Vector3d d = projectToPixel(camera, 300, 400, {1, 1, 0});
+  EXPECT_NEAR(d.x() - c.x(), 300 / 22.5, 1e-9);
+  // a viewport offset within the image shifts pixels by its corner
+  const Eigen::Vector3d e = projectToPixel(camera, PixelRect{50, 20, 300, 400}, {0, 0, 0});
+  EXPECT_NEAR(e.x(), c.x() + 50, 1e-9);
+  EXPECT_NEAR(e.y(), c.y() + 20, 1e-9);
+}
+
+TEST(Scene, PerspectiveViewFitsANarrowView) {
+  const SceneCamera camera =
+      defaultCamera(21, 21, SceneCamera::Kind::Perspective, 0.0, 0.0, 600.0 / 800.0);
+  for (double x : {-0.5, 20.5})
+    for (double y : {-0.5, 20.5}) {
+      const Eigen::Vector3d p = projectToPixel(camera, 600, 800, {x, y, 0});
+      EXPECT_GT(p.x(), 0.0);
+      EXPECT_LT(p.x(), 600.0);
+      EXPECT_GT(p.y(), 0.0);
+      EXPECT_LT(p.y(), 800.0);
+    }
+  // fitted for a square view, the same corners fall outside the narrow one
+  const SceneCamera square = defaultCamera(21, 21, SceneCamera::Kind::Perspective);
+  bool outside = false;
+  for (double x : {-0.5, 20.5})
+    for (double y : {-0.5, 20.5}) {
+      const Eigen::Vector3d p = projectToPixel(square, 600, 800, {x, y, 0});
+      outside = outside || p.x() < 0.0 || p.x() > 600.0;
+    }
+  EXPECT_TRUE(outside);
+}
+
+TEST(Scene, BoxFootprintBoundsItsProjectedCorners) {
+  const SceneCamera camera = defaultCamera(21, 21, SceneCamera::Kind::Top);
+  SceneBox box;
+  box.centre = {10, 10, 0.4};
+  box.size = {0.8, 0.8, 0.8};
+  const PixelRect view{100, 0, 450, 450};
+  const PixelRect f = boxFootprint(camera, view, box);
+  const double cell = 450 / 22.5;
+  EXPECT_NEAR(f.width, 0.8 * cell, 1.01);
+  EXPECT_NEAR(f.height, 0.8 * cell, 1.01);
+  EXPECT_NEAR(f.x + f.width / 2.0, 100 + 225, 1.0);
+  EXPECT_NEAR(f.y + f.height / 2.0, 225, 1.0);
 }
 
 TEST(Scene, PerspectiveViewFramesTheWholeGridFromTheSouthWest) {

@@ -5,3 +5,4 @@ fleet_test(world_test
 fleet_test(fuzz_regression_test SOURCES fuzz_regression_test.cpp DEPS fleet::world fleet::render)
 fleet_test(hostile_input_test SOURCES hostile_input_test.cpp DEPS fleet::world)
 fleet_test(movingai_scenario_test SOURCES movingai_scenario_test.cpp DEPS fleet::world)
+fleet_test(render_keys_test SOURCES render_keys_test.cpp DEPS fleet::world)

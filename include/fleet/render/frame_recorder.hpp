@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "fleet/render/hud.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/render/renderer.hpp"
 #include "fleet/render/scene_builder.hpp"
@@ -61,7 +62,7 @@ class FrameRecorder {
   struct Job {
     int index;
     Image image;
-    std::vector<std::string> hud;
+    SceneHud hud;
   };
   std::mutex mutex_;
   std::condition_variable changed_;

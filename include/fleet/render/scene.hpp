@@ -45,8 +45,58 @@ struct SceneCamera {
   Eigen::Vector3d up{0, 0, 1};      ///< up direction (perspective)
   double fovYDegrees = 40.0;        ///< vertical field of view (perspective)
   double halfHeight = 10.0;         ///< half the visible height in cells (top-down)
-  double nearPlane = 0.1;           ///< clip distance
-  double farPlane = 1000.0;         ///< clip distance
+  /// Half the width in cells that must stay visible (top-down; 0: none): a view wider than
+  /// tall shows at least halfHeight, a narrower one widens halfHeight to keep this in view.
+  double halfWidth = 0.0;
+  double nearPlane = 0.1;    ///< clip distance
+  double farPlane = 1000.0;  ///< clip distance
+};
+
+/// A rectangle of an image in pixels: x from the left, y from the top.
+struct PixelRect {
+  int x = 0;       ///< left column
+  int y = 0;       ///< top row
+  int width = 0;   ///< columns
+  int height = 0;  ///< rows
+
+  /// True when it covers no pixel.
+  bool empty() const { return width <= 0 || height <= 0; }
+  /// One past the right column.
+  int right() const { return x + width; }
+  /// One past the bottom row.
+  int bottom() const { return y + height; }
+  /// True when pixel (px, py) is inside.
+  bool contains(int px, int py) const {
+    return px >= x && px < right() && py >= y && py < bottom();
+  }
+  /// True when the two share a pixel.
+  bool intersects(const PixelRect& o) const {
+    return !empty() && !o.empty() && x < o.right() && o.x < right() && y < o.bottom() &&
+           o.y < bottom();
+  }
+  /// True when `o` lies wholly inside.
+  bool encloses(const PixelRect& o) const {
+    return o.x >= x && o.y >= y && o.right() <= right() && o.bottom() <= bottom();
+  }
+};
+
+/// One robot as the HUD lists and labels it.
+struct HudRobot {
+  std::string name;     ///< UTF-8
+  Rgba color;           ///< its swatch
+  std::string state;    ///< `moving`, `replanning`, `halted`, `arrived`, ...
+  PixelRect footprint;  ///< where the robot's box lands in the image (labels go beside it)
+};
+
+/// What the HUD shows and where (drawn on the image after rendering, see drawHud).
+struct SceneHud {
+  std::string title;                 ///< the world's name
+  std::string time;                  ///< e.g. `t = 10.0 s`
+  std::vector<HudRobot> robots;      ///< in id order
+  PixelRect panel;                   ///< the panel beside the map view; empty: no HUD
+  PixelRect mapView;                 ///< the map view (labels stay inside it)
+  bool labels = false;               ///< label each robot next to it in the map view
+  std::vector<PixelRect> keepClear;  ///< robots' and goals' pixels: labels never cover them
 };
 
 /// Everything a frame shows.
@@ -59,16 +109,18 @@ struct Scene {
   std::vector<SceneBox> boxes;              ///< drawn opaque first, then translucent
   std::size_t staticBoxCount = 0;           ///< boxes[0, n) are the same every frame (cached)
   std::vector<SceneLine> lines;             ///< drawn after opaque boxes
-  std::vector<std::string> hud;             ///< text lines, top-left, first line larger
+  SceneHud hud;                             ///< panel and labels (not drawn by Renderer)
   SceneCamera camera;                       ///< the view
+  PixelRect viewport;                       ///< where the view goes; empty: the whole image
   /// The floor's height field (shared between frames); null: the flat floor at z = 0.
   std::shared_ptr<const SceneTerrain> terrain;
 };
 
 /// The camera for a W x H grid: the report's 3/4 view from the south-west, or top-down. The
-/// perspective view also fits floor heights from `minZ` to `maxZ` (cells; terrain).
+/// perspective view also fits floor heights from `minZ` to `maxZ` (cells; terrain) into a
+/// view of the given aspect (width / height); the top-down view fits any aspect.
 SceneCamera defaultCamera(int gridWidth, int gridHeight, SceneCamera::Kind kind, double minZ = 0.0,
-                          double maxZ = 0.0);
+                          double maxZ = 0.0, double aspect = 1.0);
 
 /// Column-major 4x4 projection * view matrix for an image of the given aspect (w / h);
 /// the GL renderer loads exactly this, so tests can predict pixels.
@@ -78,5 +130,11 @@ Eigen::Matrix4d viewProjection(const SceneCamera& camera, double aspect);
 /// pixels; z of the result is the depth in [-1, 1] (outside means clipped).
 Eigen::Vector3d projectToPixel(const SceneCamera& camera, int width, int height,
                                const Eigen::Vector3d& point);
+/// Where a world point lands in an image whose view occupies `viewport` (image pixels).
+Eigen::Vector3d projectToPixel(const SceneCamera& camera, const PixelRect& viewport,
+                               const Eigen::Vector3d& point);
+/// The pixels a box covers in an image whose view occupies `viewport` (the bounding
+/// rectangle of its projected corners, rounded outwards).
+PixelRect boxFootprint(const SceneCamera& camera, const PixelRect& viewport, const SceneBox& box);
 
 }  // namespace fleet

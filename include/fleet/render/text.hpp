@@ -22,9 +22,13 @@ class TextPainter {
   TextPainter& operator=(const TextPainter&) = delete;
 
   /// Draws `text` with its baseline starting at (x, y) pixels (y from the top), `pixelSize`
-  /// high, blended over the image with the glyphs' coverage (anti-aliased).
+  /// high, blended over the image with the glyphs' coverage (anti-aliased). A character the
+  /// font lacks (DejaVu Sans has Latin, Greek, Cyrillic, not CJK) is drawn as a hollow box and
+  /// its code point reported once per process on stderr.
   void draw(Image& image, const std::string& text, int x, int baseline, int pixelSize,
             const Rgba& color) const;
+  /// True when the font has a glyph for every character of `text`.
+  bool covers(const std::string& text) const;
   /// Width in pixels `text` takes at `pixelSize`.
   int measure(const std::string& text, int pixelSize) const;
 
@@ -36,8 +40,8 @@ class TextPainter {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Draws the scene's HUD lines in the top-left corner over a translucent dark panel (first
-/// line larger), sized relative to the image height.
+/// Draws text lines in the top-left corner over a translucent dark panel (first line larger),
+/// sized relative to the image height (a caption; frames use the HUD of fleet/render/hud.hpp).
 void drawHud(Image& image, const std::vector<std::string>& lines, const TextPainter& text);
 
 }  // namespace fleet

@@ -74,6 +74,14 @@ struct RenderSpec {
   int height = 800;                  ///< pixels
   double fps = 10.0;                 ///< frames per simulated second
   std::string view = "perspective";  ///< `perspective` or `top`
+  /// `old_path_color`: superseded paths' colour; none: each robot's own colour, faded.
+  std::optional<Rgb> oldPathColor;
+  /// `paths`: which of a robot's paths frames draw: `first_and_current` (its first path, faded,
+  /// and the current one), `all` (every superseded path too) or `current`.
+  std::string paths = "first_and_current";
+  /// `labels`: a name label beside each robot: `auto` (top view, at most 30 robots), `true`,
+  /// `false`.
+  std::string labels = "auto";
 };
 
 /// A set of obstacle cells with a display colour.
