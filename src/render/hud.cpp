@@ -52,18 +52,19 @@ std::size_t previousCharacter(const std::string& s, std::size_t end) {
   return i;
 }
 
-// Words of `text` (split at spaces) packed greedily into lines at most `width` wide.
+// Phrases of `text` (split after ": " and ", ", so "20 moving" stays whole) packed greedily
+// into lines at most `width` wide; a phrase wider than a line is elided.
 std::vector<std::string> wrap(const std::string& text, int width, int size,
                               const TextPainter& painter) {
   std::vector<std::string> words;
   std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t space = text.find(' ', start);
-    const std::size_t end = space == std::string::npos ? text.size() : space;
-    if (end > start) words.push_back(text.substr(start, end - start));
-    if (space == std::string::npos) break;
-    start = space + 1;
+  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+    if ((text[i] == ':' || text[i] == ',') && text[i + 1] == ' ') {
+      words.push_back(text.substr(start, i + 1 - start));
+      start = i + 2;
+    }
   }
+  if (start < text.size()) words.push_back(text.substr(start));
   std::vector<std::string> lines;
   for (const std::string& w : words) {
     if (!lines.empty() && painter.measure(lines.back() + " " + w, size) <= width) {

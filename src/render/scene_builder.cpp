@@ -105,12 +105,31 @@ SceneBuilder::SceneBuilder(const Simulation& sim, SceneCamera::Kind view, int wi
   const int imageWidth = width > 0 ? width : w.render.width;
   const int imageHeight = height > 0 ? height : w.render.height;
   const bool top = view == SceneCamera::Kind::Top;
-  // the top view must show the grid plus defaultCamera's 0.75-cell margin on each side
-  layout_ = frameLayout(imageWidth, imageHeight, top ? w.width() + 1.5 : 0.0,
-                        top ? w.height() + 1.5 : 0.0, w.robots.size());
+  const double minZ = raised_ ? terrain_->minHeight : 0.0;
+  const double maxZ = raised_ ? terrain_->maxHeight : 0.0;
+  // what the view must show: top-down the grid plus defaultCamera's 0.75-cell margin on each
+  // side; in perspective the picture of the floor (and 1.5 cells above it) in a square view
+  double showWidth = w.width() + 1.5;
+  double showHeight = w.height() + 1.5;
+  if (!top) {
+    const SceneCamera square = defaultCamera(w.width(), w.height(), view, minZ, maxZ);
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d p =
+          projectToPixel(square, 1000, 1000,
+                         {(i & 1) ? w.width() - 0.5 : -0.5, (i & 2) ? w.height() - 0.5 : -0.5,
+                          (i & 4) ? maxZ + 1.5 : minZ});
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+    showWidth = x1 - x0;
+    showHeight = y1 - y0;
+  }
+  layout_ = frameLayout(imageWidth, imageHeight, showWidth, showHeight, w.robots.size());
   const double aspect = static_cast<double>(layout_.view.width) / layout_.view.height;
-  camera_ = defaultCamera(w.width(), w.height(), view, raised_ ? terrain_->minHeight : 0.0,
-                          raised_ ? terrain_->maxHeight : 0.0, aspect);
+  camera_ = defaultCamera(w.width(), w.height(), view, minZ, maxZ, aspect);
   labels_ = w.render.labels == "true" ||
             (w.render.labels == "auto" && top && w.robots.size() <= kAutoLabelRobots);
   // listed obstacles in their colours; the remaining blocked cells (the map) in slate gray

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -121,8 +122,14 @@ TEST(HudLayout, SummarisesTheRobotsThatDoNotFit) {
     EXPECT_EQ(count(layout, HudItem::Kind::Robot), layout.listed);
     ASSERT_GE(count(layout, HudItem::Kind::Summary), 1);
     std::string summary;
-    for (const HudItem& item : layout.items)
-      if (item.kind == HudItem::Kind::Summary) summary += (summary.empty() ? "" : " ") + item.text;
+    for (const HudItem& item : layout.items) {
+      if (item.kind != HudItem::Kind::Summary) continue;
+      // wrapped between phrases: every continued line starts with a count
+      if (!summary.empty()) {
+        EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(item.text[0]))) << item.text;
+      }
+      summary += (summary.empty() ? "" : " ") + item.text;
+    }
     EXPECT_EQ(summary, "+ " + std::to_string(layout.more) +
                            " more: " + std::to_string(layout.more - 7) + " moving, 7 halted");
     // everything inside the panel: text within its width, rows above its bottom
