@@ -31,6 +31,12 @@ void fillRect(Image& image, const PixelRect& r, const Rgba& color) {
   const int y1 = std::min(image.height, r.bottom());
   const float a = std::clamp(color.a, 0.0f, 1.0f);
   const float keep = 1.0f - a;
+  if (a >= 1.0f) {  // opaque: one colour, no blending
+    const std::uint8_t px[4] = {toByte(color.r), toByte(color.g), toByte(color.b), 255};
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) std::copy(px, px + 4, image.at(x, y));
+    return;
+  }
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       std::uint8_t* p = image.at(x, y);

@@ -175,6 +175,22 @@ void addRibbon(const View& view, const std::vector<Eigen::Vector3d>& points, dou
   }
 }
 
+// The polyline without its straight joints (points on the segment between their neighbours):
+// the discs there lie inside the segments' quads, so the line covers the same pixels with
+// far fewer triangles (a path is one point per cell).
+std::vector<Eigen::Vector3d> withoutStraightJoints(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3) return points;
+  std::vector<Eigen::Vector3d> out{points.front()};
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const Eigen::Vector3d in = points[i] - out.back();
+    const Eigen::Vector3d on = points[i + 1] - points[i];
+    const bool straight = in.cross(on).norm() <= 1e-9 * in.norm() * on.norm() && in.dot(on) > 0.0;
+    if (!straight) out.push_back(points[i]);
+  }
+  out.push_back(points.back());
+  return out;
+}
+
 // Dark edges of a box where at least one adjacent face looks toward the camera.
 void addBoxOutline(const View& view, const SceneBox& box, double widthPx,
                    std::vector<Vertex>& out) {
@@ -580,10 +596,18 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   drawRibbons(false);
 
   // Lines (paths), blended by their alpha, depth-tested and writing depth.
-  for (const SceneLine& line : scene.lines) {
-    addRibbon(view, line.points, std::max(1.0, line.width * pixelScale), 0.0, line.color, vertices);
-    setBlend(line.color.a < 1.0f);
-    drawRibbons(line.color.a < 1.0f);
+  // Consecutive opaque lines go in one draw call (same triangles in the same order: same
+  // pixels; llvmpipe's cost per call matters with a hundred robots); each translucent line
+  // is its own call so that it blends once where its pieces overlap.
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    const SceneLine& line = scene.lines[i];
+    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
+              line.color, vertices);
+    const bool translucentLine = line.color.a < 1.0f;
+    const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
+    if (!translucentLine && nextOpaque) continue;
+    setBlend(translucentLine);
+    drawRibbons(translucentLine);
   }
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
@@ -593,9 +617,12 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
                    });
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
-  for (const SceneBox* box : translucent) {
-    glEnable(GL_CULL_FACE);  // a convex box's front faces cover each pixel once
+  // Consecutive boxes without outlines share one draw call (same order, same pixels).
+  for (std::size_t i = 0; i < translucent.size(); ++i) {
+    const SceneBox* box = translucent[i];
     addBoxFaces(view, *box, vertices);
+    if (!box->outlined && i + 1 < translucent.size()) continue;
+    glEnable(GL_CULL_FACE);  // a convex box's front faces cover each pixel once
     draw(vertices);
     vertices.clear();
     glDisable(GL_CULL_FACE);
