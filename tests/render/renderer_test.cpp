@@ -251,6 +251,42 @@ TEST(Renderer, GridLinesSeparateTheCells) {
   }
 }
 
+TEST(Renderer, ViewportLeavesTheRestOfTheImageToTheBackground) {
+  Scene scene = emptyScene(Kind::Top);
+  scene.viewport = {0, 0, 120, 200};  // the left part; the right is the HUD's
+  Renderer renderer(200, 200);
+  const Image image = renderer.render(scene);
+  for (int y = 0; y < 200; y += 7)
+    for (int x = 121; x < 200; x += 7) EXPECT_TRUE(near(image.at(x, y), scene.background, 1));
+  // the floor's centre projects into the viewport's centre
+  const Eigen::Vector3d c = projectToPixel(scene.camera, scene.viewport, {10, 10, 0});
+  EXPECT_NEAR(c.x(), 60, 1e-9);
+  EXPECT_TRUE(near(pixelAt(image, c), scene.floor, 3));
+}
+
+TEST(Renderer, StraightJointsInAPathDrawTheSameLine) {
+  // a path with a point per cell, and the same path as its corner points only
+  for (const Kind kind : {Kind::Top, Kind::Perspective}) {
+    Scene fine = emptyScene(kind);
+    Scene coarse = emptyScene(kind);
+    SceneLine line;
+    line.color = kRed;
+    for (int x = 2; x <= 12; ++x) line.points.push_back({double(x), 4, 0.03});
+    for (int k = 1; k <= 6; ++k) line.points.push_back({12.0 + k, 4.0 + k, 0.03});
+    fine.lines.push_back(line);
+    line.points = {{2, 4, 0.03}, {12, 4, 0.03}, {18, 10, 0.03}};
+    coarse.lines.push_back(line);
+    line.color.a = 0.5f;  // and translucent
+    line.points = {{2, 15, 0.03}, {10, 15, 0.03}, {18, 15, 0.03}};
+    coarse.lines.push_back(line);
+    for (int x = 2; x <= 18; ++x) line.points.push_back({double(x), 15, 0.03});
+    line.points.erase(line.points.begin(), line.points.begin() + 3);
+    fine.lines.push_back(line);
+    Renderer renderer(160, 160);
+    EXPECT_EQ(renderer.render(fine).rgba, renderer.render(coarse).rgba);
+  }
+}
+
 TEST(Renderer, OpaqueBoxHidesTheLineBehindIt) {
   Scene scene = emptyScene(Kind::Top);
   SceneLine line;
