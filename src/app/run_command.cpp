@@ -266,9 +266,11 @@ void printSummary(const RunSummary& s, double planSeconds, const std::string& di
                         : r.deadlocked  ? "deadlocked"
                         : r.trapped     ? "trapped"
                                         : "en route";
-    std::printf("  %-10s %s at %.2f s, travelled %.2f cells, idle %.2f s, %d replan%s\n",
-                r.name.c_str(), state, r.arrivalTime.value_or(s.time), r.pathLength, r.idleTime,
-                r.replans, r.replans == 1 ? "" : "s");
+    // a time only for an arrival: the others have none (summary.json: arrival_time null)
+    char when[48] = "";
+    if (r.arrivalTime) std::snprintf(when, sizeof when, " at %.2f s", *r.arrivalTime);
+    std::printf("  %-10s %s%s, travelled %.2f cells, idle %.2f s, %d replan%s\n", r.name.c_str(),
+                state, when, r.pathLength, r.idleTime, r.replans, r.replans == 1 ? "" : "s");
   }
   if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
   std::printf(
@@ -421,8 +423,16 @@ int runWorlds(const RunOptions& o) {
     printSummary(summary, planned, shown);
     if (frames) std::printf("  frames: %d in %s/frames\n", summary.framesWritten, shown.c_str());
     const auto renderBegan = Clock::now();
-    if (!o.noFrames && writeCoordinationPng(sim, staged + "/coordination.png"))
-      std::printf("  coordination diagram: %s/coordination.png\n", shown.c_str());
+    if (!o.noFrames) {
+      // coordination.png: the round that planned the first halt; coordination_<k>.png the rest
+      const std::vector<std::string> diagrams = writeCoordinationPngs(sim, staged);
+      if (!diagrams.empty()) {
+        std::printf("  coordination diagram: %s/%s", shown.c_str(), diagrams.front().c_str());
+        if (diagrams.size() > 1)
+          std::printf(" (and %zu more rounds: coordination_<round>.png)", diagrams.size() - 1);
+        std::printf("\n");
+      }
+    }
     if (o.video && frames && writeVideo(staged, frameOptions.fps))
       std::printf("  video: %s/run.mp4\n", shown.c_str());
     t.render += secondsSince(renderBegan);

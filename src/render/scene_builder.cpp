@@ -188,7 +188,7 @@ Scene SceneBuilder::build() const {
     robotBoxes.push_back(scene.boxes.size());  // its goal is the box before it
     robot.outlined = agent->mode() == RobotMode::Halted ||
                      agent->mode() == RobotMode::Unreachable ||
-                     agent->mode() == RobotMode::Deadlocked;
+                     agent->mode() == RobotMode::Deadlocked || agent->mode() == RobotMode::Trapped;
     scene.boxes.push_back(robot);
 
     // superseded paths: the first (render.paths: first_and_current), every one (all) or none
@@ -210,12 +210,14 @@ Scene SceneBuilder::build() const {
     }
   }
   // predicted collisions of the uncoordinated paths (the report's figure 4: a short cube in
-  // the colour of the second robot), shown until the time they would have happened
+  // the colour of the second robot) at the deepest overlap, shown until the predicted
+  // contact would have ended
   if (!sim_.agents().empty()) {
     const RobotAgent& first = *sim_.agents().front();
     const double since = first.adopted().startTime;
     for (const CollisionFinding& c : first.predictedCollisions()) {
-      if (sim_.time() > since + c.start) continue;
+      const double until = std::isfinite(c.end) ? c.end : c.deepest;  // +inf: they stay met
+      if (sim_.time() > since + until) continue;
       SceneBox marker;
       marker.centre = {c.place.x(), c.place.y(), 0.12 + groundAt(c.place.x(), c.place.y())};
       marker.size = {0.7, 0.7, 0.24};

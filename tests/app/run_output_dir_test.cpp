@@ -167,7 +167,13 @@ TEST(FleetRunOutputs, AnEscapingWorldNameStaysInsideOut) {
   const std::string body =
       "grid: {width: 5, height: 3}\nrobots:\n  - {name: A, start: [0, 1], "
       "goal: [4, 1]}\n";
-  writeText(dir + "/a.yaml", "name: \"../../escaped_world\"\n" + body);
+  // a name that is a path is refused at load (world_limits_test); one that starts with dots
+  // and holds a space is made a safe directory name
+  writeText(dir + "/path.yaml", "name: \"../../escaped_world\"\n" + body);
+  const CliRun refused = runFleet("run " + dir + "/path.yaml --no-frames --out " + dir + "/P");
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("name: must not contain '/'"), std::string::npos) << refused.err;
+  writeText(dir + "/a.yaml", "name: \"..escaped world\"\n" + body);
   writeText(dir + "/b.yaml", "name: \"x y\"\n" + body);
   writeText(dir + "/c.yaml", "name: x_y\n" + body);
   fs::create_directories(dir + "/deep/er");
@@ -176,7 +182,7 @@ TEST(FleetRunOutputs, AnEscapingWorldNameStaysInsideOut) {
                             "/c.yaml --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/escaped_world"));
-  EXPECT_FALSE(fs::exists(dir + "/deep/escaped_world"));
+  EXPECT_FALSE(fs::exists(dir + "/P"));
   std::set<std::string> dirs;
   for (const auto& e : fs::directory_iterator(out))
     if (e.is_directory()) dirs.insert(e.path().filename().string());
@@ -189,15 +195,15 @@ TEST(FleetRunOutputs, AnEscapingWorldNameStaysInsideOut) {
   }
   const auto m = nlohmann::json::parse(readText(out + "/manifest.json"));
   EXPECT_EQ(manifestFiles(m), filesUnder(out));
-  EXPECT_EQ(m["worlds"][0]["name"], "../../escaped_world");
+  EXPECT_EQ(m["worlds"][0]["name"], "..escaped world");
 }
 
 TEST(FleetRunOutputs, OutThatIsAFileFailsBeforeSimulating) {
   const std::string dir = scratch("outfile");
-  // a world that would run for a long time (a robot that cannot arrive, max_time 1e6 s)
+  // a world that would run for a long time (a robot that cannot arrive, max_time 1e5 s)
   writeText(dir + "/long.yaml",
             "name: long\ngrid: {width: 5, height: 3}\nobstacles: [{rect: [2, 0, 2, 2]}]\n"
-            "robots:\n  - {name: A, start: [0, 1], goal: [4, 1]}\nsim: {max_time: 1000000, "
+            "robots:\n  - {name: A, start: [0, 1], goal: [4, 1]}\nsim: {max_time: 100000, "
             "dt: 0.01}\n");
   writeText(dir + "/file", "not a directory");
   const auto began = std::chrono::steady_clock::now();

@@ -125,13 +125,14 @@ sim: {max_time: 10}
             0u)
       << error;
   EXPECT_NE(error.find("83334 sub-steps (at most 1000)"), std::string::npos) << error;
-  // fine in sub-steps per step, but 10^8 steps x 2 sub-steps in max_time
+  // fine in sub-steps per step, but 2 x 10^7 steps (within the robot-steps limit) x 7 sub-steps
+  // in max_time
   const std::string total = errorOf(R"(grid: {width: 9, height: 9}
 robots:
-  - {name: Ana, start: [1, 7], goal: [1, 1], speed: 3}
-sim: {dt: 0.1, max_time: 10000000}
+  - {name: Ana, start: [1, 7], goal: [1, 1], speed: 14}
+sim: {dt: 0.1, max_time: 2000000}
 )");
-  EXPECT_NE(total.find("2e+08 in sim.max_time (at most 1e+08)"), std::string::npos) << total;
+  EXPECT_NE(total.find("1.4e+08 in sim.max_time (at most 1e+08)"), std::string::npos) << total;
   EXPECT_EQ(errorOf(R"(grid: {width: 9, height: 9}
 robots:
   - {name: Ana, start: [1, 7], goal: [1, 1], speed: 200}

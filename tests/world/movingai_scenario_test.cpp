@@ -169,10 +169,11 @@ TEST(MovingAiScenario, TooManyAgentsForTheDefaultSimAreRefused) {
   const TempDir dir;
   const std::string map = dir.write("m.map", kMap);
   const std::string scen = dir.write("s.scen", kScen);
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 556, 0); }),
+  // (fleet run --agents stops at 1000, which the default sim allows)
+  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 1112, 0); }),
             scen +
-                ": agents: 556 robots for the default 18000 steps are more than the limit of "
-                "10000000 robot-steps; use a world file with a shorter sim.max_time");
+                ": agents: 1112 robots for the default 18000 steps are more than the limit of "
+                "20000000 robot-steps; use a world file with a shorter sim.max_time");
 }
 
 TEST(MovingAiScenario, WorldNameAndTheShippedBenchmark) {

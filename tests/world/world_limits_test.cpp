@@ -128,17 +128,16 @@ TEST(WorldLimits, TooManyRobotStepsAreRejected) {
   EXPECT_EQ(errorOf(withRobot(kJay, "sim: {max_time: 20001, dt: 0.001}\n")),
             "inline.yaml:4:28: sim.dt: sim.max_time / sim.dt is 20001000 steps for 1 robot, "
             "20001000 robot-steps, more than the limit of 20000000");
-  // the default sim (18000 steps) allows 1111 robots, and the check holds without a sim section
+  // the default sim (18000 steps) allows the most robots a world may have (1000); 400 s do not
   std::string team = "grid: {width: 40, height: 40}\nrobots:\n";
-  for (int i = 0; i < 1112; ++i)
+  for (int i = 0; i < 1000; ++i)
     team += "  - {name: r" + std::to_string(i) + ", start: [" + std::to_string(i % 40) + ", " +
             std::to_string(i / 40) + "], goal: [" + std::to_string(i % 40) + ", " +
             std::to_string(39 - i / 40) + "]}\n";
-  EXPECT_EQ(errorOf(team),
-            "inline.yaml:3:3: robots: sim.max_time / sim.dt is 18000 steps for 1112 robots, "
-            "20016000 robot-steps, more than the limit of 20000000 (with the default sim: give a "
-            "shorter sim.max_time or fewer robots)");
-  EXPECT_EQ(errorOf(team + "sim: {max_time: 299}\n"), "no error");
+  EXPECT_EQ(errorOf(team), "no error");
+  EXPECT_EQ(errorOf(team + "sim: {max_time: 400}\n"),
+            "inline.yaml:1003:6: sim.dt: sim.max_time / sim.dt is 24000 steps for 1000 "
+            "robots, 24000000 robot-steps, more than the limit of 20000000");
 }
 
 // ---- strings ----------------------------------------------------------------------------------
