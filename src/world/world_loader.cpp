@@ -16,8 +16,8 @@
 #include "fleet/world/limits.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
-#include "fleet/world/text_rules.hpp"
 #include "fleet/world/physics_substeps.hpp"
+#include "fleet/world/text_rules.hpp"
 #include "world/yaml_reader.hpp"
 
 namespace fleet {

@@ -100,7 +100,8 @@ TEST(ScheduleRecorder, CrossingScheduleReproducesTheTraceAndPassesTheCheck) {
   // its halts are the summary's idle time, plus standing on the goal until the run ends
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     const RobotSummary& r = sim.summary().robots[i];
-    EXPECT_NEAR(schedule[i].haltedSeconds() - (sim.time() - r.arrivalTime.value()), r.idleTime, 0.02);
+    EXPECT_NEAR(schedule[i].haltedSeconds() - (sim.time() - r.arrivalTime.value()), r.idleTime,
+                0.02);
   }
   EXPECT_GT(sim.summary().robots[1].idleTime, 0.9);  // Stella waits
   // the executed motion keeps the footprints and the margin apart

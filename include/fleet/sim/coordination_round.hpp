@@ -60,7 +60,7 @@ struct RoundGroup {
 
 /// Why a round ran.
 enum class RoundTrigger {
-  Start,   ///< t = 0: everyone planned
+  Start,    ///< t = 0: everyone planned
   Repair,   ///< robots repaired their D* paths after sensing a change
   Trapped,  ///< a drop trapped robots where they stood (they stand there for good)
 };

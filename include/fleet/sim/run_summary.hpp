@@ -26,7 +26,7 @@ struct RobotSummary {
   double idleTime = 0.0;              ///< seconds halted before arriving
   int replans = 0;                    ///< D* repairs after sensed changes
   int detours = 0;  ///< coordination rounds whose adopted plan took it off its own path
-  std::vector<HaltInterval> halts;    ///< when it halted
+  std::vector<HaltInterval> halts;  ///< when it halted
   /// Whom its halts yield to, in order of first appearance: over every round, each halt
   /// that began before a later round re-planned it, the robots that pass first the region it
   /// waits to enter (RoundHalt::yieldsTo).
@@ -57,15 +57,15 @@ struct GroupSummary {
 
 /// The outcome of a run.
 struct RunSummary {
-  std::string world;                    ///< world name
-  std::string status = "ok";            ///< ok | timeout | unreachable | trapped | deadlock
-  double time = 0.0;                    ///< simulated seconds at the end
-  double makespan = 0.0;                ///< latest arrival time (seconds)
-  int robotRobotContacts = 0;           ///< Box2D begin-contacts between robots
-  int robotObstacleContacts = 0;        ///< Box2D begin-contacts between robots and obstacles
-  double performanceIndex = 0.0;        ///< J of the adopted coordination (0 without)
-  int framesWritten = 0;                ///< PNG frames written
-  int coordinationRounds = 0;           ///< times the team coordinated (t = 0 and after repairs)
+  std::string world;              ///< world name
+  std::string status = "ok";      ///< ok | timeout | unreachable | trapped | deadlock
+  double time = 0.0;              ///< simulated seconds at the end
+  double makespan = 0.0;          ///< latest arrival time (seconds)
+  int robotRobotContacts = 0;     ///< Box2D begin-contacts between robots
+  int robotObstacleContacts = 0;  ///< Box2D begin-contacts between robots and obstacles
+  double performanceIndex = 0.0;  ///< J of the adopted coordination (0 without)
+  int framesWritten = 0;          ///< PNG frames written
+  int coordinationRounds = 0;     ///< times the team coordinated (t = 0 and after repairs)
   /// The groups whose plans some robot follows after the latest round: two or more robots,
   /// a robot re-planned alone in space-time after its repair, or a group left without a plan
   /// (`found` false and the reason)
