@@ -1,8 +1,8 @@
 # Issue 6: a long wait replaced by a short detour. Ana drives east along the lower passage
 # (row y = 3, 13 cells long); Ben's shortest way west is the same passage, head-on. Waiting
-# alone would keep Ben outside the passage until Ana is through (about 14 s); the upper
-# passage (y = 5) is about 4 cells longer, so the combined strategy detours him (J about 4
-# instead of about 14). `coordination: {strategy: velocity}` shows the long wait.
+# alone would keep Ben outside the passage until Ana is through (17 s; makespan 36.25 s);
+# planned in space-time, Ana takes the upper passage (y = 5), 1.65 cells longer, and nobody
+# waits (makespan 21.67 s). `coordination: {strategy: velocity}` shows the long wait.
 name: narrow_crossing
 grid: {width: 21, height: 11, cell_size: 1.0}
 obstacles:
