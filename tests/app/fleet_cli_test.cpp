@@ -82,6 +82,23 @@ TEST(FleetPlan, UnreachableScenarioRowSaysInf) {
   EXPECT_EQ(lines[1].rfind("0,0,0,2,2,inf,", 0), 0u) << lines[1];
 }
 
+TEST(FleetPlan, ScenarioRowsForAnotherMapSizeAreALocatedError) {
+  const std::string dir = ::testing::TempDir();
+  const std::string map = dir + "small3.map";
+  const std::string scen = dir + "big99.scen";
+  std::FILE* f = std::fopen(map.c_str(), "w");
+  std::fputs("type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n", f);
+  std::fclose(f);
+  f = std::fopen(scen.c_str(), "w");
+  std::fputs("version 1\n0\tbig.map\t99\t99\t0\t0\t2\t2\t2.8\n", f);
+  std::fclose(f);
+  const CliRun r = runFleet("plan --map " + map + " --scen " + scen);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(scen + ":2:"), std::string::npos) << r.err;  // line and column
+  EXPECT_NE(r.err.find("99x99"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST(FleetPlan, SingleQueryJsonWithRepairInMapCoordinates) {
   const CliRun r = runFleet("plan --map " + kData +
                             "Berlin_1_256.map --start 0,0 --goal 255,255 --block 10,10,14,14 "
