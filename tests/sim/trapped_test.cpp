@@ -57,6 +57,28 @@ robots:
   EXPECT_NE(json.find("\"trapped\": true"), std::string::npos) << json;
 }
 
+// found by team_semantic_fuzz: a robot whose start is its goal, two drops onto that cell at
+// t = 0; the drop pushed it 0.68 cells off its goal and the run still ended `ok`
+TEST(Trapped, ARobotOnItsGoalUnderADropIsTrappedNotArrived) {
+  const WorldSpec world = parseWorld(R"(
+grid: {width: 13, height: 7}
+events:
+  - {at: 0, drop: {rect: [0, 0, 0, 0]}}
+  - {at: 0, drop: {rect: [0, 0, 0, 0]}}
+robots:
+  - {name: r0, start: [0, 0], goal: [0, 0], priority: 0}
+coordination: {max_exact_robots: 1, wait_bound: 0, max_orders: 1, proposers: 1}
+sim: {max_time: 60}
+)",
+                                     "fuzz_team.yaml");
+  Simulation sim(world, 1);
+  const RunSummary& s = sim.run();
+  EXPECT_EQ(s.status, "trapped");
+  EXPECT_TRUE(s.robots[0].trapped);
+  EXPECT_FALSE(s.robots[0].reachedGoal);
+  EXPECT_LT(s.time, 1.0);
+}
+
 TEST(Trapped, TwoOverlappingDropsOnARobotTrapIt) {
   const WorldSpec world = parseWorld(R"(
 name: trap2
