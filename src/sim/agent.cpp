@@ -4,9 +4,11 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <set>
 
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/team_coordination.hpp"
+#include "fleet/world/footprint.hpp"
 
 namespace fleet {
 namespace {
@@ -41,12 +43,36 @@ RobotAgent::RobotAgent(int id, const WorldSpec& world)
       spec_(world.robots.at(id)),
       sensor_{spec_.sensorRange, spec_.lineOfSight},
       belief_(world.blocked),
-      planner_(std::make_unique<GridPlanner>(
-          GridGraph(world.blocked, world.elevation, world.cellSize, world.weights), spec_.goal)),
+      reach_(footprintReach(spec_.size)),
+      planner_(
+          std::make_unique<GridPlanner>(GridGraph(inflateBlocked(world.blocked, reach_),
+                                                  world.elevation, world.cellSize, world.weights),
+                                        spec_.goal)),
       follower_(spec_.speed),
       coordination_(world.coordination),
       pad_(1.5 * world.sim.dt) {
   atGoal_ = spec_.start == spec_.goal;
+}
+
+void RobotAgent::updateFootprintCells(const std::vector<Cell>& changed) {
+  // a cell is blocked for this robot when a believed obstacle, or the grid's outside, lies
+  // within reach_ cells (Chebyshev) of it: only cells near a changed one can change
+  const GridGraph& graph = planner_->graph();
+  std::vector<Cell> nowBlocked, nowFree;
+  std::set<std::pair<int, int>> seen;
+  for (const Cell& c : changed)
+    for (int y = c.y - reach_; y <= c.y + reach_; ++y)
+      for (int x = c.x - reach_; x <= c.x + reach_; ++x) {
+        const Cell q{x, y};
+        if (!graph.contains(q) || !seen.insert({x, y}).second) continue;
+        bool blocked = false;
+        for (int v = y - reach_; v <= y + reach_ && !blocked; ++v)
+          for (int u = x - reach_; u <= x + reach_ && !blocked; ++u)
+            blocked = !belief_.contains(Cell{u, v}) || belief_[Cell{u, v}] != 0;
+        if (blocked != graph.isBlocked(q)) (blocked ? nowBlocked : nowFree).push_back(q);
+      }
+  planner_->setBlocked(nowBlocked, true);
+  planner_->setBlocked(nowFree, false);
 }
 
 void RobotAgent::planInitial(double time, MessageBus& bus) {
@@ -63,8 +89,14 @@ bool RobotAgent::senseAndRepair(const WorldProbe& world, const Vec2& position, d
   if (mode_ == RobotMode::Arrived || stuckForGood()) return false;
   const Discrepancies found = senseAndUpdate(sensor_, position, world, belief_);
   if (found.empty()) return false;
-  planner_->setBlocked(found.nowBlocked, true);
-  planner_->setBlocked(found.nowFree, false);
+  if (reach_ == 0) {
+    planner_->setBlocked(found.nowBlocked, true);
+    planner_->setBlocked(found.nowFree, false);
+  } else {
+    std::vector<Cell> changed = found.nowBlocked;
+    changed.insert(changed.end(), found.nowFree.begin(), found.nowFree.end());
+    updateFootprintCells(changed);
+  }
   ++replans_;
   repairedSinceRound_ = true;
   const auto [anchor, heading] = this->anchor(position);

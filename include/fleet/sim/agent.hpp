@@ -201,11 +201,15 @@ class RobotAgent {
   std::vector<Vec2> remaining(const Vec2& position) const;
   void followPath(const GridPlan& plan, const Vec2& position, double time, const char* reason,
                   MessageBus& bus);
+  // a robot wider than a cell plans on its belief inflated by its footprint: the planner's
+  // cells that changed with the belief's `changed` cells
+  void updateFootprintCells(const std::vector<Cell>& changed);
 
   int id_;
   RobotSpec spec_;
   SensorSpec sensor_;
   Grid<std::uint8_t> belief_;
+  int reach_ = 0;  // cells its footprint reaches beyond its own (footprintReach)
   std::unique_ptr<GridPlanner> planner_;
   PathFollower follower_;
   RobotMode mode_ = RobotMode::Moving;
