@@ -7,7 +7,9 @@ namespace fleet {
 
 int footprintReach(double size) {
   if (!(size > 1.0)) return 0;
-  return static_cast<int>(std::ceil((size + 1.0) / 2.0)) - 1;
+  // the smallest k with k + 0.5 >= size / 2 + clearance: the nearest cell it leaves free has its
+  // edge at k + 0.5 from the centre, so the footprint with its clearance never touches it
+  return static_cast<int>(std::ceil(size / 2.0 + kFootprintClearance - 0.5));
 }
 
 Grid<std::uint8_t> inflateBlocked(const Grid<std::uint8_t>& blocked, int reach) {

@@ -420,7 +420,9 @@ void checkFootprints(const WorldSpec& spec, const std::vector<RobotFields>& fiel
     const Grid<std::uint8_t>& inflated = it->second.first;
     const std::string side = std::to_string(2 * reach + 1);
     const std::string footprint = "the footprint of size " + formatNumber(robot.size) +
-                                  " covers the " + side + "x" + side + " cells around its centre";
+                                  " and its clearance of " + formatNumber(kFootprintClearance) +
+                                  " cells reach the " + side + "x" + side +
+                                  " cells around its centre";
     for (const auto& [cell, at, what] : {std::tuple{robot.start, &fields[i].start, "start"},
                                          std::tuple{robot.goal, &fields[i].goal, "goal"}}) {
       if (!inflated[cell]) continue;

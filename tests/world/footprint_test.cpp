@@ -12,9 +12,12 @@ TEST(Footprint, Reach) {
   EXPECT_EQ(footprintReach(0.8), 0);
   EXPECT_EQ(footprintReach(1.0), 0);  // touching the neighbours' edges is not overlapping
   EXPECT_EQ(footprintReach(1.01), 1);
-  EXPECT_EQ(footprintReach(3.0), 1);
+  EXPECT_EQ(footprintReach(2.5), 1);
+  EXPECT_EQ(footprintReach(2.9), 1);  // 1.45 + 0.05 clearance: exactly the next cell's edge
+  EXPECT_EQ(footprintReach(3.0), 2);  // would touch the cells beside its 3x3: Box2D contact
   EXPECT_EQ(footprintReach(3.2), 2);
-  EXPECT_EQ(footprintReach(5.0), 2);
+  EXPECT_EQ(footprintReach(4.9), 2);
+  EXPECT_EQ(footprintReach(5.0), 3);
 }
 
 TEST(Footprint, InflationBlocksCellsNearObstaclesAndTheBorder) {

@@ -277,37 +277,56 @@ const std::string kCorridor =
     "obstacles:\n  - {rect: [5, 0, 5, 2]}\n  - {rect: [5, 4, 5, 6]}\n";
 
 TEST(WorldLimits, AWideRobotThatCannotPassTheOnlyCorridorIsRejected) {
-  EXPECT_EQ(errorOf(kCorridor + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 3}\n"),
+  EXPECT_EQ(errorOf(kCorridor + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 2}\n"),
             "inline.yaml:6:52: robots[0].size: no route from (2,3) to (8,3) is wide enough: the "
-            "footprint of size 3 covers the 3x3 cells around its centre, and every way between "
-            "them passes fewer free cells side by side");
+            "footprint of size 2 and its clearance of 0.05 cells reach the 3x3 cells around its "
+            "centre, and every way between them passes fewer free cells side by side");
   // a robot of size 1 (or less) passes; a wide one passes a wide enough gap
   EXPECT_EQ(errorOf(kCorridor + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 1}\n"),
             "no error");
-  const std::string wideGap =
+  const std::string threeWide =  // the gap is y = 2..4
       "grid: {width: 11, height: 7}\n"
       "obstacles:\n  - {rect: [5, 0, 5, 1]}\n  - {rect: [5, 5, 5, 6]}\n";
-  EXPECT_EQ(errorOf(wideGap + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 3}\n"),
+  EXPECT_EQ(
+      errorOf(threeWide + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 2.9}\n"),
+      "no error");
+  // a footprint of exactly 3 cells would touch both sides of a three-cell gap: Box2D reports
+  // touching as a contact, so it needs five free cells side by side
+  EXPECT_NE(errorOf(threeWide + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 3}\n")
+                .find("no route from (2,3) to (8,3) is wide enough"),
+            std::string::npos);
+  const std::string fiveWide =  // the gap is y = 2..6
+      "grid: {width: 11, height: 9}\n"
+      "obstacles:\n  - {rect: [5, 0, 5, 1]}\n  - {rect: [5, 7, 5, 8]}\n";
+  EXPECT_EQ(errorOf(fiveWide + "robots:\n  - {name: Big, start: [2, 4], goal: [8, 4], size: 3}\n"),
             "no error");
   // a goal no robot can reach is left to the run (status unreachable), not a load error
   const std::string closed = "grid: {width: 11, height: 7}\nobstacles:\n  - {rect: [5, 0, 5, 6]}\n";
-  EXPECT_EQ(errorOf(closed + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 3}\n"),
+  EXPECT_EQ(errorOf(closed + "robots:\n  - {name: Big, start: [2, 3], goal: [8, 3], size: 2}\n"),
             "no error");
 }
 
 TEST(WorldLimits, AWideRobotMustFitAtItsStartAndGoal) {
-  EXPECT_EQ(errorOf(kCorridor + "robots:\n  - {name: Big, start: [4, 3], goal: [8, 3], size: 3}\n"),
-            "inline.yaml:6:24: robots[0].start: start cell (4,3): the footprint of size 3 covers "
-            "the 3x3 cells around its centre and it overlaps the blocked cell (5,2)");
+  EXPECT_EQ(errorOf(kCorridor + "robots:\n  - {name: Big, start: [4, 3], goal: [8, 3], size: 2}\n"),
+            "inline.yaml:6:24: robots[0].start: start cell (4,3): the footprint of size 2 and its "
+            "clearance of 0.05 cells reach the 3x3 cells around its centre and it overlaps the "
+            "blocked cell (5,2)");
   EXPECT_EQ(
-      errorOf(kCorridor + "robots:\n  - {name: Big, start: [2, 3], goal: [10, 3], size: 3}\n"),
-      "inline.yaml:6:38: robots[0].goal: goal cell (10,3): the footprint of size 3 covers "
-      "the 3x3 cells around its centre and it leaves the 11x7 grid");
-  // 1.5 reaches one cell beyond its own (1.5 / 2 + 0.5 > 1)
+      errorOf(kCorridor + "robots:\n  - {name: Big, start: [2, 3], goal: [10, 3], size: 2}\n"),
+      "inline.yaml:6:38: robots[0].goal: goal cell (10,3): the footprint of size 2 and its "
+      "clearance of 0.05 cells reach the 3x3 cells around its centre and it leaves the 11x7 grid");
+  // 3 reaches two cells beyond its own (3 / 2 + 0.05 > 1.5): at (2,3) it would touch the wall
+  // at x = 5 and leave the grid
+  EXPECT_NE(
+      errorOf(kCorridor + "robots:\n  - {name: Big, start: [3, 3], goal: [8, 3], size: 3}\n")
+          .find("start cell (3,3): the footprint of size 3 and its clearance of 0.05 cells "
+                "reach the 5x5 cells around its centre and it overlaps the blocked cell (5,1)"),
+      std::string::npos);
+  // 1.5 reaches one cell beyond its own (1.5 / 2 + 0.05 > 0.5)
   EXPECT_EQ(errorOf(withRobot("{name: Jay, start: [0, 5], goal: [20, 20], size: 1.5}"))
                 .rfind("inline.yaml:3:24: robots[0].start: start cell (0,5): the footprint of size "
-                       "1.5 covers "
-                       "the 3x3 cells around its centre and it leaves the 21x21 grid",
+                       "1.5 and its clearance of 0.05 cells reach the 3x3 cells around its centre "
+                       "and it leaves the 21x21 grid",
                        0),
             0u);
 }

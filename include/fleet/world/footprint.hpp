@@ -9,8 +9,15 @@
 
 namespace fleet {
 
-/// How many cells the footprint of side `size` reaches beyond its own cell on each side: the
-/// largest k with k < (size + 1) / 2 (0 for size <= 1, 1 for size <= 3, ...).
+/// Clearance, in cells, a footprint wider than a cell keeps from blocked cells and the grid's
+/// edge: Box2D reports touching bodies as in contact, and a robot tracks its path's centre line
+/// only to within a few hundredths of a cell.
+inline constexpr double kFootprintClearance = 0.05;
+
+/// How many cells the footprint of side `size` (plus kFootprintClearance on each side) reaches
+/// beyond its own cell on each side: 0 for size <= 1 (a robot of a cell or less passes any free
+/// cell), else the smallest k with k + 0.5 >= size / 2 + kFootprintClearance (1 up to size 2.9,
+/// 2 up to 4.9, ...).
 int footprintReach(double size);
 
 /// The cells a robot whose footprint reaches `reach` cells cannot stand on: 1 where a blocked
