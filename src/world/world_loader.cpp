@@ -400,6 +400,30 @@ void checkRobotCells(const WorldSpec& spec, const std::vector<RobotFields>& fiel
   }
 }
 
+// no two robots may start with footprints that touch (Box2D would report a contact at t = 0) or
+// come within the safety margin, nor end so: the collision check would see them collide at
+// once, or forever once both have arrived. Robots of the default size on distinct cells pass.
+void checkFootprintSpacing(const WorldSpec& spec, const std::vector<RobotFields>& fields) {
+  const double margin = spec.coordination.safetyMargin;
+  for (std::size_t j = 1; j < spec.robots.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const RobotSpec& a = spec.robots[i];
+      const RobotSpec& b = spec.robots[j];
+      const double need = 0.5 * (a.size + b.size) + margin;
+      for (const auto& [ca, cb, at, what] :
+           {std::tuple{a.start, b.start, &fields[j].start, "start"},
+            std::tuple{a.goal, b.goal, &fields[j].goal, "goal"}}) {
+        const int apart = std::max(std::abs(ca.x - cb.x), std::abs(ca.y - cb.y));
+        if (static_cast<double>(apart) > need) continue;
+        at->fail("robots \"" + a.name + "\" and \"" + b.name + "\" " + what + " too close: " +
+                 cellText(ca) + " and " + cellText(cb) + " are " + std::to_string(apart) +
+                 " cells apart, and their footprints (sizes " + formatNumber(a.size) + " and " +
+                 formatNumber(b.size) + ") with the safety margin of " + formatNumber(margin) +
+                 " need more than " + formatNumber(need) + " cells between centres along x or y");
+      }
+    }
+}
+
 // a robot wider than a cell must fit the prior map at its start and goal (its footprint may
 // not overlap a blocked cell or leave the grid), and some route between them must be wide
 // enough for it (the prior map inflated by its footprint connects them) when a point robot
@@ -860,18 +884,20 @@ WorldSpec readWorld(const YAML::Node& root, const std::string& path,
       readObstacleList(m.find("hidden_obstacles"), spec.blocked, kHiddenColor, listed);
   spec.events = readEvents(m.find("events"), spec.blocked, listed);
 
+  // before the robots: their spacing is checked against coordination.safety_margin
+  if (const std::optional<FieldNode> n = m.find("coordination"))
+    readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> scenario = m.find("scenario")) {
     readScenario(*scenario, m, path, spec);
   } else {
     const std::vector<RobotFields> fields = readRobots(m.required("robots"), spec);
     checkRobotCells(spec, fields);
+    checkFootprintSpacing(spec, fields);
     checkFootprints(spec, fields);
     checkCoordinationAxes(spec, fields);
   }
 
   if (const std::optional<FieldNode> n = m.find("weights")) readWeights(*n, spec.weights);
-  if (const std::optional<FieldNode> n = m.find("coordination"))
-    readCoordination(*n, spec.coordination);
   if (const std::optional<FieldNode> n = m.find("sim")) readSim(*n, spec.sim);
   checkRobotSteps(spec, m);
   if (const std::optional<std::string> why = substepProblem(spec))  // dt too coarse for a speed

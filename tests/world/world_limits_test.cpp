@@ -331,5 +331,28 @@ TEST(WorldLimits, AWideRobotMustFitAtItsStartAndGoal) {
             0u);
 }
 
+TEST(WorldLimits, WideRobotsMayNotStartOrEndTouching) {
+  // two robots of size 2.5 two cells apart overlap at t = 0 (seeded wide teams found it: a
+  // robot-robot contact and a deadlock at the first step)
+  EXPECT_EQ(errorOf(withRobot("{name: Ana, start: [2, 3], goal: [18, 2], size: 2.5}\n"
+                              "  - {name: Ben, start: [2, 5], goal: [18, 8], size: 2.5}")),
+            "inline.yaml:4:24: robots[1].start: robots \"Ana\" and \"Ben\" start too close: (2,3) "
+            "and (2,5) are 2 cells apart, and their footprints (sizes 2.5 and 2.5) with the safety "
+            "margin of 0.1 need more than 2.6 cells between centres along x or y");
+  // goals whose footprints with the margin overlap could never both be reached
+  EXPECT_NE(errorOf(withRobot("{name: Ana, start: [2, 11], goal: [18, 10], size: 1.5}\n"
+                              "  - {name: Ben, start: [2, 3], goal: [18, 8], size: 2.5}"))
+                .find("robots[1].goal: robots \"Ana\" and \"Ben\" goal too close: (18,10) and "
+                      "(18,8) are 2 cells apart"),
+            std::string::npos);
+  // neighbouring cells are fine for robots of the default size, three cells for these two
+  EXPECT_EQ(errorOf(withRobot("{name: Ana, start: [2, 3], goal: [18, 2]}\n"
+                              "  - {name: Ben, start: [2, 4], goal: [18, 3]}")),
+            "no error");
+  EXPECT_EQ(errorOf(withRobot("{name: Ana, start: [2, 3], goal: [18, 2], size: 2.5}\n"
+                              "  - {name: Ben, start: [2, 6], goal: [18, 5], size: 2.5}")),
+            "no error");
+}
+
 }  // namespace
 }  // namespace fleet
