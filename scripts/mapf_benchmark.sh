@@ -4,7 +4,8 @@
 # (solved = every robot reached its goal and Box2D reported no robot-robot and no
 # robot-obstacle contact), the median wall time of the solved runs, the median over solved
 # runs of (sum of arrival times) / (sum of the robots' octile optimal lengths at speed 1, the
-# .scen rows' 9th column), and the median planning time if summary.json reports one.
+# .scen rows' 9th column), and the median planning time (plan + coordinate seconds of the
+# run's timings.json: the t = 0 plans and the team's coordination).
 #
 #   scripts/mapf_benchmark.sh [--map FILE.map] [--scen FILE.scen] [--agents "10 20 ..."]
 #                             [--offsets "0 100 ..."] [--fleet build/fleet]
@@ -52,7 +53,7 @@ rows=$(tail -n +2 "$scen" | grep -c -v '^\r\?$' || true)
 # one run's summary.json -> "solved ratio planning" (ratio and planning "-" when unknown)
 judge() {
   python3 - "$1" "$scen" "$2" "$3" <<'EOF'
-import json, math, sys
+import json, math, os, sys
 summary_path, scen_path, offset, n = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
 with open(summary_path) as f:
     s = json.load(f)
@@ -80,13 +81,13 @@ ratio = "-"
 if solved and len(optimal) == len(robots) and sum(optimal) > 0:
     ratio = repr(sum(r["arrival_time"] for r in robots) / sum(optimal))  # speed 1 cell/s
 planning = "-"
-for key in ("planning_seconds", "timing"):
-    v = s.get(key)
-    if isinstance(v, dict):
-        v = v.get("planning_seconds", v.get("planning"))
-    if isinstance(v, (int, float)) and math.isfinite(v):
+timings_path = os.path.join(os.path.dirname(summary_path), "timings.json")
+if os.path.exists(timings_path):
+    with open(timings_path) as f:
+        t = json.load(f)
+    v = t.get("plan", 0.0) + t.get("coordinate", 0.0)
+    if math.isfinite(v):
         planning = repr(float(v))
-        break
 print("solved" if solved else "unsolved", ratio, planning)
 EOF
 }

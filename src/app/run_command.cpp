@@ -128,18 +128,23 @@ std::vector<WorldOverride> runOverrides(const std::vector<std::string>& params) 
   return overrides;
 }
 
-// the worlds to run: the files given, or the MovingAI instance of --map/--scen/--agents
-std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::string>& sources) {
+// the worlds to run: the files given, or the MovingAI instance of --map/--scen/--agents; the
+// seconds each took to load and validate go to `loadSeconds`
+std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::string>& sources,
+                                     std::vector<double>& loadSeconds) {
   if (!o.instance) {
     if (o.worlds.empty()) argumentError("run", "give WORLD.yaml... or --map, --scen and --agents");
     const std::vector<WorldOverride> overrides = runOverrides(o.params);
     WorldLoadOptions options;
     options.readHeightmap = readGrayPng;
     std::vector<WorldSpec> worlds;
-    for (const std::string& path : o.worlds)
+    for (const std::string& path : o.worlds) {
+      const auto began = Clock::now();
       worlds.push_back(overrides.empty() ? loadWorldFile(path)
                                          : parseWorldWithOverrides(readWorldText(path), path,
                                                                    overrides, options));
+      loadSeconds.push_back(secondsSince(began));
+    }
     sources = o.worlds;
     return worlds;
   }
@@ -157,7 +162,10 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
   if (o.offset < 0)
     argumentError("--offset", "expected a row number >= 0, got " + std::to_string(o.offset));
   sources = {o.scen};
-  return {loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)};
+  const auto began = Clock::now();
+  std::vector<WorldSpec> worlds{loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)};
+  loadSeconds.push_back(secondsSince(began));
+  return worlds;
 }
 
 // two worlds of one call may not share a name (nor an output directory name)
@@ -321,7 +329,8 @@ int runWorlds(const RunOptions& o) {
   const FrameWindow window = frameWindow(o);
   // load every world first: a bad file stops the batch before anything runs
   std::vector<std::string> sources;
-  const std::vector<WorldSpec> worlds = loadRunWorlds(o, sources);
+  std::vector<double> loadSeconds;  // per world
+  const std::vector<WorldSpec> worlds = loadRunWorlds(o, sources, loadSeconds);
   checkDistinctNames(worlds, sources);
   for (const WorldSpec& w : worlds) {
     const double first = window.from;
@@ -383,6 +392,7 @@ int runWorlds(const RunOptions& o) {
     const std::string staged = worldDir(i, true);
     const std::string shown = worldDir(i, false);
     PhaseSeconds& t = perWorld[i];
+    t.load = loadSeconds[i];
     const auto began = Clock::now();
     fs::create_directories(staged);
     Simulation sim(world);  // every robot plans and the team coordinates at t = 0
@@ -440,7 +450,9 @@ int runWorlds(const RunOptions& o) {
     t.coordinate = sim.thinkingSeconds().coordinate;
     const double worldSeconds = secondsSince(began);
     t.simulate = std::max(0.0, worldSeconds - t.plan - t.coordinate - t.render - t.write);
-    all += t;
+    PhaseSeconds afterLoad = t;  // all.load already spans every world's load
+    afterLoad.load = 0.0;
+    all += afterLoad;
     if (o.check) {
       CheckedRun run{world.name, sources[i], sim.summary(), {}, world.expect.present};
       run.wallSeconds = worldSeconds;
