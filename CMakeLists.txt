@@ -13,6 +13,11 @@ add_compile_options(-ffp-contract=off)
 
 option(FLEET_BUILD_TESTS "Build the unit tests" ON)
 option(FLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# the Python module is off in sanitizer and fuzz builds (an instrumented module cannot be
+# loaded by an uninstrumented interpreter)
+option(FLEET_BUILD_PYTHON "Build the fleet Python module (pybind11)" ON)
+# every library may end up in a shared object (the Python module)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(FLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(FLEET_SANITIZE)
   # any report fails the test that caused it (no recovery from undefined behaviour)
@@ -117,6 +122,9 @@ target_link_libraries(fleet PRIVATE fleet::render fleet::sweep fleet::sim fleet:
                                     nlohmann_json::nlohmann_json)
 fleet_warnings(fleet)
 
+if(FLEET_BUILD_PYTHON AND NOT FLEET_SANITIZE AND NOT FLEET_FUZZ)
+  add_subdirectory(python)
+endif()
 if(FLEET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -6,7 +6,8 @@
 
 FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
                 libbenchmark-dev libeigen3-dev libbox2d-dev libosmesa6-dev libpng-dev
-                libfreetype-dev fonts-dejavu-core pkg-config)
+                libfreetype-dev fonts-dejavu-core pkg-config
+                pybind11-dev python3-dev python3-numpy python3-optuna)
 
 fleet_install_packages() {
   local missing=()
