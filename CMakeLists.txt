@@ -92,15 +92,40 @@ fleet_module(sim
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
-fleet_module(render
-  SOURCES src/render/image.cpp src/render/scene.cpp src/render/renderer.cpp
+# render/ in two parts. fleet::render_2d: images, PNG, FreeType text, plots, scenes (cheap to
+# link: `fleet` links it). fleet::render: the GL part (Renderer, FrameRecorder) on top of it;
+# tests and benchmarks link it, `fleet` reaches it only through the module libfleet_gl.so
+# (below), since linking OSMesa costs every process 90-190 ms before main. Both are compiled
+# position-independent: the module is built from them.
+fleet_module(render_2d
+  SOURCES src/render/image.cpp src/render/scene.cpp
           src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
-          src/render/frame_recorder.cpp src/render/coordination_image.cpp src/render/terrain.cpp
+          src/render/coordination_image.cpp src/render/terrain.cpp
           src/render/sweep_plot.cpp src/render/plot_canvas.cpp
           src/render/hud.cpp
   DEPS fleet::core fleet::sim fleet::coordination Threads::Threads)
+fleet_module(render
+  SOURCES src/render/renderer.cpp src/render/frame_recorder.cpp
+  DEPS fleet::render_2d)
 # only render/ sees GL, OSMesa, libpng and FreeType
-target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+target_link_libraries(fleet_render_2d PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA)
+set_target_properties(fleet_render_2d fleet_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# libfleet_gl.so, next to `fleet` in the build tree (and in <prefix>/lib/fleet when installed):
+# FrameRecorder behind FrameSink (fleet/render/frame_module.hpp), opened by src/app/
+# render_module.cpp when the first frame is due. It holds render/ itself (its archives'
+# symbols kept local) and takes sim/, physics/, core/... from the executable, which exports
+# them (ENABLE_EXPORTS); only its entry point is exported.
+add_library(fleet_gl MODULE src/render/frame_module.cpp)
+target_include_directories(fleet_gl PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(fleet_gl PRIVATE $<TARGET_FILE:fleet_render> $<TARGET_FILE:fleet_render_2d>
+                                       PkgConfig::OSMESA PNG::PNG Freetype::Freetype
+                                       Threads::Threads Eigen3::Eigen)
+target_link_options(fleet_gl PRIVATE -Wl,--exclude-libs,ALL)
+add_dependencies(fleet_gl fleet_render fleet_render_2d)
+set_target_properties(fleet_gl PROPERTIES PREFIX "lib" OUTPUT_NAME fleet_gl
+                                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+fleet_warnings(fleet_gl)
 fleet_module(sweep
   SOURCES src/sweep/sweep_params.cpp src/sweep/sweep_results.cpp src/sweep/sweep_best.cpp
           src/sweep/sweep_runner.cpp src/sweep/sweep_session.cpp
@@ -110,12 +135,23 @@ target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
                      src/app/validate_command.cpp src/app/run_command.cpp
                      src/app/sweep_command.cpp src/app/check_schedule_command.cpp
-                     src/app/output_dir.cpp src/app/run_manifest.cpp)
+                     src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(fleet PRIVATE FLEET_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fleet PRIVATE fleet::render fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
-                                    nlohmann_json::nlohmann_json)
+target_link_libraries(fleet PRIVATE fleet::render_2d fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
+                                    nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
+# the GL module resolves sim/, physics/, core/... against the executable; building `fleet`
+# builds it
+set_target_properties(fleet PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(fleet fleet_gl)
+include(GNUInstallDirs)
+install(TARGETS fleet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fleet_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fleet)
+file(RELATIVE_PATH FLEET_GL_MODULE_INSTALL_DIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/fleet)
+set_source_files_properties(src/app/render_module.cpp PROPERTIES COMPILE_DEFINITIONS
+                            FLEET_GL_MODULE_INSTALL_DIR="${FLEET_GL_MODULE_INSTALL_DIR}")
 
 if(FLEET_BUILD_TESTS)
   enable_testing()

@@ -26,6 +26,7 @@
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
 #include "app/output_dir.hpp"
+#include "app/render_module.hpp"
 #include "app/run_manifest.hpp"
 #include "app/world_files.hpp"
 #include "fleet/core/diagnostic.hpp"
@@ -205,7 +206,7 @@ std::pair<int, int> parseSize(const std::string& text) {
 
 // simulates, rendering frames if asked; prints a progress line on a terminal; adds the
 // seconds spent in frame capture to `renderSeconds`
-void simulate(Simulation& sim, FrameRecorder* frames, double& renderSeconds) {
+void simulate(Simulation& sim, FrameSink* frames, double& renderSeconds) {
   const bool tty = isatty(fileno(stderr)) != 0;
   const auto began = Clock::now();
   auto lastReport = began;
@@ -392,7 +393,7 @@ int runWorlds(const RunOptions& o) {
     TraceCsvWriter trace(staged + "/trace.csv", names);  // streamed: memory stays bounded
     sim.setRecordTrace(false);
     sim.setTraceSink(&trace);
-    std::unique_ptr<FrameRecorder> frames;
+    std::unique_ptr<FrameSink> frames;
     FrameOptions frameOptions;
     if (!o.noFrames) {
       const auto renderBegan = Clock::now();
@@ -406,7 +407,7 @@ int runWorlds(const RunOptions& o) {
       frameOptions.to = window.to;
       frameOptions.single = window.single;
       frameOptions.dir = staged + "/frames";
-      frames = std::make_unique<FrameRecorder>(sim, frameOptions);
+      frames = openFrames(sim, frameOptions);  // loads the GL module on first use
       t.render += secondsSince(renderBegan);
     }
     simulate(sim, frames.get(), t.render);

@@ -1,0 +1,84 @@
+#include "app/render_module.hpp"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#ifndef FLEET_GL_MODULE_INSTALL_DIR
+#define FLEET_GL_MODULE_INSTALL_DIR "../lib/fleet"  // relative to the executable's directory
+#endif
+
+namespace fleet::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// where the module may be, in the order tried
+std::vector<std::string> candidates() {
+  if (const char* forced = std::getenv("FLEET_GL_MODULE"); forced != nullptr && *forced != '\0')
+    return {forced};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {kFrameModuleFile};  // no /proc: the dynamic linker's search path
+  const fs::path dir = exe.parent_path();
+  return {(dir / kFrameModuleFile).string(),
+          (dir / FLEET_GL_MODULE_INSTALL_DIR / kFrameModuleFile).lexically_normal().string()};
+}
+
+// opens the module (once per process) and returns its entry point
+FrameModuleEntry entry() {
+  static std::once_flag once;
+  static FrameModuleEntry found = nullptr;
+  static std::string problem;
+  std::call_once(once, [] {
+    std::string tried;
+    for (const std::string& path : candidates()) {
+      std::error_code ec;
+      if (path.find('/') != std::string::npos && !fs::exists(path, ec)) {
+        tried += "\n  " + path + ": not found";
+        continue;
+      }
+      // never closed: the FrameSinks' code lives in it
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) {
+        const char* why = dlerror();
+        tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot be opened");
+        continue;
+      }
+      void* symbol = dlsym(handle, kFrameModuleEntry);
+      if (symbol == nullptr) {
+        tried += "\n  " + path + ": no " + kFrameModuleEntry + " (not a fleet GL module)";
+        continue;
+      }
+      found = reinterpret_cast<FrameModuleEntry>(symbol);
+      return;
+    }
+    problem = std::string("cannot render frames: the GL module ") + kFrameModuleFile +
+              " is missing or unusable (build it with the fleet target, set FLEET_GL_MODULE, "
+              "or run with --no-frames); tried:" +
+              tried;
+  });
+  if (found == nullptr) throw std::runtime_error(problem);
+  return found;
+}
+
+}  // namespace
+
+std::unique_ptr<FrameSink> openFrames(const Simulation& sim, const FrameOptions& options) {
+  const FrameModuleEntry open = entry();
+  char error[512] = {};
+  std::unique_ptr<FrameSink> sink(open(FrameModuleAbi{}, sim, options, error, sizeof error));
+  if (!sink)
+    throw std::runtime_error(std::string("cannot render frames: ") + kFrameModuleFile + " " +
+                             error);
+  return sink;
+}
+
+}  // namespace fleet::app
