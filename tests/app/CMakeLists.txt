@@ -13,3 +13,6 @@ add_test(NAME scenario_expectations
 fleet_test(schedule_cli_test SOURCES schedule_cli_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
 target_compile_definitions(schedule_cli_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
 add_dependencies(schedule_cli_test fleet)
+fleet_test(render_module_test SOURCES render_module_test.cpp)
+target_compile_definitions(render_module_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
+add_dependencies(render_module_test fleet)
