@@ -32,11 +32,16 @@ std::vector<std::string> candidates() {
           (dir / FLEET_GL_MODULE_INSTALL_DIR / kFrameModuleFile).lexically_normal().string()};
 }
 
-// opens the module (once per process) and returns its entry point
-FrameModuleEntry entry() {
+struct Module {
+  FrameModuleEntry entry = nullptr;  // null: not usable, see problem
+  std::string path;                  // where it was found
+  std::string problem;
+};
+
+// opens the module (once per process)
+const Module& module() {
   static std::once_flag once;
-  static FrameModuleEntry found = nullptr;
-  static std::string problem;
+  static Module found;
   std::call_once(once, [] {
     std::string tried;
     for (const std::string& path : candidates()) {
@@ -57,27 +62,28 @@ FrameModuleEntry entry() {
         tried += "\n  " + path + ": no " + kFrameModuleEntry + " (not a fleet GL module)";
         continue;
       }
-      found = reinterpret_cast<FrameModuleEntry>(symbol);
+      found.entry = reinterpret_cast<FrameModuleEntry>(symbol);
+      found.path = path;
       return;
     }
-    problem = std::string("cannot render frames: the GL module ") + kFrameModuleFile +
-              " is missing or unusable (build it with the fleet target, set FLEET_GL_MODULE, "
-              "or run with --no-frames); tried:" +
-              tried;
+    found.problem = std::string("cannot render frames: the GL module ") + kFrameModuleFile +
+                    " is missing or unusable (build it with the fleet target, set FLEET_GL_MODULE, "
+                    "or run with --no-frames); tried:" +
+                    tried;
   });
-  if (found == nullptr) throw std::runtime_error(problem);
+  if (found.entry == nullptr) throw std::runtime_error(found.problem);
   return found;
 }
 
 }  // namespace
 
 std::unique_ptr<FrameSink> openFrames(const Simulation& sim, const FrameOptions& options) {
-  const FrameModuleEntry open = entry();
+  const Module& m = module();
   char error[512] = {};
-  std::unique_ptr<FrameSink> sink(open(FrameModuleAbi{}, sim, options, error, sizeof error));
+  std::unique_ptr<FrameSink> sink(m.entry(FrameModuleAbi{}, sim, options, error, sizeof error));
   if (!sink)
-    throw std::runtime_error(std::string("cannot render frames: ") + kFrameModuleFile + " " +
-                             error);
+    throw std::runtime_error("cannot render frames: " + m.path + " was " + error +
+                             "; rebuild it with this fleet or set FLEET_GL_MODULE");
   return sink;
 }
 
