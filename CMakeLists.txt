@@ -121,7 +121,7 @@ target_include_directories(fleet_gl PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fleet_gl PRIVATE $<TARGET_FILE:fleet_render> $<TARGET_FILE:fleet_render_2d>
                                        PkgConfig::OSMESA PNG::PNG Freetype::Freetype
                                        Threads::Threads Eigen3::Eigen)
-target_link_options(fleet_gl PRIVATE -Wl,--exclude-libs,ALL)
+target_link_options(fleet_gl PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,now)
 add_dependencies(fleet_gl fleet_render fleet_render_2d)
 set_target_properties(fleet_gl PROPERTIES PREFIX "lib" OUTPUT_NAME fleet_gl
                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

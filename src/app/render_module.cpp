@@ -51,7 +51,7 @@ const Module& module() {
         continue;
       }
       // never closed: the FrameSinks' code lives in it
-      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
       if (handle == nullptr) {
         const char* why = dlerror();
         tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot be opened");
