@@ -50,7 +50,8 @@ const Module& module() {
         tried += "\n  " + path + ": not found";
         continue;
       }
-      // never closed: the FrameSinks' code lives in it
+      // never closed: the FrameSinks' code lives in it. Lazy: OSMesa and libLLVM bind as they
+      // would linked; the module itself is linked -z now, so a symbol it lacks fails here
       void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
       if (handle == nullptr) {
         const char* why = dlerror();
