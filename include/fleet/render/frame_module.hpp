@@ -15,6 +15,7 @@ namespace fleet {
 /// Frames of one simulation (what FrameRecorder does, seen through the module boundary).
 class FrameSink {
  public:
+  /// Stops the recorder (its PNG workers are joined).
   virtual ~FrameSink() = default;
   /// FrameRecorder::capture: renders every frame due by the simulation's current time.
   virtual void capture(bool last) = 0;
