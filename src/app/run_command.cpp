@@ -70,6 +70,7 @@ struct RunOptions {
   std::string to;
   std::string fps;                  // --fps F: the worlds' render.fps overridden
   std::vector<std::string> params;  // --param NAME=VALUE, as fleet sweep reads them
+  std::string traceEvery;           // --trace-every N: trace.csv keeps every N-th step
 };
 
 // which frames: the options --at, --from, --to and --fps, checked
@@ -317,8 +318,18 @@ void checkJunitWritable(const std::string& junit) {
                              std::strerror(errno));
 }
 
+// --trace-every N (default 1), checked
+int traceEverySteps(const RunOptions& o) {
+  if (o.traceEvery.empty()) return 1;
+  const int n = parseIntegers(o.traceEvery, 1, "--trace-every", "a number of steps N")[0];
+  if (n < 1)
+    argumentError("--trace-every", "expected a number of steps N >= 1, got " + o.traceEvery);
+  return n;
+}
+
 int runWorlds(const RunOptions& o) {
   const FrameWindow window = frameWindow(o);
+  const int traceEvery = traceEverySteps(o);
   // load every world first: a bad file stops the batch before anything runs
   std::vector<std::string> sources;
   const std::vector<WorldSpec> worlds = loadRunWorlds(o, sources);
@@ -389,7 +400,8 @@ int runWorlds(const RunOptions& o) {
     const double planned = sim.thinkingSeconds().plan + sim.thinkingSeconds().coordinate;
     std::vector<std::string> names;
     for (const RobotSpec& r : world.robots) names.push_back(r.name);
-    TraceCsvWriter trace(staged + "/trace.csv", names);  // streamed: memory stays bounded
+    // streamed: memory stays bounded
+    TraceCsvWriter trace(staged + "/trace.csv", names, traceEvery);
     sim.setRecordTrace(false);
     sim.setTraceSink(&trace);
     std::unique_ptr<FrameRecorder> frames;
@@ -532,6 +544,8 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--from", o->from, "Render frames only from simulated time T0 (seconds)");
   cmd->add_option("--to", o->to, "Render frames only up to simulated time T1 (seconds)");
   cmd->add_option("--fps", o->fps, "Frames per simulated second (default the world's render.fps)");
+  cmd->add_option("--trace-every", o->traceEvery,
+                  "Write every N-th step to trace.csv (and the last step; default 1: every step)");
   cmd->add_option("--param", o->params,
                   "Set a world key, NAME=VALUE (as fleet sweep's --param, one value); "
                   "repeatable");

@@ -2,20 +2,36 @@
 //
 // Units: 1 Box2D metre = 1 cell; cell (x, y) is the unit square centred on (x, y).
 //
-// Bodies, in creation order (fixed, so runs are reproducible):
-//   1. prior-map blocks (`WorldSpec::blocked` merged by mergeIntoBlocks, row-major), source 0;
-//   2. hidden-obstacle blocks (cells not already covered, merged), source 1;
-//   3. robots by id: dynamic bodies, one square box fixture of side `size`, zero gravity,
-//      fixed rotation, no damping, no friction/restitution, never asleep;
-//   4. the grid's border: four static walls (kBorderThickness thick) just outside the map,
-//      so a robot pushed towards the edge (e.g. by a drop onto it) stays inside the world;
-//      a contact with them is a robot-obstacle contact whose `other` is -1;
-//   5. drops, created by dropObstacle() between steps, source 2 (cells not already covered).
+// Bodies (created in a fixed order, so runs are reproducible):
+//   - robots by id: dynamic bodies, one square box fixture of side `size`, zero gravity,
+//     fixed rotation, no damping, no friction/restitution, never asleep;
+//   - the grid's border: four static walls (kBorderThickness thick) just outside the map,
+//     so a robot pushed towards the edge (e.g. by a drop onto it) stays inside the world;
+//     a contact with them is a robot-obstacle contact whose `other` is -1;
+//   - obstacle blocks: the prior map (`WorldSpec::blocked` merged by mergeIntoBlocks,
+//     row-major, source 0), then hidden obstacles (cells not already covered, merged, source
+//     1), then drops, added by dropObstacle() between steps (source 2). Their indices (the
+//     order of obstacleBlocks()) never change.
 // Every obstacle block is one static body with one box fixture of the block's exact extent
 // ([lo.x - 0.5, hi.x + 0.5] x [lo.y - 0.5, hi.y + 0.5]). Box2D adds its polygon skin
 // (b2_polygonRadius = 0.01) around every polygon, so two shapes "touch" when their exact
 // extents are within ~0.02: a 0.8 robot centred in a 1-wide corridor keeps 0.1 per side and
 // touches nothing.
+//
+// Streaming (so that a large map costs nothing per step): Box2D 2.4 walks its whole body list
+// several times per step, static bodies included, so a block is in the Box2D world only while
+// something is near it. The grid is cut into kTileCells x kTileCells tiles, each listing the
+// blocks that overlap it; a tile is live while it is in use, and a block has its body while
+// at least one of its tiles is live. A tile is in use when, before a step, a robot (not frozen)
+// is within kNearMargin cells of it beyond its half size plus its move in that step (so every
+// block it could touch during the step is a body before the step begins), and when a query
+// (obstacleCellsInBox, firstObstacleHit) covers it (so queries see every block). A tile
+// unused for more than kKeepSeconds of simulated time is dropped with its bodies (checked
+// before each step). All of this is a function of the run, so runs stay reproducible; a block
+// that is a body behaves exactly as if it had always been one (the same body and fixture).
+// Only the order in which Box2D reports several contacts that begin in one step, and the
+// order in which its solver visits several contacts of one robot, can depend on which bodies
+// were created when.
 //
 // Precision: Box2D stores positions as float. So that a robot follows its command exactly,
 // the world keeps each robot's position and velocity in double and uses Box2D as the
@@ -67,6 +83,14 @@ constexpr std::uintptr_t kBorderTag = 3;  // index 0; reported as obstacle -1
 
 // Thickness (cells) of the walls around the grid.
 constexpr float kBorderThickness = 2.0f;
+
+// Streaming (see the file comment): tile side (cells), how far beyond its half size and its
+// move a robot keeps tiles in use (cells), how long an unused tile stays live (seconds).
+constexpr int kTileCells = 8;
+constexpr double kNearMargin = 1.0;
+constexpr double kKeepSeconds = 1.0;
+// A query's box grows by this (cells, more than Box2D's polygon skin) when choosing tiles.
+constexpr double kQuerySlack = 0.1;
 
 std::uintptr_t encode(std::uintptr_t tag, int index) {
   return (static_cast<std::uintptr_t>(index) << 2) | tag;
@@ -181,6 +205,13 @@ void fnvMix(std::uint64_t& hash, double value) {
 
 }  // namespace
 
+// One kTileCells x kTileCells square of the grid and the blocks that overlap it.
+struct Tile {
+  std::vector<int> blocks;  // block indices, ascending
+  double lastUse = 0.0;     // simulated time it was last in use
+  bool live = false;
+};
+
 struct PhysicsWorld::Impl {
   explicit Impl(const WorldSpec& spec);
 
@@ -188,6 +219,15 @@ struct PhysicsWorld::Impl {
   void addCells(const std::vector<Cell>& cells, int source, int eventIndex);
   void addBorder(int width, int height);
   int checkedRobot(int robot) const;
+
+  // streaming (see the file comment)
+  void createBlockBody(int index);
+  // marks every tile that a box [lo, hi] (cell units) overlaps as in use now, making it live
+  void useTilesInBox(const Vec2& lo, const Vec2& hi);
+  // the tiles near each moving robot are in use; tiles unused for kKeepSeconds are dropped
+  void streamBeforeStep(double dt);
+  void makeLive(int tile);
+  void dropTile(int tile);
 
   // Members in construction order: the recorder outlives the Box2D world that points to it.
   std::vector<ContactEvent> contacts;
@@ -200,22 +240,28 @@ struct PhysicsWorld::Impl {
   std::vector<DropEvent> events;
   Grid<std::uint8_t> covered;  // 1 where some obstacle block already covers the cell
   std::vector<ObstacleBlock> blocks;
+  std::vector<b2Body*> blockBodies;  // per block: its body while live, else nullptr
+  std::vector<int> blockLiveTiles;   // per block: how many of its tiles are live
+  int tilesX = 0;
+  int tilesY = 0;
+  std::vector<Tile> tiles;     // row-major
+  std::vector<int> liveTiles;  // indices of the live tiles
+  std::size_t liveBodies = 0;  // obstacle blocks that are bodies now
   std::vector<b2Body*> robots;
+  std::vector<double> halfSizes;     // per robot: half its side (cells)
   std::vector<Vec2> positions;       // authoritative robot centres (double)
   std::vector<Vec2> velocities;      // velocity for the next step / of the last step
   std::vector<std::uint8_t> frozen;  // 1 once freeze() made the robot static
 };
 
 PhysicsWorld::Impl::Impl(const WorldSpec& spec)
-    : events(spec.events), covered(spec.width(), spec.height(), 0) {
+    : events(spec.events),
+      covered(spec.width(), spec.height(), 0),
+      tilesX((spec.width() + kTileCells - 1) / kTileCells),
+      tilesY((spec.height() + kTileCells - 1) / kTileCells),
+      tiles(static_cast<std::size_t>(tilesX) * static_cast<std::size_t>(tilesY)) {
   world.SetContactListener(&recorder);
   world.SetAllowSleeping(false);
-
-  addBlocks(mergeIntoBlocks(spec.blocked, 0));
-  std::vector<Cell> hidden;
-  for (const ObstacleSpec& obstacle : spec.hiddenObstacles)
-    hidden.insert(hidden.end(), obstacle.cells.begin(), obstacle.cells.end());
-  addCells(hidden, 1, -1);
 
   for (std::size_t id = 0; id < spec.robots.size(); ++id) {
     const RobotSpec& robot = spec.robots[id];
@@ -242,11 +288,18 @@ PhysicsWorld::Impl::Impl(const WorldSpec& spec)
     body->CreateFixture(&fixture);
 
     robots.push_back(body);
+    halfSizes.push_back(robot.size / 2.0);
     positions.push_back(centreOf(robot.start));
     velocities.push_back(Vec2::Zero());
     frozen.push_back(0);
   }
   addBorder(spec.width(), spec.height());
+
+  addBlocks(mergeIntoBlocks(spec.blocked, 0));
+  std::vector<Cell> hidden;
+  for (const ObstacleSpec& obstacle : spec.hiddenObstacles)
+    hidden.insert(hidden.end(), obstacle.cells.begin(), obstacle.cells.end());
+  addCells(hidden, 1, -1);
 }
 
 void PhysicsWorld::Impl::addBorder(int width, int height) {
@@ -284,26 +337,105 @@ void PhysicsWorld::Impl::addBlocks(const std::vector<ObstacleBlock>& newBlocks) 
   for (const ObstacleBlock& block : newBlocks) {
     const int index = static_cast<int>(blocks.size());
     blocks.push_back(block);
+    blockBodies.push_back(nullptr);
+    blockLiveTiles.push_back(0);
     for (int y = block.lo.y; y <= block.hi.y; ++y)
       for (int x = block.lo.x; x <= block.hi.x; ++x)
         if (covered.contains(x, y)) covered.at(x, y) = 1;
+    // blocks lie inside the grid (mergeIntoBlocks of the grid or of cells inside it)
+    for (int ty = block.lo.y / kTileCells; ty <= block.hi.y / kTileCells; ++ty) {
+      for (int tx = block.lo.x / kTileCells; tx <= block.hi.x / kTileCells; ++tx) {
+        Tile& tile = tiles[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tilesX) +
+                           static_cast<std::size_t>(tx)];
+        tile.blocks.push_back(index);
+        if (tile.live) ++blockLiveTiles.back();
+      }
+    }
+    if (blockLiveTiles.back() > 0) createBlockBody(index);  // a drop where something is near
+  }
+}
 
-    b2BodyDef def;
-    def.type = b2_staticBody;
-    def.position.Set(static_cast<float>(0.5 * (block.lo.x + block.hi.x)),
-                     static_cast<float>(0.5 * (block.lo.y + block.hi.y)));
-    def.userData.pointer = encode(kObstacleTag, index);
-    b2Body* body = world.CreateBody(&def);
+void PhysicsWorld::Impl::createBlockBody(int index) {
+  const ObstacleBlock& block = blocks[static_cast<std::size_t>(index)];
+  b2BodyDef def;
+  def.type = b2_staticBody;
+  def.position.Set(static_cast<float>(0.5 * (block.lo.x + block.hi.x)),
+                   static_cast<float>(0.5 * (block.lo.y + block.hi.y)));
+  def.userData.pointer = encode(kObstacleTag, index);
+  b2Body* body = world.CreateBody(&def);
 
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(0.5 * (block.hi.x - block.lo.x + 1)),
-                 static_cast<float>(0.5 * (block.hi.y - block.lo.y + 1)));
-    b2FixtureDef fixture;
-    fixture.shape = &box;
-    fixture.friction = 0.0f;
-    fixture.restitution = 0.0f;
-    fixture.userData.pointer = def.userData.pointer;
-    body->CreateFixture(&fixture);
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(0.5 * (block.hi.x - block.lo.x + 1)),
+               static_cast<float>(0.5 * (block.hi.y - block.lo.y + 1)));
+  b2FixtureDef fixture;
+  fixture.shape = &box;
+  fixture.friction = 0.0f;
+  fixture.restitution = 0.0f;
+  fixture.userData.pointer = def.userData.pointer;
+  body->CreateFixture(&fixture);
+  blockBodies[static_cast<std::size_t>(index)] = body;
+  ++liveBodies;
+}
+
+void PhysicsWorld::Impl::makeLive(int index) {
+  Tile& tile = tiles[static_cast<std::size_t>(index)];
+  tile.live = true;
+  liveTiles.push_back(index);
+  for (const int b : tile.blocks)
+    if (blockLiveTiles[static_cast<std::size_t>(b)]++ == 0) createBlockBody(b);
+}
+
+void PhysicsWorld::Impl::dropTile(int index) {
+  Tile& tile = tiles[static_cast<std::size_t>(index)];
+  tile.live = false;
+  for (const int b : tile.blocks) {
+    const auto i = static_cast<std::size_t>(b);
+    if (--blockLiveTiles[i] > 0) continue;
+    world.DestroyBody(blockBodies[i]);
+    blockBodies[i] = nullptr;
+    --liveBodies;
+  }
+}
+
+void PhysicsWorld::Impl::useTilesInBox(const Vec2& lo, const Vec2& hi) {
+  // cells whose unit square overlaps the box, clipped to the grid (in double: boxes may be
+  // far larger than the grid); blocks lie inside the grid
+  const double w = covered.width();
+  const double h = covered.height();
+  const double cx0 = std::max(0.0, std::floor(lo.x() + 0.5));
+  const double cy0 = std::max(0.0, std::floor(lo.y() + 0.5));
+  const double cx1 = std::min(w - 1, std::floor(hi.x() + 0.5));
+  const double cy1 = std::min(h - 1, std::floor(hi.y() + 0.5));
+  if (!(cx0 <= cx1 && cy0 <= cy1)) return;  // outside the grid, empty or NaN
+  const int tx0 = static_cast<int>(cx0) / kTileCells;
+  const int ty0 = static_cast<int>(cy0) / kTileCells;
+  const int tx1 = static_cast<int>(cx1) / kTileCells;
+  const int ty1 = static_cast<int>(cy1) / kTileCells;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int index = ty * tilesX + tx;
+      tiles[static_cast<std::size_t>(index)].lastUse = time;
+      if (!tiles[static_cast<std::size_t>(index)].live) makeLive(index);
+    }
+  }
+}
+
+void PhysicsWorld::Impl::streamBeforeStep(double dt) {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (frozen[i] != 0) continue;  // static: it touches no obstacle
+    const double reach = halfSizes[i] + velocities[i].norm() * dt + kNearMargin;
+    const Vec2 r(reach, reach);
+    useTilesInBox(positions[i] - r, positions[i] + r);
+  }
+  for (std::size_t k = 0; k < liveTiles.size();) {
+    const int index = liveTiles[k];
+    if (time - tiles[static_cast<std::size_t>(index)].lastUse > kKeepSeconds) {
+      dropTile(index);
+      liveTiles[k] = liveTiles.back();
+      liveTiles.pop_back();
+    } else {
+      ++k;
+    }
   }
 }
 
@@ -370,6 +502,7 @@ void PhysicsWorld::step(double dt) {
   if (!(dt >= 0.0) || !std::isfinite(dt))
     throw std::invalid_argument("PhysicsWorld::step: dt must be finite and >= 0");
   Impl& m = *impl_;
+  m.streamBeforeStep(dt);
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
     if (m.frozen[i] != 0) continue;
     b2Body* body = m.robots[i];
@@ -425,11 +558,17 @@ const std::vector<ObstacleBlock>& PhysicsWorld::obstacleBlocks() const {
   return impl_->blocks;
 }
 
+std::size_t PhysicsWorld::liveObstacleBodies() const {
+  return impl_->liveBodies;
+}
+
 std::vector<Cell> PhysicsWorld::obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const {
   std::vector<Cell> cells;
   if (!(lo.x() <= hi.x() && lo.y() <= hi.y())) return cells;
   // Box2D's fat AABBs (margin b2_aabbExtension = 0.1) make the candidates a superset even
   // after rounding the box to float; the exact cell test below is done in double.
+  const Vec2 skin(kQuerySlack, kQuerySlack);
+  impl_->useTilesInBox(lo - skin, hi + skin);
   BlockQuery query;
   b2AABB box;
   box.lowerBound = toB2(lo);
@@ -455,6 +594,9 @@ std::optional<Vec2> PhysicsWorld::firstObstacleHit(const Vec2& from, const Vec2&
   const b2Vec2 p1 = toB2(from);
   const b2Vec2 p2 = toB2(to);
   if (from == to || p1 == p2) return std::nullopt;
+  // every block the segment may hit is a body (the tiles of its bounding box)
+  const Vec2 skin(kQuerySlack, kQuerySlack);
+  impl_->useTilesInBox(from.cwiseMin(to) - skin, from.cwiseMax(to) + skin);
 
   // A segment that starts inside (or on the boundary of) a block hits it at `from`; Box2D's
   // polygon ray cast does not report shapes that contain the ray's origin.

@@ -14,28 +14,78 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 namespace fleet {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-// the text `%.{p}g` gives for the smallest p in 6..17 that reads back as the same double,
-// for the CSV; found from the shortest round-trip digits (no trial printing and parsing: the
-// trace formats millions of these)
-std::string number(double v) {
+constexpr std::size_t kTraceBuffer = 1 << 16;  // bytes gathered before each write
+
+// Appends the text `%.{p}g` gives for the smallest p in 6..17 that reads back as the same
+// double (the trace's number format), with one std::to_chars call: the shortest round-trip
+// digits d1..dn and exponent X, laid out as %g lays them out. %.{p}g with p = max(n, 6) prints
+// exactly those digits (padded with zeros it then strips): with p = n the correctly rounded
+// n digits are the shortest ones, and with p > n the value lies within half an ulp of the
+// n-digit number, far from any rounding boundary at p <= 17 digits. %g chooses fixed notation
+// when -4 <= X < p, else d1.d2..dn e±XX (at least two exponent digits); no trailing zeros.
+void appendNumber(std::string& out, double v) {
   char buffer[64];
   if (!std::isfinite(v)) {
-    std::snprintf(buffer, sizeof buffer, "%g", v);
-    return buffer;
+    const int n = std::snprintf(buffer, sizeof buffer, "%g", v);
+    out.append(buffer, static_cast<std::size_t>(n));
+    return;
   }
-  // digits of the shortest round trip: the mantissa of its scientific form
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
-  int digits = 0;
-  for (const char* c = buffer; c != end && *c != 'e'; ++c) digits += (*c >= '0' && *c <= '9');
-  const int precision = std::clamp(digits, 6, 17);
-  end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision).ptr;
-  return std::string(buffer, end);
+  const char* end =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
+  // buffer: [-]d[.ddd]e(+|-)XX[X]
+  const char* c = buffer;
+  const bool negative = *c == '-';
+  if (negative) ++c;
+  char digits[20];
+  int n = 0;
+  for (; *c != 'e'; ++c)
+    if (*c != '.') digits[n++] = *c;
+  ++c;  // 'e'
+  const bool negativeExponent = *c == '-';
+  ++c;
+  int exponent = 0;
+  for (; c != end; ++c) exponent = exponent * 10 + (*c - '0');
+  if (negativeExponent) exponent = -exponent;
+  const int precision = std::max(n, 6);
+
+  char text[64];
+  char* t = text;
+  if (negative) *t++ = '-';
+  if (exponent >= -4 && exponent < precision) {
+    if (exponent >= 0) {
+      for (int i = 0; i <= exponent; ++i) *t++ = i < n ? digits[i] : '0';
+      if (n > exponent + 1) {
+        *t++ = '.';
+        for (int i = exponent + 1; i < n; ++i) *t++ = digits[i];
+      }
+    } else {
+      *t++ = '0';
+      *t++ = '.';
+      for (int i = -1; i > exponent; --i) *t++ = '0';
+      for (int i = 0; i < n; ++i) *t++ = digits[i];
+    }
+  } else {
+    *t++ = digits[0];
+    if (n > 1) {
+      *t++ = '.';
+      for (int i = 1; i < n; ++i) *t++ = digits[i];
+    }
+    *t++ = 'e';
+    *t++ = exponent < 0 ? '-' : '+';
+    const int magnitude = exponent < 0 ? -exponent : exponent;
+    if (magnitude >= 100) *t++ = static_cast<char>('0' + magnitude / 100);
+    *t++ = static_cast<char>('0' + magnitude / 10 % 10);
+    *t++ = static_cast<char>('0' + magnitude % 10);
+  }
+  out.append(text, static_cast<std::size_t>(t - text));
 }
 
 // one CSV field per RFC 4180 (as sweep's csvField; sim cannot depend on sweep/)
@@ -110,39 +160,75 @@ std::string traceCsvHeader() {
   return "t,robot,x,y,vx,vy,mode\n";
 }
 
+void appendTraceCsvLine(std::string& out, const TraceRow& row, std::string_view quotedName) {
+  appendNumber(out, row.time);
+  out += ',';
+  out += quotedName;
+  out += ',';
+  appendNumber(out, row.position.x());
+  out += ',';
+  appendNumber(out, row.position.y());
+  out += ',';
+  appendNumber(out, row.velocity.x());
+  out += ',';
+  appendNumber(out, row.velocity.y());
+  out += ',';
+  out += toString(row.mode);
+  out += '\n';
+}
+
 std::string traceCsvLine(const TraceRow& row, const std::string& robot) {
-  return number(row.time) + "," + csvQuoted(robot) + "," + number(row.position.x()) + "," +
-         number(row.position.y()) + "," + number(row.velocity.x()) + "," +
-         number(row.velocity.y()) + "," + toString(row.mode) + "\n";
+  std::string out;
+  appendTraceCsvLine(out, row, csvQuoted(robot));
+  return out;
 }
 
 std::string traceCsv(const Simulation& sim) {
   std::string out = traceCsvHeader();
-  const auto& robots = sim.world().robots;
-  for (const TraceRow& row : sim.trace()) out += traceCsvLine(row, robots[row.robot].name);
+  std::vector<std::string> names;
+  for (const RobotSpec& r : sim.world().robots) names.push_back(csvQuoted(r.name));
+  for (const TraceRow& row : sim.trace())
+    appendTraceCsvLine(out, row, names[static_cast<std::size_t>(row.robot)]);
   return out;
 }
 
-namespace {
-constexpr std::size_t kTraceBuffer = 1 << 16;  // bytes gathered before each write
-}  // namespace
-
-TraceCsvWriter::TraceCsvWriter(const std::string& path, std::vector<std::string> names)
-    : path_(path), names_(std::move(names)) {
+TraceCsvWriter::TraceCsvWriter(const std::string& path, std::vector<std::string> names,
+                               int everySteps)
+    : path_(path), everySteps_(everySteps) {
+  if (everySteps < 1)
+    throw std::invalid_argument("TraceCsvWriter: everySteps must be >= 1, got " +
+                                std::to_string(everySteps));
+  for (const std::string& name : names) names_.push_back(csvQuoted(name));
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   buffer_ = traceCsvHeader();
+  buffer_.reserve(kTraceBuffer + 4096);
 }
 
 TraceCsvWriter::~TraceCsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
+void TraceCsvWriter::append(const TraceRow& row) {
+  const auto id = static_cast<std::size_t>(row.robot);
+  if (id < names_.size())
+    appendTraceCsvLine(buffer_, row, names_[id]);
+  else
+    appendTraceCsvLine(buffer_, row, std::to_string(row.robot));
+  if (buffer_.size() >= kTraceBuffer) flush();
+}
+
 void TraceCsvWriter::row(const TraceRow& row) {
   const auto began = std::chrono::steady_clock::now();
-  const auto id = static_cast<std::size_t>(row.robot);
-  buffer_ += traceCsvLine(row, id < names_.size() ? names_[id] : std::to_string(row.robot));
-  if (buffer_.size() >= kTraceBuffer) flush();
+  if (steps_ == 0 || row.time != stepTime_) {  // the first row of a step
+    ++steps_;
+    stepTime_ = row.time;
+    held_.clear();
+  }
+  if (steps_ % static_cast<std::uint64_t>(everySteps_) == 0)
+    append(row);
+  else
+    held_.push_back(row);  // written by close() if this step turns out to be the last
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 }
 
@@ -157,6 +243,8 @@ void TraceCsvWriter::flush() {
 
 void TraceCsvWriter::close() {
   if (file_ == nullptr) return;
+  for (const TraceRow& row : held_) append(row);  // the last step, if every-N skipped it
+  held_.clear();
   flush();
   const bool closed = std::fclose(file_) == 0;
   if (!closed && !failed_) {

@@ -35,8 +35,10 @@ struct ContactEvent {
 /// Box2D world: robots are dynamic bodies with square fixtures (side = robot size, cells),
 /// zero gravity, fixed rotation, velocity set every step; obstacles are static bodies, blocked
 /// cells merged into rectangles; the grid's border is a static wall around the map, so no
-/// body ever leaves the world. Units: 1 Box2D metre = 1 cell. Bodies are created in a fixed
-/// order (obstacle blocks row-major, the border, then robots by id), so runs are reproducible.
+/// body ever leaves the world. Units: 1 Box2D metre = 1 cell. Obstacle blocks are bodies only
+/// while a robot or a query is near them (tiles of the grid streamed in and out), so a large
+/// map costs nothing per step; bodies are created in an order fixed by the run, so runs are
+/// reproducible.
 class PhysicsWorld {
  public:
   /// Builds the true world: prior-map cells (`WorldSpec::blocked`) and hidden obstacles as
@@ -81,11 +83,16 @@ class PhysicsWorld {
   /// The obstacle blocks created so far (index = ContactEvent::other for RobotObstacle).
   const std::vector<ObstacleBlock>& obstacleBlocks() const;
 
+  /// Obstacle blocks that are Box2D bodies now (those near a robot or a recent query).
+  std::size_t liveObstacleBodies() const;
+
   /// Cells of obstacle fixtures whose AABB overlaps the box [lo, hi] (cell units), found with
-  /// a Box2D AABB query; sorted, unique. Robots are not obstacles.
+  /// a Box2D AABB query (after making the blocks near the box bodies); sorted, unique.
+  /// Robots are not obstacles. Not safe to call from several threads at once.
   std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const;
-  /// The nearest point where the segment from -> to hits an obstacle fixture (Box2D ray cast;
-  /// robots are ignored), or nullopt if it hits none.
+  /// The nearest point where the segment from -> to hits an obstacle fixture (Box2D ray cast,
+  /// after making the blocks near the segment bodies; robots are ignored), or nullopt if it
+  /// hits none. Not safe to call from several threads at once.
   std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const;
   /// A hash of every robot's position and velocity bits (for determinism tests).
   std::uint64_t stateHash() const;

@@ -4,8 +4,10 @@
 // schedule.json. Each file is written to a temporary name in the same directory and renamed,
 // so a reader never sees half a file.
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fleet/sim/run_summary.hpp"
@@ -20,6 +22,9 @@ std::string traceCsvHeader();
 /// One trace.csv line (newline included) for `row` of the robot named `robot`; the name is
 /// quoted per RFC 4180 (in `"`, quotes doubled) when it holds a comma, a quote, CR or LF.
 std::string traceCsvLine(const TraceRow& row, const std::string& robot);
+/// Appends traceCsvLine(row, name) to `out` for a name already quoted (csvQuoted form); what
+/// the trace writer calls per row (no allocation beyond `out`'s growth).
+void appendTraceCsvLine(std::string& out, const TraceRow& row, std::string_view quotedName);
 /// trace.csv text of the trace kept in memory (Simulation::trace()): the header and one line
 /// per robot per step, as TraceCsvWriter streams it.
 std::string traceCsv(const Simulation& sim);
@@ -28,27 +33,35 @@ std::string traceCsv(const Simulation& sim);
 /// TraceSink): memory stays bounded whatever the number of steps and robots.
 class TraceCsvWriter final : public TraceSink {
  public:
-  /// Creates `path` and writes the header; `names` are the robot names by id. Throws
-  /// std::runtime_error naming the path and the OS error.
-  TraceCsvWriter(const std::string& path, std::vector<std::string> names);
+  /// Creates `path` and writes the header; `names` are the robot names by id. With
+  /// `everySteps` N > 1 only the rows of every N-th step (the N-th, 2N-th, ...; a step is the
+  /// rows of one time) and of the last step are written. Throws std::runtime_error naming the
+  /// path and the OS error, std::invalid_argument if N < 1.
+  TraceCsvWriter(const std::string& path, std::vector<std::string> names, int everySteps = 1);
   ~TraceCsvWriter() override;
   TraceCsvWriter(const TraceCsvWriter&) = delete;
   TraceCsvWriter& operator=(const TraceCsvWriter&) = delete;
   /// Appends one line (write errors are reported by close()).
   void row(const TraceRow& row) override;
-  /// Flushes and closes the file; throws std::runtime_error on any write error.
+  /// Writes the last step if it was skipped, flushes and closes the file; throws
+  /// std::runtime_error on any write error.
   void close();
   /// Wall-clock seconds spent formatting and writing so far (timings.json).
   double seconds() const { return seconds_; }
 
  private:
   std::string path_;
+  int everySteps_ = 1;
   std::vector<std::string> names_;  // CSV-quoted
   std::FILE* file_ = nullptr;
   std::string buffer_;
   bool failed_ = false;
   int error_ = 0;
   double seconds_ = 0.0;
+  std::uint64_t steps_ = 0;     // steps seen (distinct row times)
+  double stepTime_ = 0.0;       // the time of the current step's rows
+  std::vector<TraceRow> held_;  // the current step's rows, when it is not written
+  void append(const TraceRow& row);
   void flush();
 };
 /// paths.json text: each robot's first path and every repaired path, with when it was made.
