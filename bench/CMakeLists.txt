@@ -38,3 +38,10 @@ target_link_libraries(team_bench PRIVATE fleet::sim fleet::world benchmark::benc
 target_compile_definitions(team_bench PRIVATE
   FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 fleet_warnings(team_bench)
+
+add_executable(physics_bench physics_bench.cpp)
+target_link_libraries(physics_bench PRIVATE fleet::physics fleet::sensing fleet::sim fleet::world
+  benchmark::benchmark)
+target_compile_definitions(physics_bench PRIVATE
+  FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+fleet_warnings(physics_bench)

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -29,7 +30,8 @@ constexpr std::size_t kTraceBuffer = 1 << 16;  // bytes gathered before each wri
 // digits d1..dn and exponent X, laid out as %g lays them out. %.{p}g with p = max(n, 6) prints
 // exactly those digits (padded with zeros it then strips): with p = n the correctly rounded
 // n digits are the shortest ones, and with p > n the value lies within half an ulp of the
-// n-digit number, far from any rounding boundary at p <= 17 digits. %g chooses fixed notation
+// n-digit number, far from any rounding boundary at p <= 17 digits (for normal numbers;
+// subnormals take %.{p}g itself). %g chooses fixed notation
 // when -4 <= X < p, else d1.d2..dn e±XX (at least two exponent digits); no trailing zeros.
 void appendNumber(std::string& out, double v) {
   char buffer[64];
@@ -38,8 +40,7 @@ void appendNumber(std::string& out, double v) {
     out.append(buffer, static_cast<std::size_t>(n));
     return;
   }
-  const char* end =
-      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
+  char* end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
   // buffer: [-]d[.ddd]e(+|-)XX[X]
   const char* c = buffer;
   const bool negative = *c == '-';
@@ -55,6 +56,14 @@ void appendNumber(std::string& out, double v) {
   for (; c != end; ++c) exponent = exponent * 10 + (*c - '0');
   if (negativeExponent) exponent = -exponent;
   const int precision = std::max(n, 6);
+  if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min()) {
+    // subnormal: an ulp is no longer tiny against 6 digits (5e-324 is %.6g 4.94066e-324),
+    // so print at that precision
+    end =
+        std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision).ptr;
+    out.append(buffer, end);
+    return;
+  }
 
   char text[64];
   char* t = text;

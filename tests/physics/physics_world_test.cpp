@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -489,6 +490,106 @@ TEST(PhysicsWorld, ContactEventsAreCappedButCounted) {
   }
   EXPECT_EQ(world.robotObstacleContacts(), touches);
   EXPECT_EQ(world.contacts().size(), PhysicsWorld::kMaxRecordedContacts);
+}
+
+// Streaming: obstacle blocks are Box2D bodies only near robots and queries.
+
+// Drives robot 0 at `v` for `steps` steps; returns the most obstacle bodies live after a step.
+std::size_t drive(PhysicsWorld& world, const Vec2& v, int steps) {
+  std::size_t most = 0;
+  for (int i = 0; i < steps; ++i) {
+    world.setVelocity(0, v);
+    world.step(kDt);
+    most = std::max(most, world.liveObstacleBodies());
+  }
+  return most;
+}
+
+// A block that becomes a body only when the robot comes near behaves exactly as one that was
+// a body all along (there, a second robot parked by it keeps it live from the start).
+TEST(PhysicsWorld, ABlockStreamedInBehavesAsOneThatWasAlwaysABody) {
+  WorldSpec w = emptyWorld(64, 40);
+  block(w, 50, 0, 50, 39);  // one block: a wall, face at x = 49.5
+  addRobot(w, {2, 5});
+  addRobot(w, {40, 36});  // far from robot 0, but within reach of the wall's top tile
+  WorldSpec parked = w;
+  parked.robots[1].start = {48, 36};
+  PhysicsWorld streamed(w);
+  PhysicsWorld always(parked);
+  streamed.step(kDt);
+  always.step(kDt);
+  EXPECT_EQ(streamed.liveObstacleBodies(), 0u);  // nothing near either robot yet
+  EXPECT_EQ(always.liveObstacleBodies(), 1u);    // the wall, by robot 1
+  for (int i = 0; i < 60 * 12; ++i) {
+    for (PhysicsWorld* world : {&streamed, &always}) {
+      world->setVelocity(0, Vec2(5.0, 0.5 * std::sin(0.01 * i)));
+      world->step(kDt);
+    }
+    ASSERT_EQ(streamed.position(0), always.position(0)) << "step " << i;
+    ASSERT_EQ(streamed.velocity(0), always.velocity(0)) << "step " << i;
+  }
+  ASSERT_EQ(streamed.contacts().size(), 1u);
+  ASSERT_EQ(always.contacts().size(), 1u);
+  EXPECT_EQ(streamed.contacts()[0].other, 0);
+  EXPECT_EQ(streamed.contacts()[0].time, always.contacts()[0].time);
+  EXPECT_LT(streamed.position(0).x(), 49.1 + 0.02);  // stopped at the wall
+  EXPECT_EQ(streamed.liveObstacleBodies(), 1u);
+}
+
+// A robot crossing a long map keeps only the blocks near it as bodies, and drops those it
+// left a second ago; the blocks far from its way never become bodies.
+TEST(PhysicsWorld, OnlyBlocksNearARobotAreBodies) {
+  WorldSpec w = emptyWorld(256, 32);
+  for (int x = 10; x < 250; x += 10) w.blocked.at(x, 7) = 1;  // along its way, 1.1 clear
+  for (int x = 0; x < 256; x += 2) w.blocked.at(x, 30) = 1;   // far from it
+  addRobot(w, {2, 5});
+  PhysicsWorld world(w);
+  ASSERT_EQ(world.obstacleBlocks().size(), 24u + 128u);
+  EXPECT_EQ(world.liveObstacleBodies(), 0u);
+  const std::size_t most = drive(world, Vec2(8.0, 0.0), 60 * 30);  // to x = 242
+  EXPECT_GT(world.position(0).x(), 241.0);
+  EXPECT_TRUE(world.contacts().empty());
+  EXPECT_GE(most, 1u);
+  EXPECT_LE(most, 4u);                // the blocks within a second's drive, never the far row
+  drive(world, Vec2(0.0, 0.0), 120);  // stand still for 2 s
+  EXPECT_EQ(world.liveObstacleBodies(), 1u);  // (240, 7), in its tile: those behind dropped
+}
+
+// Queries see every block, bodies or not: they make the blocks they cover bodies, which are
+// dropped again a second after the last query if no robot is near.
+TEST(PhysicsWorld, QueriesSeeBlocksThatAreNotBodies) {
+  WorldSpec w = emptyWorld(200, 20);
+  block(w, 150, 0, 150, 19);  // face at x = 149.5
+  block(w, 120, 10, 130, 12);
+  addRobot(w, {2, 5});
+  PhysicsWorld world(w);
+  const std::optional<Vec2> hit = world.firstObstacleHit({2, 5}, {190, 5});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(*hit, Vec2(149.5, 5));
+  EXPECT_EQ(world.obstacleCellsInBox({125, 11}, {125.2, 13}),
+            (std::vector<Cell>{{125, 11}, {125, 12}}));
+  EXPECT_EQ(world.obstacleCellsInBox({-5, -5}, {300, 300}).size(), 20u + 33u);
+  EXPECT_EQ(world.liveObstacleBodies(), 2u);
+  drive(world, Vec2(0.0, 0.0), 70);  // more than a second: dropped
+  EXPECT_EQ(world.liveObstacleBodies(), 0u);
+  EXPECT_EQ(world.firstObstacleHit({2, 5}, {190, 5}), hit);  // and found again
+}
+
+// A drop far from every robot is not a body until a robot comes near; then it is hit.
+TEST(PhysicsWorld, ADropFarFromEveryRobotIsHitWhenARobotComesNear) {
+  WorldSpec w = emptyWorld(120, 12);
+  w.events.push_back(DropEvent{0.0, rectCells(100, 3, 101, 7)});  // face at x = 99.5
+  addRobot(w, {2, 5});
+  PhysicsWorld world(w);
+  world.step(kDt);
+  world.dropObstacle(0);
+  EXPECT_EQ(world.liveObstacleBodies(), 0u);
+  drive(world, Vec2(6.0, 0.0), 60 * 20);
+  ASSERT_EQ(world.contacts().size(), 1u);
+  EXPECT_EQ(world.contacts()[0].kind, ContactEvent::Kind::RobotObstacle);
+  EXPECT_EQ(world.contacts()[0].other, 0);
+  EXPECT_LT(world.position(0).x(), 99.1 + 0.02);
+  EXPECT_GT(world.position(0).x(), 99.1 - 0.05);
 }
 
 }  // namespace

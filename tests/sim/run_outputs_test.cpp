@@ -5,12 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -132,6 +136,66 @@ TEST(TraceCsv, NumbersAreTheShortestGeneralFormThatReadsBack) {
     const std::string line = traceCsvLine(row, "r");
     EXPECT_EQ(line.substr(0, line.find(',')), referenceNumber(v)) << v;
   }
+}
+
+// every magnitude: random bit patterns, %g's switch between fixed and scientific notation,
+// 6..17 significant digits, three-digit exponents and the non-finite values
+TEST(TraceCsv, NumbersOfEveryMagnitudeMatchTheReference) {
+  std::mt19937_64 rng(11);
+  std::vector<double> values = {
+      std::numeric_limits<double>::infinity(),  -std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::denorm_min(),
+      std::numeric_limits<double>::min(),       -std::numeric_limits<double>::max()};
+  for (int i = 0; i < 10000; ++i) values.push_back(std::bit_cast<double>(rng()));
+  for (double base : {1e-5, 1e-4, 1e-3, 1.0, 1e5, 1e6, 1e15, 1e16, 1e17, 1e100, 1e-100})
+    for (double f : {0.999999, 0.9999995, 1.0, 1.000001, 1.2345678901234567, 9.999999999999999}) {
+      values.push_back(base * f);
+      values.push_back(-base * f);
+    }
+  for (int i = 0; i < 2000; ++i) values.push_back(static_cast<double>(i) * 1e5 + 0.5);
+  for (double v : values) {
+    TraceRow row;
+    row.position = Vec2(v, -v);
+    const std::string line = traceCsvLine(row, "r");
+    const auto fields = parseCsv(line);
+    ASSERT_EQ(fields.size(), 1u);
+    EXPECT_EQ(fields[0][2], referenceNumber(v)) << v;
+    EXPECT_EQ(fields[0][3], referenceNumber(-v)) << -v;
+  }
+}
+
+// --trace-every N: the rows of steps N, 2N, ... and of the last step, each once
+TEST(TraceCsv, EveryNthStepAndTheLastAreWritten) {
+  const WorldSpec world = nastyWorld();
+  Simulation kept(world, 1);
+  kept.run();
+  const std::size_t robots = world.robots.size();
+  const std::size_t steps = kept.trace().size() / robots;
+  ASSERT_GT(steps, 20u);
+  ASSERT_NE(steps % 7, 0u);
+  std::vector<std::string> names;
+  for (const RobotSpec& r : world.robots) names.push_back(r.name);
+  for (const std::size_t every : {std::size_t{1}, std::size_t{7}, steps, steps + 5}) {
+    std::string expected = traceCsvHeader();
+    for (std::size_t k = 1; k <= steps; ++k) {
+      if (k % every != 0 && k != steps) continue;
+      for (std::size_t r = 0; r < robots; ++r) {
+        const TraceRow& row = kept.trace()[(k - 1) * robots + r];
+        expected += traceCsvLine(row, world.robots[static_cast<std::size_t>(row.robot)].name);
+      }
+    }
+    const std::string path = ::testing::TempDir() + "trace_every_test.csv";
+    Simulation streamed(world, 1);
+    TraceCsvWriter writer(path, names, static_cast<int>(every));
+    streamed.setRecordTrace(false);
+    streamed.setTraceSink(&writer);
+    streamed.run();
+    writer.close();
+    EXPECT_EQ(readText(path), expected) << "every " << every;
+    if (every == 1) EXPECT_EQ(expected, traceCsv(kept));
+  }
+  EXPECT_THROW(TraceCsvWriter(::testing::TempDir() + "trace_every_0.csv", names, 0),
+               std::invalid_argument);
 }
 
 TEST(TraceCsv, AWriterThatCannotCreateItsFileSaysWhere) {
