@@ -70,7 +70,7 @@ struct RunOptions {
   std::string to;
   std::string fps;                  // --fps F: the worlds' render.fps overridden
   std::vector<std::string> params;  // --param NAME=VALUE, as fleet sweep reads them
-  std::string traceEvery;           // --trace-every N: trace.csv keeps every N-th step
+  std::string traceEvery = "1";     // --trace-every N: trace.csv keeps every N-th step
 };
 
 // which frames: the options --at, --from, --to and --fps, checked
@@ -318,9 +318,8 @@ void checkJunitWritable(const std::string& junit) {
                              std::strerror(errno));
 }
 
-// --trace-every N (default 1), checked
+// --trace-every N ("1" unless given), checked
 int traceEverySteps(const RunOptions& o) {
-  if (o.traceEvery.empty()) return 1;
   const int n = parseIntegers(o.traceEvery, 1, "--trace-every", "a number of steps N")[0];
   if (n < 1)
     argumentError("--trace-every", "expected a number of steps N >= 1, got " + o.traceEvery);
@@ -545,7 +544,8 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--to", o->to, "Render frames only up to simulated time T1 (seconds)");
   cmd->add_option("--fps", o->fps, "Frames per simulated second (default the world's render.fps)");
   cmd->add_option("--trace-every", o->traceEvery,
-                  "Write every N-th step to trace.csv (and the last step; default 1: every step)");
+                  "Write every N-th step to trace.csv (and the last step; default 1: every step)")
+      ->type_name("N");
   cmd->add_option("--param", o->params,
                   "Set a world key, NAME=VALUE (as fleet sweep's --param, one value); "
                   "repeatable");

@@ -235,6 +235,31 @@ TEST(FleetRun, WritesSummaryTraceAndPaths) {
     EXPECT_EQ(readFile(out + file), readFile(again + file)) << file;
 }
 
+// --trace-every N: trace.csv keeps steps N, 2N, ... and the last; the summary is unchanged
+TEST(FleetRun, TraceEveryKeepsEveryNthStepAndTheLast) {
+  const std::string world = FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml";
+  const std::string all = ::testing::TempDir() + "fleet_run_trace_every_1";
+  const std::string some = ::testing::TempDir() + "fleet_run_trace_every_25";
+  ASSERT_EQ(runFleet("run " + world + " --no-frames --out " + all).status, 0);
+  const CliRun r = runFleet("run " + world + " --no-frames --trace-every 25 --out " + some);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto every = splitLines(readFile(all + "/trace.csv"));
+  const auto kept = splitLines(readFile(some + "/trace.csv"));
+  ASSERT_GT(every.size(), 100u);
+  const std::size_t steps = every.size() - 1;  // one robot
+  std::vector<std::string> expected = {every[0]};
+  for (std::size_t k = 1; k <= steps; ++k)
+    if (k % 25 == 0 || k == steps) expected.push_back(every[k]);
+  EXPECT_EQ(kept, expected);
+  EXPECT_EQ(readFile(all + "/summary.json"), readFile(some + "/summary.json"));
+  for (const char* bad : {"0", "-3", "two", "1.5", ""}) {
+    const CliRun e = runFleet("run " + world + " --no-frames --trace-every '" + bad + "' --out " +
+                              some + "_bad");
+    EXPECT_EQ(e.status, 2) << bad;
+    EXPECT_NE(e.err.find("--trace-every"), std::string::npos) << bad << ": " << e.err;
+  }
+}
+
 TEST(FleetRun, CoordinationJsonRecordsTheCollisionAndTheWait) {
   const std::string out = ::testing::TempDir() + "fleet_run_crossing";
   const CliRun r = runFleet(std::string("run ") +
