@@ -295,7 +295,11 @@ PhysicsWorld::Impl::Impl(const WorldSpec& spec)
   }
   addBorder(spec.width(), spec.height());
 
-  addBlocks(mergeIntoBlocks(spec.blocked, 0));
+  const std::vector<ObstacleBlock> prior = mergeIntoBlocks(spec.blocked, 0);
+  blocks.reserve(prior.size());  // later ones (hidden, drops) grow them as they come
+  blockBodies.reserve(prior.size());
+  blockLiveTiles.reserve(prior.size());
+  addBlocks(prior);
   std::vector<Cell> hidden;
   for (const ObstacleSpec& obstacle : spec.hiddenObstacles)
     hidden.insert(hidden.end(), obstacle.cells.begin(), obstacle.cells.end());
