@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -257,6 +258,131 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   return true;
 }
 
+// Groups lines into draw calls without changing a pixel. Drawing two lines commutes when no
+// sample is touched by both, so any order that keeps every pair of overlapping lines in scene
+// order gives the same framebuffer; and one call drawing several translucent lines under one
+// stencil reference blends each sample once, as separate calls do, when those lines are
+// pairwise disjoint. Overlap is judged conservatively on kTile-pixel tiles of the view: each
+// tile remembers the last batch that drew in it; a line goes into the first batch of its kind
+// (opaque or translucent) that is not before the last batch touching its tiles (translucent:
+// strictly after it), or into a new batch at the end. Within a batch lines keep scene order.
+class LineBatcher {
+ public:
+  struct Batch {
+    bool translucent = false;
+    std::vector<Vertex> vertices;
+  };
+
+  void begin(int viewWidth, int viewHeight) {
+    tilesX_ = std::max(1, (viewWidth + kTile - 1) / kTile);
+    tilesY_ = std::max(1, (viewHeight + kTile - 1) / kTile);
+    width_ = viewWidth;
+    height_ = viewHeight;
+    lastBatch_.assign(static_cast<std::size_t>(tilesX_) * tilesY_, -1);
+    for (Batch& b : batches_) b.vertices.clear();  // keeps their storage
+    used_ = 0;
+    opaque_.clear();
+    translucent_.clear();
+  }
+
+  // One line's triangles (clip coordinates, as for draw()).
+  void add(const std::vector<Vertex>& triangles, bool translucent) {
+    if (triangles.empty()) return;
+    tiles_.clear();
+    int last = -1;
+    for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
+      std::array<double, 3> px{}, py{};
+      bool projects = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Vertex& v = triangles[i + k];
+        // window coordinates of the view (rows from the bottom, as GL counts them)
+        px[k] = (v.x / v.w + 1.0) * 0.5 * width_;
+        py[k] = (v.y / v.w + 1.0) * 0.5 * height_;
+        projects = projects && v.w > 0.0f && std::isfinite(px[k]) && std::isfinite(py[k]);
+      }
+      if (!projects) {  // never made by addRibbon; counted as covering the whole view
+        px = {-1e9, 1e9, 1e9};
+        py = {-1e9, -1e9, 1e9};
+        addTriangle(px, py, last);
+        px = {-1e9, 1e9, -1e9};
+        py = {-1e9, 1e9, 1e9};
+      }
+      addTriangle(px, py, last);
+    }
+    std::vector<int>& ofKind = translucent ? translucent_ : opaque_;
+    const int after = translucent ? last + 1 : last;  // the earliest batch allowed
+    const auto it = std::lower_bound(ofKind.begin(), ofKind.end(), after);
+    int batch = 0;
+    if (it != ofKind.end()) {
+      batch = *it;
+    } else {
+      batch = static_cast<int>(used_++);
+      if (batches_.size() < used_) batches_.emplace_back();
+      batches_[static_cast<std::size_t>(batch)].translucent = translucent;
+      ofKind.push_back(batch);
+    }
+    auto& out = batches_[static_cast<std::size_t>(batch)].vertices;
+    out.insert(out.end(), triangles.begin(), triangles.end());
+    for (std::size_t t : tiles_) lastBatch_[t] = std::max(lastBatch_[t], batch);
+  }
+
+  // The batches in drawing order.
+  std::span<Batch> batches() { return {batches_.data(), used_}; }
+
+ private:
+  // Marks the tiles a triangle (window coordinates) may touch; `last` becomes the latest
+  // batch among them.
+  void addTriangle(const std::array<double, 3>& px, const std::array<double, 3>& py, int& last) {
+    const double yLow = std::min({py[0], py[1], py[2]});
+    const double yHigh = std::max({py[0], py[1], py[2]});
+    // a pixel's margin for the rasteriser's snapping; clipped to the view (GL clips there)
+    const int ty0 = std::max(0, tileOf(yLow - kMargin, tilesY_));
+    const int ty1 = std::min(tilesY_ - 1, tileOf(yHigh + kMargin, tilesY_));
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      // the triangle's extent in x within this row of tiles (widened by the margin)
+      const double s0 = ty * kTile - kMargin;
+      const double s1 = (ty + 1) * kTile + kMargin;
+      double x0 = 1e300, x1 = -1e300;
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (py[k] >= s0 && py[k] <= s1) {
+          x0 = std::min(x0, px[k]);
+          x1 = std::max(x1, px[k]);
+        }
+        const std::size_t n = (k + 1) % 3;
+        for (double edgeY : {s0, s1}) {  // where edge k-n crosses the row's bounds
+          if ((py[k] - edgeY) * (py[n] - edgeY) < 0.0) {
+            const double x = px[k] + (px[n] - px[k]) * (edgeY - py[k]) / (py[n] - py[k]);
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+          }
+        }
+      }
+      if (x0 > x1) continue;
+      const int tx0 = std::max(0, tileOf(x0 - kMargin, tilesX_));
+      const int tx1 = std::min(tilesX_ - 1, tileOf(x1 + kMargin, tilesX_));
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        const std::size_t t = static_cast<std::size_t>(ty) * tilesX_ + tx;
+        last = std::max(last, lastBatch_[t]);
+        tiles_.push_back(t);
+      }
+    }
+  }
+
+  // the tile holding window coordinate v, within [-1, tiles]
+  static int tileOf(double v, int tiles) {
+    return static_cast<int>(std::clamp(std::floor(v / kTile), -1.0, static_cast<double>(tiles)));
+  }
+
+  static constexpr int kTile = 8;         // pixels
+  static constexpr double kMargin = 1.0;  // pixels added around each triangle
+  int tilesX_ = 1, tilesY_ = 1, width_ = 1, height_ = 1;
+  std::vector<int> lastBatch_;
+  std::vector<std::size_t> tiles_;
+  std::vector<Batch> batches_;
+  std::size_t used_ = 0;
+  std::vector<int> opaque_, translucent_;  // batch indices of each kind, ascending
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -270,6 +396,8 @@ struct Renderer::Impl {
   // once and copied sample by sample (colour, depth, stencil) into msFbo for every frame.
   GLuint staticFbo = 0, staticColor = 0, staticDepth = 0;
   bool staticCacheEnabled = true;
+  bool lineBatching = true;  // see drawLineBatches
+  LineBatcher batcher;
   bool staticValid = false;
   unsigned staticStencilRef = 0;
   Scene staticKey;  // what the cache shows: everything but boxes past the static ones
@@ -372,6 +500,8 @@ struct Renderer::Impl {
   }
 
   void render(const Scene& scene, Image& out);
+  void drawLineBatches(const Scene& scene, const View& view);
+  void drawOverlays(const View& view, std::vector<const SceneBox*>& boxes, double outlineWidth);
   void drawTerrain(const Scene& scene, const View& view);
   void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
 };
@@ -426,6 +556,10 @@ void Renderer::render(const Scene& scene, Image& out) {
   impl_->render(scene, out);
 }
 
+void Renderer::setLineBatching(bool enabled) {
+  impl_->lineBatching = enabled;
+}
+
 void Renderer::setStaticCache(bool enabled) {
   impl_->staticCacheEnabled = enabled;
   impl_->staticValid = false;
@@ -449,6 +583,55 @@ void Renderer::Impl::drawTerrain(const Scene& scene, const View& view) {
   }
   setBlend(scene.gridLine.a < 1.0f);
   drawRibbons(scene.gridLine.a < 1.0f);
+}
+
+// The scene's lines in as few draw calls as give the same pixels as one call per translucent
+// line (and one per run of opaque lines): see LineBatcher. llvmpipe pays about 0.1-0.2 ms per
+// draw call with blending and a fresh stencil reference, which a hundred superseded paths
+// multiplied.
+void Renderer::Impl::drawLineBatches(const Scene& scene, const View& view) {
+  const double pixelScale = height / kReferenceHeight;
+  batcher.begin(view.width, view.height);
+  for (const SceneLine& line : scene.lines) {
+    vertices.clear();
+    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
+              line.color, vertices);
+    batcher.add(vertices, line.color.a < 1.0f);
+  }
+  vertices.clear();
+  for (LineBatcher::Batch& batch : batcher.batches()) {
+    setBlend(batch.translucent);
+    if (batch.translucent) beginOnceOnly();
+    draw(batch.vertices);
+    glDisable(GL_STENCIL_TEST);
+  }
+}
+
+// Overlay boxes (collision markers) after everything else, without the depth test, back to
+// front (ties keep scene order): front faces only, blended by their alpha, then their
+// outlines, so a marker inside a robot's cube shows through it.
+void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>& boxes,
+                                  double outlineWidth) {
+  if (boxes.empty()) return;
+  std::stable_sort(boxes.begin(), boxes.end(), [&](const SceneBox* a, const SceneBox* b) {
+    return view.distance(a->centre) > view.distance(b->centre);
+  });
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  for (const SceneBox* box : boxes) {
+    setBlend(box->color.a < 1.0f);
+    addBoxFaces(view, *box, vertices);
+    glEnable(GL_CULL_FACE);
+    draw(vertices);
+    vertices.clear();
+    glDisable(GL_CULL_FACE);
+    if (box->outlined) {
+      addBoxOutline(view, *box, outlineWidth, vertices);
+      setBlend(box->color.a < 1.0f);
+      drawRibbons(box->color.a < 1.0f);
+    }
+  }
+  glEnable(GL_DEPTH_TEST);
 }
 
 // Clears the bound framebuffer and draws what does not change between frames: floor, grid
@@ -495,7 +678,9 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   for (std::size_t i = 0; i < staticCount; ++i) {
-    if (scene.boxes[i].color.a >= 1.0f) addBoxFaces(view, scene.boxes[i], vertices);
+    if (scene.boxes[i].color.a >= 1.0f && !scene.boxes[i].overlay) {
+      addBoxFaces(view, scene.boxes[i], vertices);
+    }
   }
   glDisable(GL_BLEND);
   draw(vertices);
@@ -576,11 +761,14 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   const double outlineWidth = std::max(1.0, 2.0 * pixelScale);
   // Opaque boxes, back faces culled, then their outlines.
   std::vector<const SceneBox*> translucent;
+  std::vector<const SceneBox*> overlays;  // drawn last, see drawOverlays
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
     const SceneBox& box = scene.boxes[i];
-    if (box.color.a < 1.0f) {
+    if (box.overlay) {
+      overlays.push_back(&box);
+    } else if (box.color.a < 1.0f) {
       translucent.push_back(&box);
     } else if (i >= staticCount) {
       addBoxFaces(view, box, vertices);
@@ -591,23 +779,29 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   vertices.clear();
   glDisable(GL_CULL_FACE);
   for (const SceneBox& box : scene.boxes) {
-    if (box.color.a >= 1.0f && box.outlined) addBoxOutline(view, box, outlineWidth, vertices);
+    if (box.color.a >= 1.0f && box.outlined && !box.overlay) {
+      addBoxOutline(view, box, outlineWidth, vertices);
+    }
   }
   drawRibbons(false);
 
   // Lines (paths), blended by their alpha, depth-tested and writing depth.
-  // Consecutive opaque lines go in one draw call (same triangles in the same order: same
-  // pixels; llvmpipe's cost per call matters with a hundred robots); each translucent line
-  // is its own call so that it blends once where its pieces overlap.
-  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
-    const SceneLine& line = scene.lines[i];
-    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
-              line.color, vertices);
-    const bool translucentLine = line.color.a < 1.0f;
-    const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
-    if (!translucentLine && nextOpaque) continue;
-    setBlend(translucentLine);
-    drawRibbons(translucentLine);
+  if (lineBatching) {
+    drawLineBatches(scene, view);
+  } else {
+    // Consecutive opaque lines go in one draw call (same triangles in the same order: same
+    // pixels); each translucent line is its own call so that it blends once where its pieces
+    // overlap.
+    for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+      const SceneLine& line = scene.lines[i];
+      addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale),
+                0.0, line.color, vertices);
+      const bool translucentLine = line.color.a < 1.0f;
+      const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
+      if (!translucentLine && nextOpaque) continue;
+      setBlend(translucentLine);
+      drawRibbons(translucentLine);
+    }
   }
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
@@ -631,6 +825,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       drawRibbons(true);
     }
   }
+  drawOverlays(view, overlays, outlineWidth);
   glDepthMask(GL_TRUE);
 
   // Resolve the samples, then read back. glReadPixels returns rows bottom-up (GL's origin is

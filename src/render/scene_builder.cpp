@@ -222,6 +222,9 @@ Scene SceneBuilder::build() const {
       marker.centre = {c.place.x(), c.place.y(), 0.12 + groundAt(c.place.x(), c.place.y())};
       marker.size = {0.7, 0.7, 0.24};
       marker.color = toRgba(w.robots[c.robotB].color, 0.85f);
+      // over everything: at the collision state the robot that gets there first stands on it
+      marker.overlay = true;
+      marker.outlined = true;
       scene.boxes.push_back(marker);
     }
   }

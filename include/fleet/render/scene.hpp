@@ -26,6 +26,9 @@ struct SceneBox {
   Eigen::Vector3d size{1, 1, 1};    ///< full extents along x, y, z (cells)
   Rgba color;                       ///< fill; a < 1 is drawn translucent after opaque things
   bool outlined = false;            ///< draw dark edges too (halted robots use a ring)
+  /// Drawn last, over everything without the depth test (collision markers stay visible
+  /// inside the robot that reaches them).
+  bool overlay = false;
 };
 
 /// A polyline slightly above the floor (paths).
