@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstring>
 #include <numbers>
-#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -258,131 +257,6 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   return true;
 }
 
-// Groups lines into draw calls without changing a pixel. Drawing two lines commutes when no
-// sample is touched by both, so any order that keeps every pair of overlapping lines in scene
-// order gives the same framebuffer; and one call drawing several translucent lines under one
-// stencil reference blends each sample once, as separate calls do, when those lines are
-// pairwise disjoint. Overlap is judged conservatively on kTile-pixel tiles of the view: each
-// tile remembers the last batch that drew in it; a line goes into the first batch of its kind
-// (opaque or translucent) that is not before the last batch touching its tiles (translucent:
-// strictly after it), or into a new batch at the end. Within a batch lines keep scene order.
-class LineBatcher {
- public:
-  struct Batch {
-    bool translucent = false;
-    std::vector<Vertex> vertices;
-  };
-
-  void begin(int viewWidth, int viewHeight) {
-    tilesX_ = std::max(1, (viewWidth + kTile - 1) / kTile);
-    tilesY_ = std::max(1, (viewHeight + kTile - 1) / kTile);
-    width_ = viewWidth;
-    height_ = viewHeight;
-    lastBatch_.assign(static_cast<std::size_t>(tilesX_) * tilesY_, -1);
-    for (Batch& b : batches_) b.vertices.clear();  // keeps their storage
-    used_ = 0;
-    opaque_.clear();
-    translucent_.clear();
-  }
-
-  // One line's triangles (clip coordinates, as for draw()).
-  void add(const std::vector<Vertex>& triangles, bool translucent) {
-    if (triangles.empty()) return;
-    tiles_.clear();
-    int last = -1;
-    for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
-      std::array<double, 3> px{}, py{};
-      bool projects = true;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const Vertex& v = triangles[i + k];
-        // window coordinates of the view (rows from the bottom, as GL counts them)
-        px[k] = (v.x / v.w + 1.0) * 0.5 * width_;
-        py[k] = (v.y / v.w + 1.0) * 0.5 * height_;
-        projects = projects && v.w > 0.0f && std::isfinite(px[k]) && std::isfinite(py[k]);
-      }
-      if (!projects) {  // never made by addRibbon; counted as covering the whole view
-        px = {-1e9, 1e9, 1e9};
-        py = {-1e9, -1e9, 1e9};
-        addTriangle(px, py, last);
-        px = {-1e9, 1e9, -1e9};
-        py = {-1e9, 1e9, 1e9};
-      }
-      addTriangle(px, py, last);
-    }
-    std::vector<int>& ofKind = translucent ? translucent_ : opaque_;
-    const int after = translucent ? last + 1 : last;  // the earliest batch allowed
-    const auto it = std::lower_bound(ofKind.begin(), ofKind.end(), after);
-    int batch = 0;
-    if (it != ofKind.end()) {
-      batch = *it;
-    } else {
-      batch = static_cast<int>(used_++);
-      if (batches_.size() < used_) batches_.emplace_back();
-      batches_[static_cast<std::size_t>(batch)].translucent = translucent;
-      ofKind.push_back(batch);
-    }
-    auto& out = batches_[static_cast<std::size_t>(batch)].vertices;
-    out.insert(out.end(), triangles.begin(), triangles.end());
-    for (std::size_t t : tiles_) lastBatch_[t] = std::max(lastBatch_[t], batch);
-  }
-
-  // The batches in drawing order.
-  std::span<Batch> batches() { return {batches_.data(), used_}; }
-
- private:
-  // Marks the tiles a triangle (window coordinates) may touch; `last` becomes the latest
-  // batch among them.
-  void addTriangle(const std::array<double, 3>& px, const std::array<double, 3>& py, int& last) {
-    const double yLow = std::min({py[0], py[1], py[2]});
-    const double yHigh = std::max({py[0], py[1], py[2]});
-    // a pixel's margin for the rasteriser's snapping; clipped to the view (GL clips there)
-    const int ty0 = std::max(0, tileOf(yLow - kMargin, tilesY_));
-    const int ty1 = std::min(tilesY_ - 1, tileOf(yHigh + kMargin, tilesY_));
-    for (int ty = ty0; ty <= ty1; ++ty) {
-      // the triangle's extent in x within this row of tiles (widened by the margin)
-      const double s0 = ty * kTile - kMargin;
-      const double s1 = (ty + 1) * kTile + kMargin;
-      double x0 = 1e300, x1 = -1e300;
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (py[k] >= s0 && py[k] <= s1) {
-          x0 = std::min(x0, px[k]);
-          x1 = std::max(x1, px[k]);
-        }
-        const std::size_t n = (k + 1) % 3;
-        for (double edgeY : {s0, s1}) {  // where edge k-n crosses the row's bounds
-          if ((py[k] - edgeY) * (py[n] - edgeY) < 0.0) {
-            const double x = px[k] + (px[n] - px[k]) * (edgeY - py[k]) / (py[n] - py[k]);
-            x0 = std::min(x0, x);
-            x1 = std::max(x1, x);
-          }
-        }
-      }
-      if (x0 > x1) continue;
-      const int tx0 = std::max(0, tileOf(x0 - kMargin, tilesX_));
-      const int tx1 = std::min(tilesX_ - 1, tileOf(x1 + kMargin, tilesX_));
-      for (int tx = tx0; tx <= tx1; ++tx) {
-        const std::size_t t = static_cast<std::size_t>(ty) * tilesX_ + tx;
-        last = std::max(last, lastBatch_[t]);
-        tiles_.push_back(t);
-      }
-    }
-  }
-
-  // the tile holding window coordinate v, within [-1, tiles]
-  static int tileOf(double v, int tiles) {
-    return static_cast<int>(std::clamp(std::floor(v / kTile), -1.0, static_cast<double>(tiles)));
-  }
-
-  static constexpr int kTile = 8;         // pixels
-  static constexpr double kMargin = 1.0;  // pixels added around each triangle
-  int tilesX_ = 1, tilesY_ = 1, width_ = 1, height_ = 1;
-  std::vector<int> lastBatch_;
-  std::vector<std::size_t> tiles_;
-  std::vector<Batch> batches_;
-  std::size_t used_ = 0;
-  std::vector<int> opaque_, translucent_;  // batch indices of each kind, ascending
-};
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -396,13 +270,15 @@ struct Renderer::Impl {
   // once and copied sample by sample (colour, depth, stencil) into msFbo for every frame.
   GLuint staticFbo = 0, staticColor = 0, staticDepth = 0;
   bool staticCacheEnabled = true;
-  bool lineBatching = true;  // see drawLineBatches
-  LineBatcher batcher;
   bool staticValid = false;
   unsigned staticStencilRef = 0;
   Scene staticKey;  // what the cache shows: everything but boxes past the static ones
   int samples = kSamples;
   bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
+  // A frame read back whole since the static layer was last drawn: outside the view's
+  // rectangle (the HUD panel's place) every frame has these pixels until the layer changes.
+  std::vector<std::uint8_t> backdrop;
+  bool backdropValid = false;
   unsigned stencilRef = 0;
   std::vector<Vertex> vertices;
 
@@ -500,7 +376,6 @@ struct Renderer::Impl {
   }
 
   void render(const Scene& scene, Image& out);
-  void drawLineBatches(const Scene& scene, const View& view);
   void drawOverlays(const View& view, std::vector<const SceneBox*>& boxes, double outlineWidth);
   void drawTerrain(const Scene& scene, const View& view);
   void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
@@ -556,10 +431,6 @@ void Renderer::render(const Scene& scene, Image& out) {
   impl_->render(scene, out);
 }
 
-void Renderer::setLineBatching(bool enabled) {
-  impl_->lineBatching = enabled;
-}
-
 void Renderer::setStaticCache(bool enabled) {
   impl_->staticCacheEnabled = enabled;
   impl_->staticValid = false;
@@ -583,28 +454,6 @@ void Renderer::Impl::drawTerrain(const Scene& scene, const View& view) {
   }
   setBlend(scene.gridLine.a < 1.0f);
   drawRibbons(scene.gridLine.a < 1.0f);
-}
-
-// The scene's lines in as few draw calls as give the same pixels as one call per translucent
-// line (and one per run of opaque lines): see LineBatcher. llvmpipe pays about 0.1-0.2 ms per
-// draw call with blending and a fresh stencil reference, which a hundred superseded paths
-// multiplied.
-void Renderer::Impl::drawLineBatches(const Scene& scene, const View& view) {
-  const double pixelScale = height / kReferenceHeight;
-  batcher.begin(view.width, view.height);
-  for (const SceneLine& line : scene.lines) {
-    vertices.clear();
-    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
-              line.color, vertices);
-    batcher.add(vertices, line.color.a < 1.0f);
-  }
-  vertices.clear();
-  for (LineBatcher::Batch& batch : batcher.batches()) {
-    setBlend(batch.translucent);
-    if (batch.translucent) beginOnceOnly();
-    draw(batch.vertices);
-    glDisable(GL_STENCIL_TEST);
-  }
 }
 
 // Overlay boxes (collision markers) after everything else, without the depth test, back to
@@ -725,6 +574,8 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   // Destination alpha stays 1 (opaque frames).
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
+  bool viewOnly = false;
+  PixelRect pass{0, 0, width, height};  // what is copied, resolved and read back
   if (staticCacheEnabled) {
     if (!staticValid || !sameStatic(staticKey, scene, staticCount)) {
       glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
@@ -743,11 +594,19 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
                              scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));
       staticKey.staticBoxCount = staticCount;
       staticValid = true;
+      backdropValid = false;
     }
+    // Only the view is drawn into, so once a whole frame has been read back (the backdrop)
+    // only the view's rectangle is copied, resolved and read: the rest keeps the static
+    // layer's pixels (needs the top-down read-back, to read into the middle of the image).
+    viewOnly = backdropValid && packInvert;
+    if (viewOnly) pass = port;
     // Same size and sample count: a sample-exact copy of colour, depth and stencil.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msFbo);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+    const int passY = height - pass.bottom();  // GL counts rows from the bottom
+    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                      passY + pass.height,
                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
                       GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
@@ -786,22 +645,18 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   drawRibbons(false);
 
   // Lines (paths), blended by their alpha, depth-tested and writing depth.
-  if (lineBatching) {
-    drawLineBatches(scene, view);
-  } else {
-    // Consecutive opaque lines go in one draw call (same triangles in the same order: same
-    // pixels); each translucent line is its own call so that it blends once where its pieces
-    // overlap.
-    for (std::size_t i = 0; i < scene.lines.size(); ++i) {
-      const SceneLine& line = scene.lines[i];
-      addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale),
-                0.0, line.color, vertices);
-      const bool translucentLine = line.color.a < 1.0f;
-      const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
-      if (!translucentLine && nextOpaque) continue;
-      setBlend(translucentLine);
-      drawRibbons(translucentLine);
-    }
+  // Consecutive opaque lines go in one draw call (same triangles in the same order: same
+  // pixels; llvmpipe's cost per call matters with a hundred robots); each translucent line
+  // is its own call so that it blends once where its pieces overlap.
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    const SceneLine& line = scene.lines[i];
+    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
+              line.color, vertices);
+    const bool translucentLine = line.color.a < 1.0f;
+    const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
+    if (!translucentLine && nextOpaque) continue;
+    setBlend(translucentLine);
+    drawRibbons(translucentLine);
   }
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
@@ -833,7 +688,9 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   // top-down while copying (0.4 ms less at 800x800), else the rows are flipped below.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const int passY = height - pass.bottom();
+  glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                    passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -842,8 +699,31 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   image.height = height;
   // Reuses the caller's storage when it already has the size (no fresh pages to fault in).
   image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  if (viewOnly) {
+    const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * rowBytes;
+      if (y < pass.y || y >= pass.bottom()) {
+        std::memcpy(image.rgba.data() + row, backdrop.data() + row, rowBytes);
+        continue;
+      }
+      const std::size_t left = static_cast<std::size_t>(pass.x) * 4;
+      const std::size_t right = static_cast<std::size_t>(pass.right()) * 4;
+      std::memcpy(image.rgba.data() + row, backdrop.data() + row, left);
+      std::memcpy(image.rgba.data() + row + right, backdrop.data() + row + right, rowBytes - right);
+    }
+    glPixelStorei(GL_PACK_ROW_LENGTH, width);
+    glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.at(pass.x, pass.y));
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  } else {
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  }
   glFinish();
+  if (staticCacheEnabled && packInvert && !viewOnly) {
+    backdrop = image.rgba;
+    backdropValid = true;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);

@@ -86,8 +86,8 @@ TEST_P(CrossingMarker, ShowsOverJaysCubeAtTimeTen) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothViews, CrossingMarker, ::testing::Values(Kind::Perspective, Kind::Top),
-                         [](const ::testing::TestParamInfo<Kind>& info) {
-                           return info.param == Kind::Perspective ? "Perspective" : "Top";
+                         [](const ::testing::TestParamInfo<Kind>& param) {
+                           return param.param == Kind::Perspective ? "Perspective" : "Top";
                          });
 
 }  // namespace

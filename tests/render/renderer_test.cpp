@@ -380,6 +380,16 @@ TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
   scenes.push_back(scenes.back());
   scenes.back().camera = defaultCamera(21, 21, Kind::Top);
   scenes.push_back(fixedScene());  // no static boxes: only floor and grid cached
+  // a view smaller than the image (the HUD panel's layout): after the first frame only the
+  // view is copied and read back; robots and paths cut by the view's edges
+  for (double x : {2.0, 12.0, 19.5, 20.5, 20.5}) {
+    scenes.push_back(sceneWithStaticBoxes(x));
+    scenes.back().viewport = {30, 8, 140, 120};
+    scenes.back().lines.push_back({{{-3, 12, 0.03}, {25, 12, 0.03}}, kBlue, 3.5f});
+  }
+  scenes.push_back(scenes.back());
+  scenes.back().viewport = {0, 40, 200, 120};  // the view moves: the static layer is redrawn
+  scenes.push_back(scenes.back());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Image a = cached.render(scenes[i]);
     const Image b = uncached.render(scenes[i]);
@@ -387,40 +397,6 @@ TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
   }
   // frames differ where the robot moved, so the copy is not stale
   EXPECT_NE(cached.render(scenes[0]).rgba, cached.render(scenes[1]).rgba);
-}
-
-// Many paths, crossing and apart, opaque and translucent interleaved as a run draws them (each
-// robot's old path, then its current one), in both views and a small viewport: batched lines
-// give the same bytes as one draw call per translucent line.
-TEST(Renderer, LineBatchesGiveTheSameFramesAsOneCallPerLine) {
-  Renderer batched(240, 200);
-  Renderer unbatched(240, 200);
-  unbatched.setLineBatching(false);
-  std::uint32_t seed = 12345;
-  auto next = [&seed](int n) {
-    seed = seed * 1664525u + 1013904223u;
-    return static_cast<int>((seed >> 8) % static_cast<std::uint32_t>(n));
-  };
-  for (int variant = 0; variant < 4; ++variant) {
-    Scene scene = emptyScene(variant % 2 == 0 ? Kind::Perspective : Kind::Top);
-    if (variant >= 2) scene.viewport = {30, 10, 170, 150};
-    for (int robot = 0; robot < 40; ++robot) {
-      const Rgba color{0.1f + 0.02f * robot, 0.9f - 0.02f * robot, 0.3f, 1.0f};
-      std::vector<Eigen::Vector3d> points;
-      const int x = robot % 21;
-      for (int k = 0; k < 4; ++k) points.push_back({double(x + next(5) - 2), 5.0 * k, 0.03});
-      if (robot % 3 == 0) points = {{0, 0, 0.03}, {20, 20, 0.03}};  // long diagonals cross all
-      SceneLine old{points, Rgba{color.r, color.g, color.b, 0.55f}, 2.5f};
-      for (auto& p : old.points) p.x() += 0.5;
-      if (robot % 2 == 0) scene.lines.push_back(old);
-      scene.lines.push_back({points, color, 3.5f});
-      if (robot % 5 == 0) scene.lines.push_back(old);  // translucent after opaque, overlapping
-    }
-    scene.boxes.push_back(robotAt(10, 10, kRed));
-    const Image a = batched.render(scene);
-    const Image b = unbatched.render(scene);
-    EXPECT_EQ(a.rgba, b.rgba) << "variant " << variant;
-  }
 }
 
 // Child mode for the LP_NUM_THREADS check: renders fixedScene() to $FLEET_RENDER_CHILD_OUT.

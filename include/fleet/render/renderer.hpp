@@ -33,11 +33,6 @@ class Renderer {
   /// those drawn with it off. For tests and measurements.
   void setStaticCache(bool enabled);
 
-  /// With batching on (the default), lines go into as few draw calls as leave every pixel as
-  /// drawing each translucent line on its own would; off: one call per translucent line.
-  /// For tests and measurements.
-  void setLineBatching(bool enabled);
-
   /// Image width in pixels.
   int width() const;
   /// Image height in pixels.
