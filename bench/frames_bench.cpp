@@ -1,5 +1,5 @@
 // Frame throughput (issue 4): a two-robot world rendered at 800x800, PNGs encoded on worker
-// threads; and (issue 13) a 100-robot world with its HUD panel.
+// threads; and (issues 13, 15) 100- and 1000-robot worlds with their HUD panel.
 //   ./build/bench/frames_bench --benchmark_counters_tabular=true
 // `frames_per_second` counts frames written (rendered, HUD drawn, encoded and on disk) per
 // wall second, simulation steps included.
@@ -44,8 +44,9 @@ void BM_CrossingFrames800(benchmark::State& state) {
 
 BENCHMARK(BM_CrossingFrames800)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// 100 robots on a 50 x 50 floor in 50 columns, two per column driving north one behind the
-// other (no conflicts: the cost is in the frames, not in coordination)
+// 100 robots on a 50 x 50 floor in 50 columns, two per column driving north, the one behind
+// (from y = 0 to 49) passing the one ahead (2 to 47): predicted collisions, so each frame has
+// a collision marker per column and the superseded first paths of the robots that re-plan
 WorldSpec hundredRobots() {
   std::string yaml = "name: hundred\ngrid: {width: 50, height: 50}\nrobots:\n";
   for (int i = 0; i < 100; ++i) {
@@ -88,6 +89,53 @@ void BM_HundredRobotFrames800(benchmark::State& state) {
 }
 
 BENCHMARK(BM_HundredRobotFrames800)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// 1000 robots on a 100 x 100 floor: 100 columns of ten, each robot driving 8 cells north in
+// its own 10-cell band (no conflicts: planning stays cheap; every robot, goal and path drawn)
+WorldSpec thousandRobots() {
+  std::string yaml = "name: thousand\ngrid: {width: 100, height: 100}\nrobots:\n";
+  for (int i = 0; i < 1000; ++i) {
+    const int x = i % 100;
+    const int y = 10 * (i / 100);
+    yaml += "  - {name: robot_" + std::to_string(i) + ", start: [" + std::to_string(x) + ", " +
+            std::to_string(y) + "], goal: [" + std::to_string(x) + ", " + std::to_string(y + 8) +
+            "]}\n";
+  }
+  return parseWorld(yaml, "thousand.yaml");
+}
+
+// frames of the 1000-robot world at 800x800 over its first 7 simulated seconds (71 frames, all
+// robots moving), timed from after the planning at t = 0; range(0) as above
+void BM_ThousandRobotFrames800(benchmark::State& state) {
+  static const WorldSpec world = thousandRobots();
+  const std::string dir = (std::filesystem::temp_directory_path() / "fleet_frames_bench").string();
+  int frames = 0;
+  double wall = 0;
+  for (auto _ : state) {
+    Simulation sim(world);
+    sim.setRecordTrace(false);
+    sim.step();  // plans and coordinates at t = 0
+    FrameOptions options;
+    options.dir = dir;
+    options.fps = 10;
+    options.view = state.range(0) == 0 ? SceneCamera::Kind::Perspective : SceneCamera::Kind::Top;
+    const auto began = std::chrono::steady_clock::now();
+    FrameRecorder recorder(sim, options);
+    recorder.capture();
+    while (sim.time() < 7.0 - 1e-9 && !sim.finished()) {
+      sim.step();
+      recorder.capture();
+    }
+    frames += recorder.finish();
+    wall += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began)
+                .count() /
+            1000.0;
+  }
+  state.counters["frames_per_second"] = frames / wall;
+  std::filesystem::remove_all(dir);
+}
+
+BENCHMARK(BM_ThousandRobotFrames800)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace fleet

@@ -456,9 +456,10 @@ void Renderer::Impl::drawTerrain(const Scene& scene, const View& view) {
   drawRibbons(scene.gridLine.a < 1.0f);
 }
 
-// Overlay boxes (collision markers) after everything else, without the depth test, back to
-// front (ties keep scene order): front faces only, blended by their alpha, then their
-// outlines, so a marker inside a robot's cube shows through it.
+// Overlay boxes (collision markers) after everything else, without the depth test: their
+// front faces back to front (ties keep scene order) blended by their alpha in one draw call,
+// then the outlines of those outlined in another (blended once where they overlap), so a
+// marker inside a robot's cube shows through it.
 void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>& boxes,
                                   double outlineWidth) {
   if (boxes.empty()) return;
@@ -467,19 +468,16 @@ void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>
   });
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  for (const SceneBox* box : boxes) addBoxFaces(view, *box, vertices);
+  glEnable(GL_CULL_FACE);  // a convex box's front faces cover each pixel once
+  draw(vertices);
+  vertices.clear();
+  glDisable(GL_CULL_FACE);
   for (const SceneBox* box : boxes) {
-    setBlend(box->color.a < 1.0f);
-    addBoxFaces(view, *box, vertices);
-    glEnable(GL_CULL_FACE);
-    draw(vertices);
-    vertices.clear();
-    glDisable(GL_CULL_FACE);
-    if (box->outlined) {
-      addBoxOutline(view, *box, outlineWidth, vertices);
-      setBlend(box->color.a < 1.0f);
-      drawRibbons(box->color.a < 1.0f);
-    }
+    if (box->outlined) addBoxOutline(view, *box, outlineWidth, vertices);
   }
+  drawRibbons(true);
   glEnable(GL_DEPTH_TEST);
 }
 

@@ -224,7 +224,6 @@ Scene SceneBuilder::build() const {
       marker.color = toRgba(w.robots[c.robotB].color, 0.85f);
       // over everything: at the collision state the robot that gets there first stands on it
       marker.overlay = true;
-      marker.outlined = true;
       scene.boxes.push_back(marker);
     }
   }
