@@ -275,6 +275,10 @@ struct Renderer::Impl {
   Scene staticKey;  // what the cache shows: everything but boxes past the static ones
   int samples = kSamples;
   bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
+  // A frame read back whole since the static layer was last drawn: outside the view's
+  // rectangle (the HUD panel's place) every frame has these pixels until the layer changes.
+  std::vector<std::uint8_t> backdrop;
+  bool backdropValid = false;
   unsigned stencilRef = 0;
   std::vector<Vertex> vertices;
 
@@ -372,6 +376,7 @@ struct Renderer::Impl {
   }
 
   void render(const Scene& scene, Image& out);
+  void drawOverlays(const View& view, std::vector<const SceneBox*>& boxes, double outlineWidth);
   void drawTerrain(const Scene& scene, const View& view);
   void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
 };
@@ -451,6 +456,31 @@ void Renderer::Impl::drawTerrain(const Scene& scene, const View& view) {
   drawRibbons(scene.gridLine.a < 1.0f);
 }
 
+// Overlay boxes (collision markers) after everything else, without the depth test: their
+// front faces back to front (ties keep scene order) blended by their alpha in one draw call,
+// then the outlines of those outlined in another (blended once where they overlap), so a
+// marker inside a robot's cube shows through it.
+void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>& boxes,
+                                  double outlineWidth) {
+  if (boxes.empty()) return;
+  std::stable_sort(boxes.begin(), boxes.end(), [&](const SceneBox* a, const SceneBox* b) {
+    return view.distance(a->centre) > view.distance(b->centre);
+  });
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  for (const SceneBox* box : boxes) addBoxFaces(view, *box, vertices);
+  glEnable(GL_CULL_FACE);  // a convex box's front faces cover each pixel once
+  draw(vertices);
+  vertices.clear();
+  glDisable(GL_CULL_FACE);
+  for (const SceneBox* box : boxes) {
+    if (box->outlined) addBoxOutline(view, *box, outlineWidth, vertices);
+  }
+  drawRibbons(true);
+  glEnable(GL_DEPTH_TEST);
+}
+
 // Clears the bound framebuffer and draws what does not change between frames: floor, grid
 // lines and the opaque boxes among the first `staticCount` (drawn in scene order).
 void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_t staticCount) {
@@ -495,7 +525,9 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   for (std::size_t i = 0; i < staticCount; ++i) {
-    if (scene.boxes[i].color.a >= 1.0f) addBoxFaces(view, scene.boxes[i], vertices);
+    if (scene.boxes[i].color.a >= 1.0f && !scene.boxes[i].overlay) {
+      addBoxFaces(view, scene.boxes[i], vertices);
+    }
   }
   glDisable(GL_BLEND);
   draw(vertices);
@@ -540,6 +572,8 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   // Destination alpha stays 1 (opaque frames).
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
+  bool viewOnly = false;
+  PixelRect pass{0, 0, width, height};  // what is copied, resolved and read back
   if (staticCacheEnabled) {
     if (!staticValid || !sameStatic(staticKey, scene, staticCount)) {
       glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
@@ -558,11 +592,19 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
                              scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));
       staticKey.staticBoxCount = staticCount;
       staticValid = true;
+      backdropValid = false;
     }
+    // Only the view is drawn into, so once a whole frame has been read back (the backdrop)
+    // only the view's rectangle is copied, resolved and read: the rest keeps the static
+    // layer's pixels (needs the top-down read-back, to read into the middle of the image).
+    viewOnly = backdropValid && packInvert;
+    if (viewOnly) pass = port;
     // Same size and sample count: a sample-exact copy of colour, depth and stencil.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msFbo);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+    const int passY = height - pass.bottom();  // GL counts rows from the bottom
+    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                      passY + pass.height,
                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
                       GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
@@ -576,11 +618,14 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   const double outlineWidth = std::max(1.0, 2.0 * pixelScale);
   // Opaque boxes, back faces culled, then their outlines.
   std::vector<const SceneBox*> translucent;
+  std::vector<const SceneBox*> overlays;  // drawn last, see drawOverlays
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
     const SceneBox& box = scene.boxes[i];
-    if (box.color.a < 1.0f) {
+    if (box.overlay) {
+      overlays.push_back(&box);
+    } else if (box.color.a < 1.0f) {
       translucent.push_back(&box);
     } else if (i >= staticCount) {
       addBoxFaces(view, box, vertices);
@@ -591,7 +636,9 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   vertices.clear();
   glDisable(GL_CULL_FACE);
   for (const SceneBox& box : scene.boxes) {
-    if (box.color.a >= 1.0f && box.outlined) addBoxOutline(view, box, outlineWidth, vertices);
+    if (box.color.a >= 1.0f && box.outlined && !box.overlay) {
+      addBoxOutline(view, box, outlineWidth, vertices);
+    }
   }
   drawRibbons(false);
 
@@ -631,6 +678,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       drawRibbons(true);
     }
   }
+  drawOverlays(view, overlays, outlineWidth);
   glDepthMask(GL_TRUE);
 
   // Resolve the samples, then read back. glReadPixels returns rows bottom-up (GL's origin is
@@ -638,7 +686,9 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   // top-down while copying (0.4 ms less at 800x800), else the rows are flipped below.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const int passY = height - pass.bottom();
+  glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                    passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -647,8 +697,31 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   image.height = height;
   // Reuses the caller's storage when it already has the size (no fresh pages to fault in).
   image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  if (viewOnly) {
+    const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * rowBytes;
+      if (y < pass.y || y >= pass.bottom()) {
+        std::memcpy(image.rgba.data() + row, backdrop.data() + row, rowBytes);
+        continue;
+      }
+      const std::size_t left = static_cast<std::size_t>(pass.x) * 4;
+      const std::size_t right = static_cast<std::size_t>(pass.right()) * 4;
+      std::memcpy(image.rgba.data() + row, backdrop.data() + row, left);
+      std::memcpy(image.rgba.data() + row + right, backdrop.data() + row + right, rowBytes - right);
+    }
+    glPixelStorei(GL_PACK_ROW_LENGTH, width);
+    glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.at(pass.x, pass.y));
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  } else {
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  }
   glFinish();
+  if (staticCacheEnabled && packInvert && !viewOnly) {
+    backdrop = image.rgba;
+    backdropValid = true;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);

@@ -380,6 +380,16 @@ TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
   scenes.push_back(scenes.back());
   scenes.back().camera = defaultCamera(21, 21, Kind::Top);
   scenes.push_back(fixedScene());  // no static boxes: only floor and grid cached
+  // a view smaller than the image (the HUD panel's layout): after the first frame only the
+  // view is copied and read back; robots and paths cut by the view's edges
+  for (double x : {2.0, 12.0, 19.5, 20.5, 20.5}) {
+    scenes.push_back(sceneWithStaticBoxes(x));
+    scenes.back().viewport = {30, 8, 140, 120};
+    scenes.back().lines.push_back({{{-3, 12, 0.03}, {25, 12, 0.03}}, kBlue, 3.5f});
+  }
+  scenes.push_back(scenes.back());
+  scenes.back().viewport = {0, 40, 200, 120};  // the view moves: the static layer is redrawn
+  scenes.push_back(scenes.back());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Image a = cached.render(scenes[i]);
     const Image b = uncached.render(scenes[i]);
