@@ -56,6 +56,7 @@ fleet_module(world
           src/world/yaml_reader.cpp src/world/world_overrides.cpp
           src/world/movingai_scenario.cpp src/world/input_file.cpp src/world/text_rules.cpp
           src/world/footprint.cpp
+          src/world/random_scenario.cpp
   DEPS fleet::core)
 target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning

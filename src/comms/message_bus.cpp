@@ -22,24 +22,20 @@ MessageBus::MessageBus(int agents) : agents_(agents) {
   inboxes_.resize(static_cast<std::size_t>(agents));
 }
 
-void MessageBus::broadcast(int sender, double time, MessageBody body) {
+std::shared_ptr<const MessageBody> MessageBus::broadcast(int sender, double time,
+                                                         MessageBody body) {
   checkId(sender, agents_, "sender");
-  pending_.push_back(Envelope{sender, time, sequence_++, std::move(body)});
+  auto payload = std::make_shared<const MessageBody>(std::move(body));
+  pending_.push_back(Envelope{sender, time, sequence_++, payload});
+  return payload;
 }
 
 void MessageBus::flush() {
-  // pending_ is already in sequence order; appending keeps every inbox in that order.
-  for (Envelope& e : pending_) {
-    const int last = e.sender == agents_ - 1 ? agents_ - 2 : agents_ - 1;  // last receiver
-    for (int r = 0; r < agents_; ++r) {
-      if (r == e.sender) continue;
-      auto& inbox = inboxes_[static_cast<std::size_t>(r)];
-      if (r == last)
-        inbox.push_back(std::move(e));  // the last copy can take the payload
-      else
-        inbox.push_back(e);
-    }
-  }
+  // pending_ is already in sequence order; appending keeps every inbox in that order (every
+  // receiver shares the one payload)
+  for (const Envelope& e : pending_)
+    for (int r = 0; r < agents_; ++r)
+      if (r != e.sender) inboxes_[static_cast<std::size_t>(r)].push_back(e);
   pending_.clear();
 }
 

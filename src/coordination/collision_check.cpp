@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -234,14 +236,120 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
   return out;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> nearPairs(
+    const std::vector<std::vector<SweptBox>>& boxes, double cell, double slot) {
+  // key: 24 bits of time slot, 20 of y bucket, 20 of x bucket (clamped: clamping only merges
+  // buckets, so it can only add candidates)
+  constexpr std::int64_t kSpace = std::int64_t{1} << 20;
+  constexpr std::int64_t kBias = kSpace / 2;
+  constexpr std::int64_t kSlots = std::int64_t{1} << 24;
+  const auto bucket = [](double v, double size, std::int64_t bias, std::int64_t count) {
+    const double b = std::floor(v / size) + static_cast<double>(bias);
+    if (!(b > 0.0)) return std::int64_t{0};  // also NaN
+    return std::min(static_cast<std::int64_t>(std::min(b, 1e18)), count - 1);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (const SweptBox& b : boxes[i]) {
+      const std::int64_t x0 = bucket(b.lo.x(), cell, kBias, kSpace);
+      const std::int64_t x1 = bucket(b.hi.x(), cell, kBias, kSpace);
+      const std::int64_t y0 = bucket(b.lo.y(), cell, kBias, kSpace);
+      const std::int64_t y1 = bucket(b.hi.y(), cell, kBias, kSpace);
+      const std::int64_t s0 = bucket(b.t0, slot, 0, kSlots);
+      const std::int64_t s1 = bucket(b.t1, slot, 0, kSlots);
+      for (std::int64_t s = s0; s <= s1; ++s)
+        for (std::int64_t y = y0; y <= y1; ++y)
+          for (std::int64_t x = x0; x <= x1; ++x) {
+            auto& list =
+                buckets[static_cast<std::uint64_t>(s) << 40 | static_cast<std::uint64_t>(y) << 20 |
+                        static_cast<std::uint64_t>(x)];
+            if (list.empty() || list.back() != i) list.push_back(static_cast<std::uint32_t>(i));
+          }
+    }
+  std::vector<std::uint64_t> codes;
+  for (const auto& [key, list] : buckets)
+    for (std::size_t a = 0; a < list.size(); ++a)
+      for (std::size_t b = a + 1; b < list.size(); ++b)
+        codes.push_back(std::uint64_t{list[a]} << 32 | list[b]);
+  std::sort(codes.begin(), codes.end());  // the map's order does not matter
+  codes.erase(std::unique(codes.begin(), codes.end()), codes.end());
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  out.reserve(codes.size());
+  for (std::uint64_t c : codes) out.emplace_back(c >> 32, c & 0xffffffffu);
+  return out;
+}
+
+namespace {
+
+// teams smaller than this are checked pair by pair (hashing would cost more than it saves)
+constexpr std::size_t kHashFrom = 16;
+
+// the candidate pairs of findCollisions: every pair whose grown footprints can be in the same
+// place at the same time; all pairs when some track's timing is not finite
+std::vector<std::pair<std::size_t, std::size_t>> collisionCandidates(
+    const std::vector<RobotTrack>& tracks, double safetyMargin) {
+  std::vector<std::pair<std::size_t, std::size_t>> all;
+  bool finite = tracks.size() >= kHashFrom;
+  double horizon = 0.0;  // every robot has arrived by then
+  double fastest = 0.0;
+  for (const RobotTrack& t : tracks) {
+    if (t.points.empty()) continue;
+    if (t.points.size() > 1) {
+      if (!(t.speed > 0.0) || !std::isfinite(t.duration()))
+        finite = false;
+      else
+        horizon = std::max(horizon, t.duration());
+      fastest = std::max(fastest, t.speed);
+    }
+    if (!std::isfinite(t.size)) finite = false;
+  }
+  if (!finite || !std::isfinite(safetyMargin)) {
+    for (std::size_t i = 0; i < tracks.size(); ++i)
+      for (std::size_t j = i + 1; j < tracks.size(); ++j) all.emplace_back(i, j);
+    return all;
+  }
+  constexpr double kCell = 4.0;  // cells
+  const double slot = fastest > 0.0 ? kCell / fastest : 1.0;
+  const double end = horizon + slot;  // past every arrival: parked robots stay till here
+  std::vector<std::vector<SweptBox>> boxes(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const RobotTrack& t = tracks[i];
+    if (t.points.empty()) continue;
+    const double grow = 0.5 * t.size + 0.5 * safetyMargin + 1e-6;
+    const Vec2 g(grow, grow);
+    const auto add = [&](const Vec2& a, const Vec2& b, double t0, double t1) {
+      boxes[i].push_back({a.cwiseMin(b) - g, a.cwiseMax(b) + g, t0 - 1e-9, t1 + 1e-9});
+    };
+    for (std::size_t k = 0; k + 1 < t.points.size(); ++k) {
+      const double t0 = t.cumulative[k] / t.speed;
+      const double t1 = t.cumulative[k + 1] / t.speed;
+      // long segments in pieces of at most a bucket, so a box covers few buckets
+      const double length = t.cumulative[k + 1] - t.cumulative[k];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(length / kCell)));
+      Vec2 from = t.points[k];
+      for (int p = 1; p <= pieces; ++p) {
+        const double f = static_cast<double>(p) / pieces;
+        const Vec2 to =
+            p == pieces ? t.points[k + 1] : t.points[k] + f * (t.points[k + 1] - t.points[k]);
+        add(from, to, t0 + (p - 1) * (t1 - t0) / pieces, p == pieces ? t1 : t0 + f * (t1 - t0));
+        from = to;
+      }
+    }
+    const double arrival = t.points.size() > 1 ? t.duration() : 0.0;
+    add(t.points.back(), t.points.back(), arrival, end);  // parked from arrival on
+  }
+  return nearPairs(boxes, kCell, slot);
+}
+
+}  // namespace
+
 std::vector<CollisionFinding> findCollisions(const std::vector<RobotTrack>& tracks,
                                              double safetyMargin) {
   std::vector<CollisionFinding> out;
-  for (std::size_t i = 0; i < tracks.size(); ++i)
-    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
-      const auto pair = findPairCollisions(tracks[i], tracks[j], safetyMargin, 0.0);
-      out.insert(out.end(), pair.begin(), pair.end());
-    }
+  for (const auto& [i, j] : collisionCandidates(tracks, safetyMargin)) {
+    const auto pair = findPairCollisions(tracks[i], tracks[j], safetyMargin, 0.0);
+    out.insert(out.end(), pair.begin(), pair.end());
+  }
   std::stable_sort(out.begin(), out.end(),
                    [](const CollisionFinding& x, const CollisionFinding& y) {
                      if (x.robotA != y.robotA) return x.robotA < y.robotA;

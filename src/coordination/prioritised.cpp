@@ -63,6 +63,7 @@ class TimeDiagram {
     for (const auto* s : schedules_) parked = std::max(parked, static_cast<int>(s->size()) - 1);
     horizon_ = parked + end_;
     haltCost_ = (weights_.idle + weights_.giveway * track_.priority) * dt_;
+    indexNearOthers();
   }
 
   std::size_t stateCount() const {
@@ -115,24 +116,42 @@ class TimeDiagram {
     return others_[k]
         .second->places[s[std::min<std::size_t>(static_cast<std::size_t>(t), s.size() - 1)]];
   }
-  bool collides(int t, int a) const {
+  // the fixed robots that can come near index a in the step from t (nearOthers_), as a range
+  // of encoded (a, k) entries
+  std::pair<const std::uint64_t*, const std::uint64_t*> near(int t, int a) const {
+    const std::vector<std::uint64_t>& list = nearOthers_[static_cast<std::size_t>(t)];
+    const auto key = static_cast<std::uint64_t>(a) << 32;
+    const auto lo = std::lower_bound(list.begin(), list.end(), key);
+    const auto hi = std::lower_bound(lo, list.end(), key + (std::uint64_t{1} << 32));
+    return {list.data() + (lo - list.begin()), list.data() + (hi - list.begin())};
+  }
+  static std::size_t otherOf(std::uint64_t entry) {
+    return static_cast<std::size_t>(entry & 0xffffffffu);
+  }
+  bool collides(int t, int a, const std::uint64_t* lo, const std::uint64_t* hi) const {
     const Vec2& p = samples_.places[a];
-    for (std::size_t k = 0; k < others_.size(); ++k)
+    for (const std::uint64_t* e = lo; e != hi; ++e) {
+      const std::size_t k = otherOf(*e);
       if (footprintsOverlap(p, track_.size, otherAt(k, t), others_[k].first->size,
                             weights_.safetyMargin))
         return true;
+    }
     return false;
   }
   double moveCost(int t, int a, int t2, int a2) const {
-    if (collides(t2, a2)) return CoordinationDiagram::kInfinity;
-    for (std::size_t k = 0; k < others_.size(); ++k)
+    // only the fixed robots near index a in this step can be met (indexNearOthers)
+    const auto [lo, hi] = near(t, a);
+    if (collides(t2, a2, lo, hi)) return CoordinationDiagram::kInfinity;
+    for (const std::uint64_t* e = lo; e != hi; ++e) {
+      const std::size_t k = otherOf(*e);
       if (sweptFootprintsOverlap(samples_.places[a], samples_.places[a2], track_.size,
                                  otherAt(k, t), otherAt(k, t2), others_[k].first->size,
                                  weights_.safetyMargin))
         return CoordinationDiagram::kInfinity;
+    }
     double cost = 0.0;
     if (weights_.obstacle > 0.0 &&
-        ((a2 < end_ && collides(t2, a2 + 1)) || (a2 > 0 && collides(t2, a2 - 1)))) {
+        ((a2 < end_ && collides(t2, a2 + 1, lo, hi)) || (a2 > 0 && collides(t2, a2 - 1, lo, hi)))) {
       cost += weights_.obstacle;
     }
     cost += weights_.distance * (samples_.walked[a2] - samples_.walked[a]);
@@ -149,6 +168,79 @@ class TimeDiagram {
   int end_;
   int horizon_ = 0;
   double haltCost_ = 0.0;
+  // per step t: (a << 32 | k), ascending, for every index a and fixed robot k such that k's
+  // position in the step from t to t + 1 comes within reach of index a (see indexNearOthers)
+  std::vector<std::vector<std::uint64_t>> nearOthers_;
+
+  // A move from (t, a) only asks about the fixed robots' positions at t and t + 1 against the
+  // robot's places a - 1 .. a + 2 (the move's sweep, and the neighbours the obstacle term looks
+  // at); a fixed robot whose box over that step is farther than the footprints' reach plus two
+  // index steps from place a can answer none of them with an overlap. Indexing them once
+  // makes a move cost what is near it, not what is fixed (the answers are the same).
+  void indexNearOthers() {
+    nearOthers_.assign(static_cast<std::size_t>(horizon_) + 1, {});
+    const std::vector<Vec2>& places = samples_.places;
+    double maxStep = 0.0;
+    for (std::size_t a = 1; a < places.size(); ++a)
+      maxStep = std::max(maxStep, (places[a] - places[a - 1]).cwiseAbs().maxCoeff());
+    // a bucket grid over the robot's places
+    constexpr double kBucket = 2.0;
+    Vec2 lo = places.front();
+    Vec2 hi = places.front();
+    for (const Vec2& p : places) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / kBucket)) + 1;
+    const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / kBucket)) + 1;
+    std::vector<std::vector<int>> buckets(static_cast<std::size_t>(nx) *
+                                          static_cast<std::size_t>(ny));
+    const auto bucketOf = [&](double v, double origin, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - origin) / kBucket)), 0, n - 1);
+    };
+    for (std::size_t a = 0; a < places.size(); ++a)
+      buckets[static_cast<std::size_t>(bucketOf(places[a].y(), lo.y(), ny)) *
+                  static_cast<std::size_t>(nx) +
+              static_cast<std::size_t>(bucketOf(places[a].x(), lo.x(), nx))]
+          .push_back(static_cast<int>(a));
+    std::vector<int> found;
+    for (std::size_t k = 0; k < others_.size(); ++k) {
+      const double reach = 0.5 * (track_.size + others_[k].first->size) + weights_.safetyMargin +
+                           3.0 * maxStep + 1e-6;
+      Vec2 lastLo(1.0, 1.0);
+      Vec2 lastHi(-1.0, -1.0);  // an empty box: nothing cached yet
+      for (int t = 0; t <= horizon_; ++t) {
+        const Vec2& q0 = otherAt(k, t);
+        const Vec2& q1 = otherAt(k, t + 1);
+        const Vec2 boxLo = q0.cwiseMin(q1) - Vec2(reach, reach);
+        const Vec2 boxHi = q0.cwiseMax(q1) + Vec2(reach, reach);
+        if (boxLo != lastLo || boxHi != lastHi) {
+          lastLo = boxLo;
+          lastHi = boxHi;
+          found.clear();
+          if (boxHi.x() >= lo.x() && boxLo.x() <= hi.x() && boxHi.y() >= lo.y() &&
+              boxLo.y() <= hi.y()) {
+            const int x0 = bucketOf(boxLo.x(), lo.x(), nx);
+            const int x1 = bucketOf(boxHi.x(), lo.x(), nx);
+            const int y0 = bucketOf(boxLo.y(), lo.y(), ny);
+            const int y1 = bucketOf(boxHi.y(), lo.y(), ny);
+            for (int y = y0; y <= y1; ++y)
+              for (int x = x0; x <= x1; ++x)
+                for (int a : buckets[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) +
+                                     static_cast<std::size_t>(x)]) {
+                  const Vec2& p = places[static_cast<std::size_t>(a)];
+                  if (p.x() >= boxLo.x() && p.x() <= boxHi.x() && p.y() >= boxLo.y() &&
+                      p.y() <= boxHi.y())
+                    found.push_back(a);
+                }
+          }
+        }
+        std::vector<std::uint64_t>& list = nearOthers_[static_cast<std::size_t>(t)];
+        for (int a : found) list.push_back(static_cast<std::uint64_t>(a) << 32 | k);
+      }
+    }
+    for (std::vector<std::uint64_t>& list : nearOthers_) std::sort(list.begin(), list.end());
+  }
 };
 
 // states in one robot's diagram beyond which the fallback gives up (a dense store)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace fleet {
 namespace {
@@ -31,6 +33,53 @@ bool meet(const Timeline& a, const Timeline& b, double margin) {
       return true;
   }
   return false;
+}
+
+// teams smaller than this are checked pair by pair
+constexpr std::size_t kHashFrom = 16;
+
+// The pairs of timelines (i < j, ascending) that can meet(): those whose footprints, grown
+// by half the margin, share a bucket of space and steps at some step (with the parked end of
+// the shorter timeline up to the longer one's last step). All pairs for small teams.
+std::vector<std::pair<std::size_t, std::size_t>> meetingCandidates(
+    const std::vector<Timeline>& timelines, double margin) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  std::size_t longest = 0;
+  bool finite = timelines.size() >= kHashFrom && std::isfinite(margin);
+  for (const Timeline& line : timelines) {
+    longest = std::max(longest, line.index.size());
+    finite = finite && line.track != nullptr && std::isfinite(line.track->size);
+  }
+  if (!finite) {
+    for (std::size_t a = 0; a < timelines.size(); ++a)
+      for (std::size_t b = a + 1; b < timelines.size(); ++b) out.emplace_back(a, b);
+    return out;
+  }
+  constexpr double kCell = 4.0;   // cells
+  constexpr double kSlot = 16.0;  // steps
+  std::vector<std::vector<SweptBox>> boxes(timelines.size());
+  for (std::size_t i = 0; i < timelines.size(); ++i) {
+    const Timeline& line = timelines[i];
+    const double grow = 0.5 * line.track->size + 0.5 * margin + 1e-6;
+    const Vec2 g(grow, grow);
+    const std::size_t steps = line.index.size();
+    // meet() at step m looks at at(m) and at(m + 1) for m + 1 < longest
+    for (std::size_t m = 0; m + 1 < steps; ++m) {
+      const Vec2& p = line.at(m);
+      const Vec2& q = line.at(m + 1);
+      const auto t = static_cast<double>(m);
+      if (!boxes[i].empty() && boxes[i].back().lo == p.cwiseMin(q) - g &&
+          boxes[i].back().hi == p.cwiseMax(q) + g) {
+        boxes[i].back().t1 = t;  // halted: the same box one step longer
+        continue;
+      }
+      boxes[i].push_back({p.cwiseMin(q) - g, p.cwiseMax(q) + g, t, t});
+    }
+    const Vec2& last = line.at(steps > 0 ? steps - 1 : 0);
+    boxes[i].push_back({last - g, last + g, static_cast<double>(steps > 0 ? steps - 1 : 0),
+                        static_cast<double>(longest)});
+  }
+  return nearPairs(boxes, kCell, kSlot);
 }
 
 }  // namespace
@@ -166,21 +215,21 @@ TeamPlan coordinateTeam(const std::vector<RobotTrack>& tracks, const Coordinatio
       }
     }
     // groups whose schedules meet are merged (unless one of them found no schedule at all:
-    // then merging cannot help and the meeting is left to the caller)
+    // then merging cannot help and the meeting is left to the caller); only robots near each
+    // other at the same step can meet (spatial hashing), the others are not paired at all
     bool merged = false;
-    for (std::size_t a = 0; a < tracks.size(); ++a)
-      for (std::size_t b = a + 1; b < tracks.size(); ++b) {
-        if (groupIndex[a] == groupIndex[b]) continue;
-        if (!plan.groups[groupIndex[a]].profile.profile.found ||
-            !plan.groups[groupIndex[b]].profile.profile.found)
-          continue;
-        if (!meet(timelines[a], timelines[b], weights.safetyMargin)) continue;
-        CollisionFinding link;
-        link.robotA = std::min(tracks[a].robot, tracks[b].robot);
-        link.robotB = std::max(tracks[a].robot, tracks[b].robot);
-        links.push_back(link);
-        merged = true;
-      }
+    for (const auto& [a, b] : meetingCandidates(timelines, weights.safetyMargin)) {
+      if (groupIndex[a] == groupIndex[b]) continue;
+      if (!plan.groups[groupIndex[a]].profile.profile.found ||
+          !plan.groups[groupIndex[b]].profile.profile.found)
+        continue;
+      if (!meet(timelines[a], timelines[b], weights.safetyMargin)) continue;
+      CollisionFinding link;
+      link.robotA = std::min(tracks[a].robot, tracks[b].robot);
+      link.robotB = std::max(tracks[a].robot, tracks[b].robot);
+      links.push_back(link);
+      merged = true;
+    }
     if (!merged) return plan;
     ++plan.merges;
   }

@@ -147,6 +147,7 @@ void RobotAgent::followPath(const GridPlan& plan, const Vec2& position, double t
   follower_.setPath(waypoints);
   paths_.push_back({time, reason, plan.path, plan.cost, plan.expansions});
   if (mode_ != RobotMode::Arrived) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
+  if (coordination_.strategy == CoordinationSpec::Strategy::None) return;  // nobody listens
   // the timed path: cumulative distance / speed from now (seed step 2)
   PathMessage message;
   message.speed = spec_.speed;
@@ -162,10 +163,10 @@ void RobotAgent::followPath(const GridPlan& plan, const Vec2& position, double t
 
 void RobotAgent::receive(MessageBus& bus) {
   for (Envelope& e : bus.receive(id_)) {
-    if (auto* path = std::get_if<PathMessage>(&e.body)) {
-      othersPaths_[e.sender] = std::move(*path);
-    } else if (auto* proposal = std::get_if<ProposalMessage>(&e.body)) {
-      proposals_[e.sender] = std::move(*proposal);
+    if (const auto* path = std::get_if<PathMessage>(e.body.get())) {
+      othersPaths_[e.sender] = std::shared_ptr<const PathMessage>(e.body, path);  // shared
+    } else if (const auto* proposal = std::get_if<ProposalMessage>(e.body.get())) {
+      proposals_[e.sender] = std::shared_ptr<const ProposalMessage>(e.body, proposal);
     }
   }
 }
@@ -202,7 +203,8 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
   }
   repairedNow_ = repairedSinceRound_;
   repairedSinceRound_ = false;
-  bus.broadcast(id_, time, std::move(message));
+  const std::shared_ptr<const MessageBody> sent = bus.broadcast(id_, time, std::move(message));
+  ownPath_ = std::shared_ptr<const PathMessage>(sent, &std::get<PathMessage>(*sent));
 }
 
 TimedPath RobotAgent::scheduleFrom(const Vec2& position, double time) const {
@@ -264,65 +266,114 @@ std::pair<Cell, int> RobotAgent::spaceTimeAnchor(const Vec2& position) const {
   return anchor(position);
 }
 
-std::vector<RobotTrack> RobotAgent::tracks(const Vec2& position) const {
-  // every robot's remaining path as a track: its own from memory, the others' from messages
-  std::vector<RobotTrack> out;
+std::shared_ptr<const std::vector<RobotTrack>> RobotAgent::tracks() {
+  // every robot's remaining path as a track: its own as it broadcast it this round (its
+  // remaining path from where it stands), the others' from their messages; the key is the
+  // identity of those immutable payloads, the same for every agent that heard them
+  std::vector<std::pair<int, const PathMessage*>> paths;
   const int robots = static_cast<int>(othersPaths_.size()) + 1;
   for (int r = 0; r < robots; ++r) {
     if (r == id_) {
-      out.push_back(makeTrack(id_, remaining(position), spec_.speed, spec_.size, spec_.priority));
+      paths.emplace_back(r, ownPath_.get());
       continue;
     }
     const auto it = othersPaths_.find(r);
-    if (it == othersPaths_.end()) continue;
-    std::vector<Vec2> points;
-    for (const TimedWaypoint& w : it->second.path) points.push_back(w.position);
-    out.push_back(makeTrack(r, points, it->second.speed, it->second.size, it->second.priority));
+    if (it != othersPaths_.end()) paths.emplace_back(r, it->second.get());
   }
-  return out;
+  std::string key;
+  for (const auto& [r, m] : paths) {
+    key.append(reinterpret_cast<const char*>(&r), sizeof r);
+    key.append(reinterpret_cast<const char*>(&m), sizeof m);
+  }
+  return memos().tracks.get(key, [&] {
+    std::vector<RobotTrack> out;
+    for (const auto& [r, m] : paths) {
+      std::vector<Vec2> points;
+      for (const TimedWaypoint& w : m->path) points.push_back(w.position);
+      out.push_back(makeTrack(r, points, m->speed, m->size, m->priority));
+    }
+    return out;
+  });
 }
 
-void RobotAgent::propose(const Vec2& position, double time, const CoordinationSpec& weights,
+void RobotAgent::propose(const Vec2& /*position: its broadcast path starts there*/, double time, const CoordinationSpec& weights,
                          bool full) {
   proposals_.clear();
   spacetimeGroup_.clear();
   split_.reset();
   incremental_ = false;
   wantsFullRound_ = false;
-  roundTracks_ = tracks(position);
-  const std::vector<RobotTrack>& all = roundTracks_;
+  predicted_.reset();
+  roundTracks_ = tracks();
+  const std::vector<RobotTrack>& all = *roundTracks_;
+  // the tracks' memo answer stands for their bytes in the keys below (one answer per content)
+  const std::vector<RobotTrack>* const tracksKey = roundTracks_.get();
   if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
-    // the report's method: waits only; robots of groups without a profile parked
-    predicted_ = findCollisions(all, weights.safetyMargin);
-    std::vector<TeamGroup> blocked;
-    const TeamPlan plan = planWithDeadlocksParked(all, weights, blocked, &groupCache_);
-    proposeWaitsOnly(plan, blocked, all, time);
+    // the report's method: waits only; robots of groups without a profile parked; every
+    // agent asks it of the same tracks: computed once
+    const std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
+    const std::shared_ptr<const VelocityPlan> velocity = memos().velocity.get(key, [&] {
+      VelocityPlan v;
+      v.predicted = findCollisions(all, weights.safetyMargin);
+      GroupCache cache;
+      v.plan = planWithDeadlocksParked(all, weights, v.blocked, &cache);
+      return v;
+    });
+    predicted_ =
+        std::shared_ptr<const std::vector<CollisionFinding>>(velocity, &velocity->predicted);
+    proposeWaitsOnly(velocity->plan, velocity->blocked, roundTracks_, time);
     return;
   }
   if (!full && proposeRepaired(all, time, weights)) return;
   // every agent splits the same team from the same messages: computed once
   std::vector<int> immovable;
-  std::string key;
+  std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
   for (const RobotTrack& t : all) {
-    const bool movable = t.robot == id_ ? !stuckForGood() : othersPaths_.at(t.robot).movable;
+    const bool movable = t.robot == id_ ? !stuckForGood() : othersPaths_.at(t.robot)->movable;
     if (!movable) immovable.push_back(t.robot);
     key.push_back(movable ? 'm' : 'i');
-    appendTrackKey(t, key);
   }
   split_ = memos().splits.get(key, [&] { return splitTeam(all, weights, immovable); });
-  predicted_ = split_->diagram.predicted;
+  predicted_ =
+      std::shared_ptr<const std::vector<CollisionFinding>>(split_, &split_->diagram.predicted);
   spacetimeGroup_ = split_->spacetime;
   const bool mine =
       std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
   if (!mine) {
-    proposeWaitsOnly(split_->diagram, {}, all, time);
+    proposeWaitsOnly(split_->diagram, {}, roundTracks_, time);
     return;
   }
   proposeSpaceTime(all, time, weights);
 }
 
+void RobotAgent::takeGroupTracks(const std::shared_ptr<const std::vector<RobotTrack>>& all,
+                                 const std::vector<int>& group) {
+  groupSource_ = all;
+  groupIndex_.clear();
+  // tracks are in ascending robot order (tracks()): found by bisection
+  const auto byRobot = [](const RobotTrack& t, int r) { return t.robot < r; };
+  for (int r : group) {
+    const auto it = std::lower_bound(all->begin(), all->end(), r, byRobot);
+    if (it != all->end() && it->robot == r)
+      groupIndex_.push_back(static_cast<std::size_t>(it - all->begin()));
+    else  // not in order: the first track of that robot, as a scan finds it
+      for (std::size_t k = 0; k < all->size(); ++k)
+        if ((*all)[k].robot == r) {
+          groupIndex_.push_back(k);
+          break;
+        }
+  }
+}
+
+std::vector<RobotTrack> RobotAgent::groupTracks() const {
+  std::vector<RobotTrack> out;
+  for (std::size_t k = 0; k < groupIndex_.size(); ++k) out.push_back(groupTrack(k));
+  return out;
+}
+
 void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGroup>& blocked,
-                                  const std::vector<RobotTrack>& all, double time) {
+                                  const std::shared_ptr<const std::vector<RobotTrack>>& all,
+                                  double time) {
   ProposalMessage proposal;
   deadlocked_ = false;
   blockedGroup_.clear();
@@ -337,12 +388,10 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
   const TeamGroup* mine = plan.groupOf(id_);
   proposal.startTime = time;
   proposal.stepSeconds = plan.stepSeconds;
-  groupTracks_.clear();
+  groupIndex_.clear();
   if (mine != nullptr && mine->robots.size() > 1) {
     proposal.group = mine->robots;
-    for (int r : mine->robots)
-      for (const RobotTrack& t : all)
-        if (t.robot == r) groupTracks_.push_back(t);
+    takeGroupTracks(all, mine->robots);
     proposal.found = mine->profile.profile.found;
     proposal.performanceIndex = mine->profile.profile.performanceIndex;
     proposal.haltedSteps = mine->profile.profile.haltedSteps;
@@ -359,7 +408,7 @@ void RobotAgent::proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGr
     if (mine != nullptr) proposal.performanceIndex = mine->profile.profile.performanceIndex;
   }
   ownProposal_ = proposal;
-  proposals_[id_] = proposal;
+  proposals_[id_] = std::make_shared<const ProposalMessage>(proposal);
 }
 
 bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time,
@@ -371,20 +420,20 @@ bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time
   std::vector<TimedPath> kept;
   for (const RobotTrack& t : all) {
     const bool mine = t.robot == id_;
-    const bool did = mine ? repairedNow_ : othersPaths_.at(t.robot).repaired;
-    const bool planned = mine ? onSchedule_ : othersPaths_.at(t.robot).onSchedule;
+    const bool did = mine ? repairedNow_ : othersPaths_.at(t.robot)->repaired;
+    const bool planned = mine ? onSchedule_ : othersPaths_.at(t.robot)->onSchedule;
     if (did && !planned) return false;
-    const bool movable = mine ? !stuckForGood() : othersPaths_.at(t.robot).movable;
+    const bool movable = mine ? !stuckForGood() : othersPaths_.at(t.robot)->movable;
     if (did && movable)
       repaired.push_back(t.robot);
     else
       kept.push_back(mine ? scheduleFrom(t.points.front(), time)
-                          : othersPaths_.at(t.robot).schedule);
+                          : othersPaths_.at(t.robot)->schedule);
   }
   if (repaired.empty() || kept.empty()) return false;
   incremental_ = true;
   spacetimeGroup_ = repaired;
-  predicted_.clear();
+  predicted_.reset();
   proposeSpaceTime(all, time, weights, &kept);
   return true;
 }
@@ -398,15 +447,12 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   proposal.startTime = time;
   proposal.method = PlanMethod::SpaceTime;
   deadlocked_ = false;
-  groupTracks_.clear();
-  for (int r : group)
-    for (const RobotTrack& t : all)
-      if (t.robot == r) groupTracks_.push_back(t);
+  takeGroupTracks(roundTracks_, group);
   const auto rank = static_cast<int>(std::find(group.begin(), group.end(), id_) - group.begin());
   if (rank >= weights.proposers) {
     proposal.abstained = true;  // enough agents propose for this group
     ownProposal_ = proposal;
-    proposals_[id_] = proposal;
+    proposals_[id_] = std::make_shared<const ProposalMessage>(proposal);
     return;
   }
   // the robots to plan, as their messages (and its own memory) describe them
@@ -415,7 +461,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   for (int r : group) {
     SpaceTimeRobot robot;
     robot.robot = r;
-    const RobotTrack& track = groupTracks_[robots.size()];
+    const RobotTrack& track = groupTrack(robots.size());
     robot.position = track.points.front();
     robot.speed = track.speed;
     robot.size = track.size;
@@ -426,7 +472,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
       robot.heading = heading;
       robot.model = planner_->costToGo();
     } else {
-      const PathMessage& m = othersPaths_.at(r);
+      const PathMessage& m = *othersPaths_.at(r);
       robot.anchor = m.anchor;
       robot.heading = m.heading;
       robot.model = m.model;
@@ -477,9 +523,8 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
       for (const TeamGroup& g : diagram.groups)
         for (std::size_t k = 0; k < g.robots.size(); ++k)
           if (g.robots[k] == r)
-            waits.push_back(timedPathOf(groupTracks_[waits.size()],
-                                        g.profile.profile.haltedSteps[k], time,
-                                        diagram.stepSeconds));
+            waits.push_back(timedPathOf(groupTrack(waits.size()), g.profile.profile.haltedSteps[k],
+                                        time, diagram.stepSeconds));
     const double j = scheduleCostOf(waits, priorities, weights);
     if (j < best) {
       best = j;
@@ -494,7 +539,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   }
   proposal.performanceIndex = proposal.found ? best : 0.0;
   ownProposal_ = proposal;
-  proposals_[id_] = proposal;
+  proposals_[id_] = std::make_shared<const ProposalMessage>(proposal);
 }
 
 void RobotAgent::sendProposal(MessageBus& bus) {
@@ -503,18 +548,21 @@ void RobotAgent::sendProposal(MessageBus& bus) {
 
 double RobotAgent::adopt() {
   heard_.clear();
-  for (const auto& [sender, p] : proposals_)
+  for (const auto& [sender, shared] : proposals_) {
+    const ProposalMessage& p = *shared;
     if (p.group == ownProposal_.group && !p.abstained && p.group.size() > 1)
       heard_.push_back({sender, p.found, p.performanceIndex, p.method, p.ordersTried});
+  }
   const bool inSpaceTime =
       std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_) != spacetimeGroup_.end();
   // the space-time group's proposals (every agent heard them): minimum J, ties lowest proposer
-  const ProposalMessage* bestSpaceTime = nullptr;
+  std::shared_ptr<const ProposalMessage> bestSpaceTime;
   if (!spacetimeGroup_.empty())
-    for (const auto& [sender, p] : proposals_) {
+    for (const auto& [sender, shared] : proposals_) {
+      const ProposalMessage& p = *shared;
       if (p.group != spacetimeGroup_ || !p.found || p.abstained) continue;
       if (bestSpaceTime == nullptr || p.performanceIndex < bestSpaceTime->performanceIndex)
-        bestSpaceTime = &p;
+        bestSpaceTime = shared;
     }
   if (incremental_) {
     // only the robots that repaired were planned; the others keep what they do
@@ -523,57 +571,59 @@ double RobotAgent::adopt() {
       return 0.0;
     }
     if (inSpaceTime) {
-      adopted_ = *bestSpaceTime;
+      adopted_ = bestSpaceTime;
       const auto k = static_cast<std::size_t>(
-          std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
-      followSchedule(adopted_.schedules[k], "spacetime");
+          std::find(adopted_->group.begin(), adopted_->group.end(), id_) - adopted_->group.begin());
+      followSchedule(adopted_->schedules[k], "spacetime");
       if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
       deadlocked_ = false;
-      return adopted_.group.front() == id_ ? adopted_.performanceIndex : 0.0;
+      return adopted_->group.front() == id_ ? adopted_->performanceIndex : 0.0;
     }
     return 0.0;
   }
   if (!spacetimeGroup_.empty() && bestSpaceTime == nullptr) {
     adoptFallback(coordination_);
   } else if (inSpaceTime) {
-    adopted_ = *bestSpaceTime;
+    adopted_ = bestSpaceTime;
     const auto k = static_cast<std::size_t>(
-        std::find(adopted_.group.begin(), adopted_.group.end(), id_) - adopted_.group.begin());
-    followSchedule(adopted_.schedules[k],
-                   adopted_.method == PlanMethod::Diagram ? "waits" : "spacetime");
+        std::find(adopted_->group.begin(), adopted_->group.end(), id_) - adopted_->group.begin());
+    followSchedule(adopted_->schedules[k],
+                   adopted_->method == PlanMethod::Diagram ? "waits" : "spacetime");
     if (mode_ == RobotMode::Deadlocked) mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
     deadlocked_ = false;
   } else {
     // minimum J over the proposals for its own group; ties: the lowest proposer id (map order)
-    const ProposalMessage* best = nullptr;
-    for (const auto& [sender, p] : proposals_) {
+    std::shared_ptr<const ProposalMessage> best;
+    for (const auto& [sender, shared] : proposals_) {
+      const ProposalMessage& p = *shared;
       if (p.group != ownProposal_.group || !p.found) continue;
-      if (best == nullptr || p.performanceIndex < best->performanceIndex) best = &p;
+      if (best == nullptr || p.performanceIndex < best->performanceIndex) best = shared;
     }
     adoptWaitsOnly(best);
   }
   // the team's J counts each group once (by its lowest id); a robot alone adds its path's cost
-  return !adopted_.group.empty() && adopted_.group.front() == id_ && adopted_.found
-             ? adopted_.performanceIndex
+  return !adopted_->group.empty() && adopted_->group.front() == id_ && adopted_->found
+             ? adopted_->performanceIndex
              : 0.0;
 }
 
-void RobotAgent::adoptWaitsOnly(const ProposalMessage* best) {
+void RobotAgent::adoptWaitsOnly(std::shared_ptr<const ProposalMessage> best) {
   plannedHalts_.clear();
   onSchedule_ = false;
   holds_.clear();
-  adopted_ = best != nullptr ? *best : ownProposal_;
+  adopted_ = best != nullptr ? best : std::make_shared<const ProposalMessage>(ownProposal_);
   if (deadlocked_ && (mode_ == RobotMode::Moving || mode_ == RobotMode::Halted)) {
     mode_ = RobotMode::Deadlocked;  // halted until a later round finds it a way
   } else if (!deadlocked_ && mode_ == RobotMode::Deadlocked) {
     mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
   }
-  const auto me = std::find(adopted_.group.begin(), adopted_.group.end(), id_);
-  if (best != nullptr && adopted_.group.size() > 1 && me != adopted_.group.end()) {
-    const auto& steps = adopted_.haltedSteps[static_cast<std::size_t>(me - adopted_.group.begin())];
+  const auto me = std::find(adopted_->group.begin(), adopted_->group.end(), id_);
+  if (best != nullptr && adopted_->group.size() > 1 && me != adopted_->group.end()) {
+    const auto& steps =
+        adopted_->haltedSteps[static_cast<std::size_t>(me - adopted_->group.begin())];
     for (int m : steps) {
-      const double from = adopted_.startTime + m * adopted_.stepSeconds;
-      const double to = from + adopted_.stepSeconds;
+      const double from = adopted_->startTime + m * adopted_->stepSeconds;
+      const double to = from + adopted_->stepSeconds;
       if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < 1e-9)
         plannedHalts_.back().second = to;  // consecutive halted moves form one halt
       else
@@ -590,8 +640,8 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   const auto put = [&key](const auto& value) {
     key.append(reinterpret_cast<const char*>(&value), sizeof value);
   };
-  for (const RobotTrack& t : roundTracks_) {
-    const PathMessage* m = t.robot == id_ ? nullptr : &othersPaths_.at(t.robot);
+  for (const RobotTrack& t : *roundTracks_) {
+    const PathMessage* m = t.robot == id_ ? nullptr : othersPaths_.at(t.robot).get();
     const bool movable = m == nullptr ? !stuckForGood() : m->movable;
     const std::shared_ptr<const CostToGo> model =
         m == nullptr ? (movable ? planner_->costToGo() : nullptr) : m->model;
@@ -635,21 +685,22 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   for (const FallbackRobot& r : robots) adopted.group.push_back(r.robot);
   if (plan->found) {
     std::vector<double> priorities;
-    for (const RobotTrack& t : roundTracks_)
+    for (const RobotTrack& t : *roundTracks_)
       for (const FallbackRobot& r : robots)
         if (r.robot == t.robot) priorities.push_back(t.priority);
     adopted.performanceIndex = scheduleCostOf(plan->paths, priorities, weights);
     adopted.schedules = plan->paths;
     for (std::size_t k = 0; k < robots.size(); ++k)
       if (robots[k].robot == id_) {
-        adopted_ = adopted;
+        adopted_ = std::make_shared<const ProposalMessage>(adopted);
         followSchedule(plan->paths[k], "fallback");
         if (mode_ == RobotMode::Deadlocked)
           mode_ = follower_.done() ? doneMode() : RobotMode::Moving;
         deadlocked_ = false;
         return;
       }
-    adopted_ = adopted;  // it stands still for good; nothing to follow
+    adopted_ = std::make_shared<const ProposalMessage>(
+        adopted);  // it stands still for good; nothing to follow
     return;
   }
   // no plan exists for the group: it halts where it stands; the others wait around it
@@ -663,14 +714,15 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
     adopted.method = PlanMethod::Fallback;
     adopted.reason = plan->reason;
     adopted.deadlocked = true;
-    adopted_ = adopted;
+    adopted_ = std::make_shared<const ProposalMessage>(adopted);
     plannedHalts_.clear();
     holds_.clear();
     onSchedule_ = false;
     if (mode_ == RobotMode::Moving || mode_ == RobotMode::Halted) mode_ = RobotMode::Deadlocked;
     return;
   }
-  std::vector<RobotTrack> parkedTracks = roundTracks_;
+  auto parkedShared = std::make_shared<std::vector<RobotTrack>>(*roundTracks_);
+  std::vector<RobotTrack>& parkedTracks = *parkedShared;
   for (RobotTrack& t : parkedTracks)
     if (std::find(spacetimeGroup_.begin(), spacetimeGroup_.end(), t.robot) != spacetimeGroup_.end())
       t = makeTrack(t.robot, {t.points.front()}, t.speed, t.size, t.priority);
@@ -678,8 +730,8 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
     std::vector<TeamGroup> blockedGroups;
     return planWithDeadlocksParked(parkedTracks, weights, blockedGroups, nullptr);
   });
-  proposeWaitsOnly(*parked, {}, parkedTracks, start);
-  adoptWaitsOnly(&ownProposal_);
+  proposeWaitsOnly(*parked, {}, parkedShared, start);
+  adoptWaitsOnly(std::make_shared<const ProposalMessage>(ownProposal_));
 }
 
 void RobotAgent::followSchedule(const TimedPath& schedule, const char* reason) {

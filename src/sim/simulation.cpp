@@ -65,7 +65,7 @@ unsigned defaultWorkerThreads() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
+Simulation::Simulation(const WorldSpec& world, unsigned workerThreads, bool shareAnswers)
     : world_(world),
       physics_(std::make_unique<PhysicsWorld>(world_)),
       probe_(std::make_unique<PhysicsProbe>(*physics_)),
@@ -83,7 +83,7 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
   haltStart_.assign(world_.robots.size(), -1.0);
   for (std::size_t i = 0; i < world_.robots.size(); ++i) {
     agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_));
-    agents_.back()->setMemos(&memos_);
+    if (shareAnswers) agents_.back()->setMemos(&memos_);
     RobotSummary r;
     r.name = world_.robots[i].name;
     summary_.robots.push_back(r);
@@ -117,6 +117,8 @@ bool Simulation::sense(bool force) {
 }
 
 void Simulation::coordinate() {
+  // strategy none: every robot follows its own D* path; nothing is coordinated or recorded
+  if (world_.coordination.strategy == CoordinationSpec::Strategy::None) return;
   const AddElapsed timer(thinking_.coordinate);
   const double now = time();
   std::vector<Vec2> positions;

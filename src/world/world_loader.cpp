@@ -17,6 +17,7 @@
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/physics_substeps.hpp"
+#include "fleet/world/random_scenario.hpp"
 #include "fleet/world/text_rules.hpp"
 #include "world/yaml_reader.hpp"
 
@@ -474,10 +475,40 @@ void checkCoordinationAxes(const WorldSpec& spec, const std::vector<RobotFields>
 }
 
 // scenario: {movingai, agents, offset}: the robots are rows of a MovingAI .scen on the map
+// scenario: {random: {agents, seed, min_distance}}: seeded random tasks on the map
+void readRandomScenario(const FieldNode& node, WorldSpec& spec) {
+  const MapReader r(node, {"agents", "seed", "min_distance"});
+  RandomScenarioRequest request;
+  const FieldNode agentsNode = r.required("agents");
+  request.agents = agentsNode.asInt(1, static_cast<int>(kMaxRobots));
+  request.seed = static_cast<std::uint64_t>(r.integer("seed", 0, 0, kMaxCount));
+  request.minDistance = r.number("min_distance", 0.0, NumberRange::nonNegative(2.0 * kMaxGridSide));
+  std::vector<Cell> avoid;
+  for (const ObstacleSpec& o : spec.hiddenObstacles)
+    avoid.insert(avoid.end(), o.cells.begin(), o.cells.end());
+  for (const DropEvent& e : spec.events)
+    avoid.insert(avoid.end(), e.obstacle.cells.begin(), e.obstacle.cells.end());
+  RandomScenarioResult drawn = drawRandomScenario(spec.blocked, avoid, request);
+  if (drawn.problem) {
+    if (drawn.tooFewCells) agentsNode.fail(*drawn.problem);
+    r.find("min_distance")
+        .value_or(node)
+        .failAs(childPath(node.path(), "min_distance"), *drawn.problem);
+  }
+  spec.robots = std::move(drawn.robots);
+}
+
 void readScenario(const FieldNode& node, const MapReader& top, const std::string& worldPath,
                   WorldSpec& spec) {
-  const MapReader s(node, {"movingai", "agents", "offset"});
   if (top.has("robots")) node.fail("give either \"robots\" or \"scenario\", not both");
+  if (const MapReader s(node, {"random", "movingai", "agents", "offset"}); s.has("random")) {
+    for (const char* other : {"movingai", "agents", "offset"})
+      if (const std::optional<FieldNode> f = s.find(other))
+        f->fail("give either \"random\" or a MovingAI .scen (\"movingai\"), not both");
+    readRandomScenario(s.required("random"), spec);
+    return;
+  }
+  const MapReader s(node, {"movingai", "agents", "offset"});
   if (spec.mapPath.empty()) node.fail("needs a MovingAI map: give map: {movingai: FILE.map} too");
   const FieldNode file = s.required("movingai");
   const std::string given = file.asString();
@@ -532,8 +563,10 @@ void readCoordination(const FieldNode& node, CoordinationSpec& c) {
       c.strategy = CoordinationSpec::Strategy::VelocityOnly;
     } else if (name == "detour") {
       c.strategy = CoordinationSpec::Strategy::DetourOnly;
+    } else if (name == "none") {
+      c.strategy = CoordinationSpec::Strategy::None;
     } else {
-      s->fail("expected one of combined, velocity, detour, got '" + name + "'");
+      s->fail("expected one of combined, velocity, detour, none, got '" + name + "'");
     }
   }
   c.waitBound = m.number("wait_bound", c.waitBound, NumberRange::nonNegative(kMaxWeight));

@@ -18,7 +18,7 @@ PathMessage tagged(double tag) {
 }
 
 double tagOf(const Envelope& e) {
-  return std::get<PathMessage>(e.body).path.front().time;
+  return std::get<PathMessage>(*e.body).path.front().time;
 }
 
 TEST(MessageBus, EveryOtherAgentReceivesEachMessageOnceInSendOrder) {
@@ -40,7 +40,7 @@ TEST(MessageBus, EveryOtherAgentReceivesEachMessageOnceInSendOrder) {
       EXPECT_EQ(tagOf(in[i]), static_cast<double>(i + 1));
     }
     EXPECT_EQ(in[2].sentAt, 0.75);
-    EXPECT_EQ(std::get<PathMessage>(in[0].body).speed, 1.0);  // payload intact for all
+    EXPECT_EQ(std::get<PathMessage>(*in[0].body).speed, 1.0);  // payload intact for all
   }
   EXPECT_EQ(bus.sent(), 3u);
 }

@@ -357,6 +357,57 @@ TEST(CollisionCheck, DeterministicAndIndependentOfTrackOrder) {
   }
 }
 
+// spatial hashing (nearPairs) must find every collision of a large team: the same findings
+// as checking every pair, on random walks over a 40 x 40 floor with parked robots among them
+TEST(CollisionCheck, LargeTeamsFindWhatEveryPairFinds) {
+  std::mt19937 rng(15);
+  std::uniform_int_distribution<int> cell(0, 39);
+  std::uniform_int_distribution<int> step(-1, 1);
+  std::uniform_int_distribution<int> length(0, 60);
+  std::uniform_real_distribution<double> speed(0.3, 2.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<RobotTrack> tracks;
+    for (int r = 0; r < 60; ++r) {
+      std::vector<Vec2> pts{Vec2(cell(rng), cell(rng))};
+      const int n = r % 7 == 0 ? 0 : length(rng);  // some never move
+      while (static_cast<int>(pts.size()) <= n) {
+        const Vec2 p = pts.back() + Vec2(step(rng), step(rng));
+        if (p.x() < 0 || p.y() < 0 || p.x() > 39 || p.y() > 39) continue;
+        pts.push_back(p);
+      }
+      if (r % 11 == 0) pts.push_back(pts.back() + Vec2(12, 0));  // a long straight segment
+      tracks.push_back(makeTrack(r, pts, speed(rng), r % 5 == 0 ? 1.6 : 0.8));
+    }
+    std::vector<CollisionFinding> every;
+    for (std::size_t i = 0; i < tracks.size(); ++i)
+      for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+        const auto pair = findPairCollisions(tracks[i], tracks[j], 0.1);
+        every.insert(every.end(), pair.begin(), pair.end());
+      }
+    const std::vector<CollisionFinding> hashed = findCollisions(tracks, 0.1);
+    ASSERT_EQ(hashed.size(), every.size()) << "trial " << trial;
+    ASSERT_GT(hashed.size(), 10u);
+    for (std::size_t k = 0; k < hashed.size(); ++k) {
+      EXPECT_EQ(hashed[k].robotA, every[k].robotA);
+      EXPECT_EQ(hashed[k].robotB, every[k].robotB);
+      EXPECT_EQ(hashed[k].start, every[k].start);
+      EXPECT_EQ(hashed[k].end, every[k].end);
+      EXPECT_EQ(hashed[k].place, every[k].place);
+    }
+  }
+}
+
+TEST(CollisionCheck, NearPairsPairsOnlyBoxesThatShareABucket) {
+  // 0 and 1 overlap in space and time; 2 is there later; 3 is far away
+  const std::vector<std::vector<SweptBox>> boxes{{{Vec2(0, 0), Vec2(1, 1), 0.0, 1.0}},
+                                                 {{Vec2(0.5, 0.5), Vec2(2, 2), 0.5, 2.0}},
+                                                 {{Vec2(0, 0), Vec2(1, 1), 50.0, 60.0}},
+                                                 {{Vec2(100, 100), Vec2(101, 101), 0.0, 60.0}}};
+  const auto pairs = nearPairs(boxes, 4.0, 4.0);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], std::make_pair(std::size_t{0}, std::size_t{1}));
+}
+
 TEST(CollisionCheck, ThirtyWaypointPairTakesMicroseconds) {
   // two 30-waypoint zigzags through the same corridor, several overlap windows
   std::vector<Vec2> pa, pb;

@@ -308,7 +308,7 @@ TEST(Simulation, AgentsHearEachOthersPaths) {
   const auto& heard = sim.agents()[0]->othersPaths();
   ASSERT_EQ(heard.count(1), 1u);
   EXPECT_EQ(sim.agents()[1]->othersPaths().count(0), 1u);
-  const PathMessage& stella = heard.at(1);
+  const PathMessage& stella = *heard.at(1);
   EXPECT_DOUBLE_EQ(stella.path.front().time, 0.0);
   EXPECT_NEAR(stella.path.back().time, 20.0, 1e-9);  // 20 diagonal steps at sqrt(2) cells/s
 }

@@ -5,6 +5,7 @@ fleet_test(world_test
 fleet_test(fuzz_regression_test SOURCES fuzz_regression_test.cpp DEPS fleet::world fleet::render)
 fleet_test(hostile_input_test SOURCES hostile_input_test.cpp DEPS fleet::world)
 fleet_test(movingai_scenario_test SOURCES movingai_scenario_test.cpp DEPS fleet::world)
+fleet_test(random_scenario_test SOURCES random_scenario_test.cpp DEPS fleet::world)
 fleet_test(world_limits_test
   SOURCES world_limits_test.cpp input_file_test.cpp text_rules_test.cpp footprint_test.cpp
   DEPS fleet::world)

@@ -295,7 +295,7 @@ TEST(WorldErrors, NonPositiveValues) {
 TEST(WorldErrors, CoordinationStrategyAndLimits) {
   EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {strategy: wait}\n")),
             "inline.yaml:4:26: coordination.strategy: expected one of combined, velocity, detour, "
-            "got 'wait'");
+            "none, got 'wait'");
   EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {max_exact_robots: 9}\n")),
             "inline.yaml:4:34: coordination.max_exact_robots: must be an integer in 1..8, found 9");
   EXPECT_EQ(errorOf(withRobot(kJay, "coordination: {wait_bound: -1}\n")),

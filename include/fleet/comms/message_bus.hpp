@@ -67,7 +67,9 @@ struct Envelope {
   int sender = 0;              ///< robot id
   double sentAt = 0.0;         ///< simulated seconds
   std::uint64_t sequence = 0;  ///< global send order (ties broken deterministically)
-  MessageBody body;            ///< the payload
+  /// The payload, immutable and shared by every receiver (a broadcast is not copied per
+  /// receiver: a thousand robots hearing a thousand paths hold each path once).
+  std::shared_ptr<const MessageBody> body;
 };
 
 /// A reliable broadcast bus: every message reaches every other agent, in send order, at the
@@ -76,8 +78,9 @@ class MessageBus {
  public:
   /// A bus for `agents` agents (ids 0..agents-1).
   explicit MessageBus(int agents);
-  /// Queues a message from `sender` for every other agent.
-  void broadcast(int sender, double time, MessageBody body);
+  /// Queues a message from `sender` for every other agent; returns the shared payload (what
+  /// every receiver will hold).
+  std::shared_ptr<const MessageBody> broadcast(int sender, double time, MessageBody body);
   /// Makes everything broadcast so far deliverable (called once per step by the loop).
   void flush();
   /// Takes the delivered messages addressed to `receiver`, in send order.

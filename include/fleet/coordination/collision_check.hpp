@@ -4,6 +4,8 @@
 // without halting from t = 0 at their fixed speeds, footprints as squares, exact on continuous
 // positions.
 
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "fleet/coordination/track.hpp"
@@ -46,6 +48,21 @@ std::vector<CollisionFinding> findPairCollisions(const RobotTrack& a, const Robo
 /// groups of one.
 std::vector<std::vector<int>> conflictGroups(int robotCount,
                                              const std::vector<CollisionFinding>& findings);
+
+/// A box of space (cells) over a window of time (any unit) that an item stays inside.
+struct SweptBox {
+  Vec2 lo;          ///< lower corner
+  Vec2 hi;          ///< upper corner
+  double t0 = 0.0;  ///< window start
+  double t1 = 0.0;  ///< window end (finite)
+};
+
+/// Spatial hashing for the conflict search: the pairs (i < j, ascending) of items whose boxes
+/// (boxes[i], closed) share a bucket of `cell` x `cell` cells and `slot` time units. Every
+/// pair with two boxes that intersect in space and time is among them (callers check the
+/// candidates exactly): items far apart in space or time are never paired.
+std::vector<std::pair<std::size_t, std::size_t>> nearPairs(
+    const std::vector<std::vector<SweptBox>>& boxes, double cell, double slot);
 
 /// Human-readable name of a kind (`vertex`, `swap`, `footprint`).
 const char* toString(CollisionFinding::Kind kind);

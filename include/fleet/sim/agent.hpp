@@ -51,15 +51,28 @@ struct PathRecord {
   std::uint64_t expansions = 0;  ///< D* expansions spent making it
 };
 
+/// The waits-only team plan of strategy `velocity` (robots of groups without a profile parked).
+struct VelocityPlan {
+  std::vector<CollisionFinding> predicted;  ///< collisions if nobody waited
+  TeamPlan plan;                            ///< planWithDeadlocksParked of every track
+  std::vector<TeamGroup> blocked;           ///< the groups that had no profile
+};
+
 /// Answers every agent computes from the same messages, computed once per round (a pure
-/// function of its key: sharing it changes no result, only the work).
+/// function of its key: sharing it changes no result, only the work). Keys are exact: the
+/// bytes of every input, or the identity of the immutable bus payloads the inputs are (one
+/// payload is one content: agents that heard the same messages ask with the same key).
 struct TeamMemos {
-  SharedMemo<TeamSplit> splits;        ///< the waits-only plan and the space-time group
-  SharedMemo<FallbackPlan> fallbacks;  ///< the complete fallback for the whole team
-  SharedMemo<TeamPlan> parked;         ///< the waits-only plan with a deadlocked group parked
+  SharedMemo<std::vector<RobotTrack>> tracks;  ///< every robot's track, from the round's paths
+  SharedMemo<TeamSplit> splits;                ///< the waits-only plan and the space-time group
+  SharedMemo<VelocityPlan> velocity;           ///< strategy velocity's team plan
+  SharedMemo<FallbackPlan> fallbacks;          ///< the complete fallback for the whole team
+  SharedMemo<TeamPlan> parked;  ///< the waits-only plan with a deadlocked group parked
   /// Forgets every answer (at the start of a round).
   void clear() {
+    tracks.clear();
     splits.clear();
+    velocity.clear();
     fallbacks.clear();
     parked.clear();
   }
@@ -124,15 +137,17 @@ class RobotAgent {
   /// Halt intervals (absolute seconds) of the adopted profile.
   const std::vector<std::pair<double, double>>& plannedHalts() const { return plannedHalts_; }
   /// The proposal it adopted last (empty group when it had nobody to coordinate with).
-  const ProposalMessage& adopted() const { return adopted_; }
+  const ProposalMessage& adopted() const { return adopted_ ? *adopted_ : kNoProposal; }
   /// The proposals it heard for its group in the last round (proposer order).
   const std::vector<HeardProposal>& heardProposals() const { return heard_; }
   /// Its own last proposal (for coordination.png/json).
   const ProposalMessage& ownProposal() const { return ownProposal_; }
   /// Collisions its last round predicted if nobody waited (times from that round's start).
-  const std::vector<CollisionFinding>& predictedCollisions() const { return predicted_; }
+  const std::vector<CollisionFinding>& predictedCollisions() const {
+    return predicted_ ? *predicted_ : kNoFindings;
+  }
   /// The tracks of its group in the last round, in group order (what the diagram was built of).
-  const std::vector<RobotTrack>& groupTracks() const { return groupTracks_; }
+  std::vector<RobotTrack> groupTracks() const;
   /// True when its last round left it in a group without a profile, parked.
   bool deadlocked() const { return deadlocked_; }
   /// The group without a profile its last round left it in (empty unless deadlocked()).
@@ -142,7 +157,9 @@ class RobotAgent {
   /// True when its last round re-planned only the robots that repaired.
   bool replannedOnlyRepaired() const { return incremental_; }
   /// Every robot's track in its last round (its own remaining path and what it heard).
-  const std::vector<RobotTrack>& roundTracks() const { return roundTracks_; }
+  const std::vector<RobotTrack>& roundTracks() const {
+    return roundTracks_ ? *roundTracks_ : kNoTracks;
+  }
   /// Its adopted plan from `position` at `time` as a schedule (halts included).
   TimedPath plannedSchedule(const Vec2& position, double time) const {
     return scheduleFrom(position, time);
@@ -150,14 +167,17 @@ class RobotAgent {
 
   /// Current mode.
   RobotMode mode() const { return mode_; }
-  /// Starts a coordination round (forgets the group profiles of the last one).
-  void beginCoordination() { groupCache_.clear(); }
+  /// Starts a coordination round (forgets the answers of the last one it kept itself; a
+  /// shared memo is cleared by its owner).
+  void beginCoordination() { ownMemos_.clear(); }
   /// Every path it adopted, oldest first.
   const std::vector<PathRecord>& paths() const { return paths_; }
   /// Its belief map (1 = blocked).
   const Grid<std::uint8_t>& belief() const { return belief_; }
-  /// The latest path each other robot broadcast, by sender id.
-  const std::map<int, PathMessage>& othersPaths() const { return othersPaths_; }
+  /// The latest path each other robot broadcast, by sender id (the bus's shared payloads).
+  const std::map<int, std::shared_ptr<const PathMessage>>& othersPaths() const {
+    return othersPaths_;
+  }
   /// Repairs made after sensed changes.
   int replans() const { return replans_; }
   /// The velocity layer (its progress along the current path).
@@ -177,7 +197,7 @@ class RobotAgent {
   std::pair<Cell, int> spaceTimeAnchor(const Vec2& position) const;
   // waits-only proposal (the report's method) from a team plan
   void proposeWaitsOnly(const TeamPlan& plan, const std::vector<TeamGroup>& blocked,
-                        const std::vector<RobotTrack>& all, double time);
+                        const std::shared_ptr<const std::vector<RobotTrack>>& all, double time);
   // its plan from `time` on as a schedule (path at its speed, halts included)
   TimedPath scheduleFrom(const Vec2& position, double time) const;
   // after repairs: re-plans only the robots that repaired, among the others' schedules
@@ -192,10 +212,11 @@ class RobotAgent {
   // follows a schedule: its positions as the path, its halts as holds
   void followSchedule(const TimedPath& schedule, const char* reason);
   // the adopted waits-only profile of its group turned into halt intervals
-  void adoptWaitsOnly(const ProposalMessage* best);
+  void adoptWaitsOnly(std::shared_ptr<const ProposalMessage> best);
   TeamMemos& memos() { return memos_ != nullptr ? *memos_ : ownMemos_; }
-  // every robot's remaining path as a track
-  std::vector<RobotTrack> tracks(const Vec2& position) const;
+  // every robot's remaining path as a track, from the paths of this round (its own included,
+  // as it broadcast it): a memo keyed by the payloads
+  std::shared_ptr<const std::vector<RobotTrack>> tracks();
   // adopts a planned path: follower from `position`, record, broadcast
   // the path still ahead (just `position` once arrived or stuck)
   std::vector<Vec2> remaining(const Vec2& position) const;
@@ -215,24 +236,35 @@ class RobotAgent {
   RobotMode mode_ = RobotMode::Moving;
   bool atGoal_ = false;  // its centre was within kArrivalTolerance of the goal (settle())
   std::vector<PathRecord> paths_;
-  std::map<int, PathMessage> othersPaths_;
-  std::map<int, ProposalMessage> proposals_;  // by proposer, from the current round
+  std::map<int, std::shared_ptr<const PathMessage>> othersPaths_;
+  // by proposer, from the current round (the bus's shared payloads)
+  std::map<int, std::shared_ptr<const ProposalMessage>> proposals_;
   ProposalMessage ownProposal_;
-  std::vector<RobotTrack> groupTracks_;
-  std::vector<CollisionFinding> predicted_;
-  ProposalMessage adopted_;
+  // its group's tracks of the last round: indices into the tracks they were taken from (the
+  // round's, shared with every agent, or the round's with a group parked)
+  std::shared_ptr<const std::vector<RobotTrack>> groupSource_;
+  std::vector<std::size_t> groupIndex_;
+  const RobotTrack& groupTrack(std::size_t k) const { return (*groupSource_)[groupIndex_[k]]; }
+  // points groupSource_/groupIndex_ at the tracks of `group` among `all`
+  void takeGroupTracks(const std::shared_ptr<const std::vector<RobotTrack>>& all,
+                       const std::vector<int>& group);
+  static inline const std::vector<CollisionFinding> kNoFindings{};
+  static inline const std::vector<RobotTrack> kNoTracks{};
+  std::shared_ptr<const std::vector<CollisionFinding>> predicted_;  // a memo's answer
+  static inline const ProposalMessage kNoProposal{};
+  std::shared_ptr<const ProposalMessage> adopted_;  // often a proposal the bus shares
   std::vector<std::pair<double, double>> plannedHalts_;
   int replans_ = 0;
   bool deadlocked_ = false;                 // in a blocked group, parked
   std::vector<int> blockedGroup_;           // that group (for the outputs)
-  mutable GroupCache groupCache_;           // a memo: group profiles of this round, by their tracks
   CoordinationSpec coordination_;           // the world's coordination settings
   double pad_ = 0.0;                        // seconds of slack around others' schedules (execution)
   TeamMemos* memos_ = nullptr;              // shared with the other agents of the run
   TeamMemos ownMemos_;                      // used when nobody shares
   std::shared_ptr<const TeamSplit> split_;  // this round's split of the team
   std::vector<int> spacetimeGroup_;         // robots planned in space-time this round
-  std::vector<RobotTrack> roundTracks_;     // every robot's track this round
+  std::shared_ptr<const std::vector<RobotTrack>> roundTracks_;  // every track this round
+  std::shared_ptr<const PathMessage> ownPath_;  // its remaining path as broadcast this round
   // space-time execution: halt at `s` (cells along the path) until `until` (s)
   struct Hold {
     double s;

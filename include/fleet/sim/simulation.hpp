@@ -53,7 +53,11 @@ class Simulation {
   /// Builds the true world and one agent per robot; every agent plans and broadcasts.
   /// `workerThreads`: threads the agents think on while they coordinate (any number gives
   /// the same results; 1 for runs that are themselves run in parallel).
-  explicit Simulation(const WorldSpec& world, unsigned workerThreads = defaultWorkerThreads());
+  /// `shareAnswers`: agents that ask the same pure question of the same messages get one
+  /// answer from a memo the simulation owns (false: each computes its own; the results are
+  /// the same, only slower — for tests that check exactly that).
+  explicit Simulation(const WorldSpec& world, unsigned workerThreads = defaultWorkerThreads(),
+                      bool shareAnswers = true);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

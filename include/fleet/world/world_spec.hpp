@@ -32,9 +32,10 @@ struct CoordinationSpec {
   double safetyMargin = 0.1;   ///< cells added to each footprint in the collision check
   int maxExactRobots = 4;      ///< larger groups use prioritised coordination
   int maxExpansions = 100000;  ///< an exact search stopped here falls back to prioritised
-  /// How conflicts are resolved: waiting, detouring, or whichever is cheaper.
-  enum class Strategy { Combined, VelocityOnly, DetourOnly };
-  Strategy strategy = Strategy::Combined;  ///< `strategy`: combined | velocity | detour
+  /// How conflicts are resolved: waiting, detouring, whichever is cheaper, or not at all
+  /// (`None`: every robot follows its own D* path; no messages, no coordination rounds).
+  enum class Strategy { Combined, VelocityOnly, DetourOnly, None };
+  Strategy strategy = Strategy::Combined;  ///< `strategy`: combined | velocity | detour | none
   double waitBound = 0.25;  ///< plan in space-time when waits stretch a group's makespan more
   int maxOrders = 32;       ///< `max_orders`: priority orders a space-time proposer tries
   int proposers = 2;        ///< `proposers`: agents per group that propose a space-time plan
