@@ -296,8 +296,8 @@ std::shared_ptr<const std::vector<RobotTrack>> RobotAgent::tracks() {
   });
 }
 
-void RobotAgent::propose(const Vec2& /*position: its broadcast path starts there*/, double time, const CoordinationSpec& weights,
-                         bool full) {
+void RobotAgent::propose(const Vec2& /*position: its broadcast path starts there*/, double time,
+                         const CoordinationSpec& weights, bool full) {
   proposals_.clear();
   spacetimeGroup_.clear();
   split_.reset();
