@@ -7,3 +7,4 @@ scenario: {random: {agents: 1000, seed: 1, min_distance: 100}}
 coordination: {strategy: combined}
 sim: {dt: 0.05, max_time: 600}
 render: {width: 640, height: 640, fps: 2, view: top, labels: false, paths: current}
+expect: {status: ok, all_arrive: true}

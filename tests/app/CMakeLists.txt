@@ -6,6 +6,8 @@ add_dependencies(app_test fleet)
 # every world in worlds/ (each carries an `expect:` block), checked end to end by the binary
 file(GLOB FLEET_CHECKED_WORLDS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.yaml)
 list(SORT FLEET_CHECKED_WORLDS)
+# the scaling worlds (100 and 1000 robots) take minutes: scripts/scaling_benchmark.sh runs them
+list(FILTER FLEET_CHECKED_WORLDS EXCLUDE REGEX "/city[0-9]+\\.yaml$")
 add_test(NAME scenario_expectations
          COMMAND fleet run --check --no-frames ${FLEET_CHECKED_WORLDS}
                  --out ${CMAKE_BINARY_DIR}/scenario_runs

@@ -106,5 +106,21 @@ TEST(RandomScenario, LocatedErrors) {
             std::string::npos);
 }
 
+TEST(RandomScenario, TheCityWorldsLoadTheirTeams) {
+  for (const auto& [name, robots] : {std::pair{"city100", 100u}, std::pair{"city1000", 1000u}}) {
+    SCOPED_TRACE(name);
+    const WorldSpec w = loadWorld(std::string(FLEET_SOURCE_DIR "/worlds/") + name + ".yaml");
+    ASSERT_EQ(w.robots.size(), robots);
+    std::set<Cell> cells;
+    for (const RobotSpec& r : w.robots) {
+      EXPECT_TRUE(cells.insert(r.start).second);
+      EXPECT_TRUE(cells.insert(r.goal).second);
+      EXPECT_EQ(w.blocked[r.start], 0);
+      EXPECT_EQ(w.blocked[r.goal], 0);
+      EXPECT_GE(std::hypot(r.goal.x - r.start.x, r.goal.y - r.start.y), 100.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fleet
