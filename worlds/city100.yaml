@@ -8,4 +8,4 @@ scenario: {random: {agents: 100, seed: 1, min_distance: 100}}
 coordination: {strategy: combined}
 sim: {dt: 0.05, max_time: 600}
 render: {width: 640, height: 640, fps: 2, view: top, labels: false}
-expect: {status: ok, all_arrive: true}
+expect: {status: ok, all_arrive: true, robot_robot_contacts: 0}
