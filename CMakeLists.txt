@@ -59,7 +59,7 @@ fleet_module(world
   DEPS fleet::core)
 target_link_libraries(fleet_world PRIVATE yaml-cpp)
 fleet_module(planning
-  SOURCES src/planning/grid_graph.cpp src/planning/grid_planner.cpp
+  SOURCES src/planning/grid_graph.cpp src/planning/grid_planner.cpp src/planning/prior_maps.cpp
   DEPS fleet::core fleet::world)
 fleet_module(coordination
   SOURCES src/coordination/track.cpp src/coordination/collision_check.cpp

@@ -38,3 +38,9 @@ target_link_libraries(team_bench PRIVATE fleet::sim fleet::world benchmark::benc
 target_compile_definitions(team_bench PRIVATE
   FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 fleet_warnings(team_bench)
+
+add_executable(memory_bench memory_bench.cpp)
+target_link_libraries(memory_bench PRIVATE fleet::sim fleet::world)
+target_compile_definitions(memory_bench PRIVATE
+  FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+fleet_warnings(memory_bench)

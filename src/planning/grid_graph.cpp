@@ -23,15 +23,16 @@ GridGraph::GridGraph(const Grid<std::uint8_t>& blocked, const Grid<double>& elev
   }
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x)
-      flags_[paddedIndex({x, y})] = blocked.at(x, y) ? kBlockedCell : kFreeCell;
+      flags_.mutableAt(paddedIndex({x, y})) = blocked.at(x, y) ? kBlockedCell : kFreeCell;
 
   // elevations matter when slope costs something or a max_slope forbids steep arcs
   const bool slopeLimited = weights_.maxSlope < kInfinity;
   if ((weights_.slope > 0 || slopeLimited) && elevation.size() > 0) {
     assert(elevation.width() == width_ && elevation.height() == height_);
-    elevation_.assign(flags_.size(), 0.0);
+    elevation_ = SharedArray<double>(flags_.size(), 0.0);
     for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) elevation_[paddedIndex({x, y})] = elevation.at(x, y);
+      for (int x = 0; x < width_; ++x)
+        elevation_.mutableAt(paddedIndex({x, y})) = elevation.at(x, y);
   }
   if (weights_.obstacle > 0 && weights_.obstacleRadius > 0) {
     const int reach = static_cast<int>(std::ceil(weights_.obstacleRadius));
@@ -43,9 +44,10 @@ GridGraph::GridGraph(const Grid<std::uint8_t>& blocked, const Grid<double>& elev
       }
     std::stable_sort(clearanceOffsets_.begin(), clearanceOffsets_.end(),
                      [](const Offset& a, const Offset& b) { return a.distance < b.distance; });
-    penalty_.assign(flags_.size(), 0.0);
+    penalty_ = SharedArray<double>(flags_.size(), 0.0);
     for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) penalty_[paddedIndex({x, y})] = computePenalty({x, y});
+      for (int x = 0; x < width_; ++x)
+        penalty_.mutableAt(paddedIndex({x, y})) = computePenalty({x, y});
   }
 }
 
@@ -97,9 +99,8 @@ std::vector<GridGraph::State> GridGraph::setBlocked(std::span<const Cell> cells,
   for (Cell c : cells) {
     assert(contains(c));
     const std::uint8_t flag = blocked ? kBlockedCell : kFreeCell;
-    std::uint8_t& current = flags_[paddedIndex(c)];
-    if (current == flag) continue;
-    current = flag;
+    if (flags_[paddedIndex(c)] == flag) continue;
+    flags_.mutableAt(paddedIndex(c)) = flag;
     changed.push_back(c);
   }
   // heads of changed arcs: the cell (arcs into it) and its neighbours (arcs out of it, and
@@ -123,10 +124,9 @@ std::vector<GridGraph::State> GridGraph::setBlocked(std::span<const Cell> cells,
     window.erase(std::unique(window.begin(), window.end()), window.end());
     for (Cell c : window) {
       if (!contains(c)) continue;
-      double& p = penalty_[paddedIndex(c)];
       const double updated = computePenalty(c);
-      if (updated != p) {
-        p = updated;
+      if (updated != penalty_[paddedIndex(c)]) {
+        penalty_.mutableAt(paddedIndex(c)) = updated;
         affected.push_back(c);
       }
     }
@@ -138,14 +138,13 @@ std::vector<GridGraph::State> GridGraph::setExtraCost(std::span<const Cell> cell
   assert(cost >= 0.0);
   if (extra_.empty()) {
     if (cost == 0.0) return {};
-    extra_.assign(flags_.size(), 0.0);
+    extra_ = SharedArray<double>(flags_.size(), 0.0);
   }
   std::vector<Cell> changed;
   for (Cell c : cells) {
     assert(contains(c));
-    double& e = extra_[paddedIndex(c)];
-    if (e == cost) continue;
-    e = cost;
+    if (extra_[paddedIndex(c)] == cost) continue;
+    extra_.mutableAt(paddedIndex(c)) = cost;
     changed.push_back(c);
   }
   return statesOfCells(changed);

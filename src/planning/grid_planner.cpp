@@ -35,11 +35,8 @@ std::shared_ptr<const CostToGo> GridPlanner::costToGo() {
   if (costToGo_) return costToGo_;
   if (graph_.contains(goal_))
     while (dstar_.minKey() >= 0 && dstar_.minKey() < GridGraph::kInfinity) dstar_.processState();
-  auto snapshot = std::make_shared<CostToGo>(CostToGo{graph_, goal_, {}});
-  snapshot->h.resize(graph_.stateCount(), GridGraph::kInfinity);
-  for (std::size_t s = 0; s < snapshot->h.size(); ++s)
-    snapshot->h[s] = dstar_.h(static_cast<GridGraph::State>(s));
-  costToGo_ = std::move(snapshot);
+  // shares the graph's arrays and the D* pages: copied only when a repair changes them
+  costToGo_ = std::make_shared<CostToGo>(CostToGo{graph_, goal_, dstar_.store().snapshot()});
   return costToGo_;
 }
 

@@ -26,10 +26,17 @@ bool visible(const Vec2& from, Cell c, bool blocked, const WorldProbe& world) {
   return !hit.has_value() || (*hit - from).norm() >= (centre - from).norm() - kHitEps;
 }
 
-}  // namespace
+void believe(Grid<std::uint8_t>& belief, Cell c, bool blocked) {
+  belief[c] = blocked ? 1 : 0;
+}
+void believe(BeliefMap& belief, Cell c, bool blocked) {
+  belief.set(c, blocked ? 1 : 0);
+}
 
-Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
-                             const WorldProbe& world, Grid<std::uint8_t>& belief) {
+// senseAndUpdate on either kind of belief (see the header)
+template <class Belief>
+Discrepancies senseInto(const SensorSpec& sensor, const Vec2& position, const WorldProbe& world,
+                        Belief& belief) {
   Discrepancies out;
   const double range = std::max(sensor.range, 0.0);
   const Vec2 reach(range, range);
@@ -53,16 +60,28 @@ Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
       const bool isOwn = c == own;
       if (!isOwn && (centreOf(c) - position).squaredNorm() > range2) continue;
       const bool blocked = std::binary_search(truth.begin(), truth.end(), c);
-      std::uint8_t& believed = belief[c];
+      const std::uint8_t believed = belief[c];
       // Where belief already matches the truth, seeing the cell or not changes nothing, so
       // the (expensive) ray cast is only made for cells that differ.
       if ((believed != 0) == blocked) continue;
       if (sensor.lineOfSight && !isOwn && !visible(position, c, blocked, world)) continue;
-      believed = blocked ? 1 : 0;
+      believe(belief, c, blocked);
       (blocked ? out.nowBlocked : out.nowFree).push_back(c);
     }
   }
   return out;
+}
+
+}  // namespace
+
+Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
+                             const WorldProbe& world, Grid<std::uint8_t>& belief) {
+  return senseInto(sensor, position, world, belief);
+}
+
+Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
+                             const WorldProbe& world, BeliefMap& belief) {
+  return senseInto(sensor, position, world, belief);
 }
 
 }  // namespace fleet

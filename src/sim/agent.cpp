@@ -38,20 +38,19 @@ const char* toString(RobotMode mode) {
   return "unknown";
 }
 
-RobotAgent::RobotAgent(int id, const WorldSpec& world)
+RobotAgent::RobotAgent(int id, const WorldSpec& world, std::shared_ptr<const PriorMaps> priors)
     : id_(id),
       spec_(world.robots.at(id)),
       sensor_{spec_.sensorRange, spec_.lineOfSight},
-      belief_(world.blocked),
       reach_(footprintReach(spec_.size)),
-      planner_(
-          std::make_unique<GridPlanner>(GridGraph(inflateBlocked(world.blocked, reach_),
-                                                  world.elevation, world.cellSize, world.weights),
-                                        spec_.goal)),
       follower_(spec_.speed),
       coordination_(world.coordination),
       pad_(1.5 * world.sim.dt) {
   atGoal_ = spec_.start == spec_.goal;
+  // the prior map and graph are shared with the other agents; only changes are its own
+  if (priors == nullptr) priors = std::make_shared<const PriorMaps>(world);
+  belief_ = priors->belief();
+  planner_ = std::make_unique<GridPlanner>(priors->graph(reach_), spec_.goal);
 }
 
 void RobotAgent::updateFootprintCells(const std::vector<Cell>& changed) {
@@ -585,7 +584,7 @@ void RobotAgent::adoptWaitsOnly(const ProposalMessage* best) {
 void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   // every agent asks the same question of the same messages: the whole team on the grid
   std::vector<FallbackRobot> robots;
-  Grid<std::uint8_t> blocked = belief_;
+  Grid<std::uint8_t> blocked = belief_.toGrid();
   std::string key;
   const auto put = [&key](const auto& value) {
     key.append(reinterpret_cast<const char*>(&value), sizeof value);

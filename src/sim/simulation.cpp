@@ -81,8 +81,10 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads)
       1, static_cast<std::uint64_t>(std::llround(1.0 / (world_.sim.sensorRate * dt))));
   summary_.world = world_.name;
   haltStart_.assign(world_.robots.size(), -1.0);
+  // one copy of the prior map and graphs for the whole team (issue 15)
+  const auto priors = std::make_shared<const PriorMaps>(world_);
   for (std::size_t i = 0; i < world_.robots.size(); ++i) {
-    agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_));
+    agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_, priors));
     agents_.back()->setMemos(&memos_);
     RobotSummary r;
     r.name = world_.robots[i].name;

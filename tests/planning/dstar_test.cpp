@@ -110,6 +110,10 @@ TEST(DStar, DirectedGraphsWithHashStore) {
   checkRandomDirectedGraphs<HashStore<std::uint32_t>>();
 }
 
+TEST(DStar, DirectedGraphsWithPagedStore) {
+  checkRandomDirectedGraphs<PagedStore<std::uint32_t, 2>>();  // 4 records a page: many pages
+}
+
 // An arc-list graph whose states sit at points of the plane, every arc costing at least the
 // distance it spans: the straight distance is a consistent focussing heuristic.
 struct PlanarGraph : ArcListGraph {
@@ -258,6 +262,44 @@ TEST(DStar, HashStoreTouchesOnlyWhatTheSearchReaches) {
   EXPECT_EQ(sparse.extractPath(robot, 1000), dense.extractPath(robot, 1000));
   EXPECT_EQ(sparse.expansions(), dense.expansions());
   EXPECT_LT(sparse.store().touched(), 500u);
+}
+
+TEST(DStar, PagedStoreSearchesLikeTheDenseOneAndAllocatesOnlyWhatItReaches) {
+  const GridGraph grid(Grid<std::uint8_t>(200, 200, 0), {}, 1.0, GridWeights{});
+  DStar<GridGraph, PagedStore<GridGraph::State>> paged(grid, grid.stateCount());
+  DStar<GridGraph> dense(grid, grid.stateCount());
+  paged.reset(grid.goalStates({5, 5}));
+  dense.reset(grid.goalStates({5, 5}));
+  const auto robot = grid.stateOf({0, 0});
+  ASSERT_EQ(paged.computePath(robot), PlanStatus::Found);
+  ASSERT_EQ(dense.computePath(robot), PlanStatus::Found);
+  EXPECT_EQ(paged.h(robot), dense.h(robot));
+  EXPECT_EQ(paged.extractPath(robot, 1000), dense.extractPath(robot, 1000));
+  EXPECT_EQ(paged.expansions(), dense.expansions());
+  // a corner of a 200 x 200 grid: rows 0..~12 of 64-state pages, not the 630 of the grid
+  EXPECT_LT(paged.store().pagesInUse(), 60u);
+  EXPECT_GT(paged.store().pagesInUse(), 0u);
+}
+
+TEST(DStar, APagedStoreSnapshotKeepsItsValuesWhileTheStoreChanges) {
+  // a 1 x 6 chain 0 <- 1 <- ... <- 5 (goal 0); snapshot, then cut the arc 2 -> 1 and repair
+  ArcListGraph g;
+  g.count = 6;
+  for (std::uint32_t a = 1; a < 6; ++a) g.arcs.push_back({a, a - 1, 1.0});
+  DStar<ArcListGraph, PagedStore<std::uint32_t, 1>> dstar(g, g.count);
+  dstar.reset(std::vector<std::uint32_t>{0});
+  ASSERT_EQ(dstar.computePath(5), PlanStatus::Found);
+  const auto before = dstar.store().snapshot();
+  for (std::uint32_t x = 0; x < 6; ++x) EXPECT_EQ(before.h(x), double(x));
+  EXPECT_EQ(before.h(6), kInf);  // out of range
+  g.arcs[1].cost = kInf;         // 2 -> 1
+  dstar.modifyCost(1);
+  EXPECT_EQ(dstar.computePath(5), PlanStatus::NoPath);
+  EXPECT_EQ(dstar.h(2), kInf);
+  for (std::uint32_t x = 0; x < 6; ++x) EXPECT_EQ(before.h(x), double(x)) << x;
+  const auto after = dstar.store().snapshot();
+  EXPECT_EQ(after.h(1), 1.0);
+  EXPECT_EQ(after.h(5), kInf);
 }
 
 }  // namespace

@@ -116,6 +116,32 @@ TEST(GridGraph, SetBlockedReportsTheCellItsNeighboursAndPenaltyChanges) {
   EXPECT_TRUE(g.setBlocked(std::span(&c, 1), true).empty());  // no change, nothing to do
 }
 
+TEST(GridGraph, ACopySharesItsArraysUntilOneSideChanges) {
+  // robots' graphs are copies of one prior graph: a change to one must not reach the others
+  GridWeights w;
+  w.obstacle = 1.0;
+  w.obstacleRadius = 2.5;
+  const GridGraph prior(openGrid(9, 9), {}, 1.0, w);
+  GridGraph mine = prior;
+  GridGraph theirs = prior;
+  const Cell c{4, 4};
+  mine.setBlocked(std::span(&c, 1), true);
+  mine.setExtraCost(std::span(&c, 1), 5.0);
+  EXPECT_TRUE(mine.isBlocked(c));
+  EXPECT_FALSE(prior.isBlocked(c));
+  EXPECT_FALSE(theirs.isBlocked(c));
+  EXPECT_GT(mine.clearancePenalty({6, 4}), 0.0);
+  EXPECT_EQ(prior.clearancePenalty({6, 4}), 0.0);
+  EXPECT_EQ(theirs.extraCost(c), 0.0);
+  EXPECT_EQ(mine.extraCost(c), 5.0);
+  // the other copy changes independently, and the prior stays as it was
+  const Cell d{1, 1};
+  theirs.setBlocked(std::span(&d, 1), true);
+  EXPECT_FALSE(mine.isBlocked(d));
+  EXPECT_FALSE(prior.isBlocked(d));
+  EXPECT_EQ(prior.cost(prior.stateOf({3, 4}), prior.stateOf(c)), 1.0);
+}
+
 // ---- terrain.max_slope ------------------------------------------------------------------------
 
 TEST(GridGraph, MaxSlopeMakesArcsInfiniteExactlyAboveTheThreshold) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <random>
 
 #include "support/reference_dijkstra.hpp"
@@ -279,6 +281,26 @@ TEST(GridPlanner, RepairNearTheRobotExpandsFarFewerStatesThanAFreshPlan) {
   ASSERT_EQ(repaired.status, PlanStatus::Found);
   EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9);
   EXPECT_LT(repaired.expansions * 10, scratch.expansions);
+}
+
+TEST(GridPlanner, ACostToGoSnapshotStaysAsItWasAfterARepair) {
+  // the snapshot shares the planner's graph arrays and D* pages; a repair copies what it
+  // changes, so the snapshot others hold keeps the map and costs it was made with
+  GridPlanner planner(GridGraph(Grid<std::uint8_t>(12, 3, 0), {}, 1.0, GridWeights{}), {11, 1});
+  const std::shared_ptr<const CostToGo> before = planner.costToGo();
+  EXPECT_EQ(planner.costToGo(), before);  // nothing changed: the same snapshot
+  const GridGraph::State s = before->graph.stateOf({0, 1});
+  EXPECT_DOUBLE_EQ(before->at(s), 11.0);
+  std::vector<Cell> wall{{5, 0}, {5, 1}, {5, 2}};
+  planner.setBlocked(wall, true);
+  EXPECT_EQ(planner.plan({0, 1}).status, PlanStatus::NoPath);
+  const std::shared_ptr<const CostToGo> after = planner.costToGo();
+  EXPECT_NE(after, before);
+  EXPECT_EQ(after->at(s), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(after->graph.isBlocked({5, 1}));
+  EXPECT_DOUBLE_EQ(before->at(s), 11.0);
+  EXPECT_FALSE(before->graph.isBlocked({5, 1}));
+  EXPECT_DOUBLE_EQ(before->at(before->graph.stateOf({6, 1})), 5.0);
 }
 
 }  // namespace

@@ -22,10 +22,12 @@
 // the way there. In the paper's notation c(X, Y) is the cost of the arc from Y to X.
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
@@ -68,13 +70,22 @@ concept FocussedGraph = requires(const G& g, typename G::State s) {
   { g.focus(s, s) } -> std::convertible_to<double>;
 };
 
-/// Per-state D* record: h (cost to goal), k (OPEN key), backpointer, tag.
+/// Per-state D* record: h (cost to goal), backpointer and tag. The key k only matters while
+/// a state is OPEN, so it is kept by the engine for OPEN states only (`open` names its slot):
+/// 16 bytes per state for 32-bit ids.
 template <class State>
 struct DStarRecord {
+  /// `open` of a NEW state.
+  static constexpr std::uint32_t kNew = 0;
+  /// `open` of a CLOSED state.
+  static constexpr std::uint32_t kClosed = 1;
   double h = std::numeric_limits<double>::infinity();  ///< path cost estimate to the goal
-  double k = std::numeric_limits<double>::infinity();  ///< key while OPEN
   State back = std::numeric_limits<State>::max();      ///< next state towards the goal
-  DStarTag tag = DStarTag::New;                        ///< NEW / OPEN / CLOSED
+  std::uint32_t open = kNew;  ///< kNew, kClosed, or OPEN with its key in slot open - 2
+  /// NEW / OPEN / CLOSED.
+  DStarTag tag() const {
+    return open == kNew ? DStarTag::New : open == kClosed ? DStarTag::Closed : DStarTag::Open;
+  }
 };
 
 /// Per-state storage as one flat array indexed by state id (for graphs with dense ids).
@@ -89,9 +100,81 @@ class DenseStore {
   const DStarRecord<State>* find(State x) const { return &records_[x]; }
   /// Forgets every record (all NEW).
   void clear() { std::fill(records_.begin(), records_.end(), DStarRecord<State>{}); }
+  /// Bytes of memory it holds.
+  std::size_t bytes() const { return records_.capacity() * sizeof(DStarRecord<State>); }
 
  private:
   std::vector<DStarRecord<State>> records_;
+};
+
+/// Per-state storage in pages of 2^PageBits records, each allocated when a state of it is
+/// first touched: memory follows what the search reached, not the graph (for dense ids).
+/// snapshot() shares the pages with a read-only view; a page is copied when the store next
+/// writes to it (copy on write), so a snapshot costs only what changes after it.
+template <class State, unsigned PageBits = 6>
+class PagedStore {
+ public:
+  /// Records per page.
+  static constexpr std::size_t kPageSize = std::size_t{1} << PageBits;
+  /// One page of records.
+  using Page = std::array<DStarRecord<State>, kPageSize>;
+
+  /// Room for states 0..count-1 (no page allocated yet).
+  explicit PagedStore(std::size_t count) : pages_((count + kPageSize - 1) >> PageBits) {}
+  /// The record of x (its page created, or copied if a snapshot shares it, on first write).
+  DStarRecord<State>& at(State x) {
+    std::shared_ptr<Page>& page = pages_[static_cast<std::size_t>(x) >> PageBits];
+    if (!page)
+      page = std::make_shared<Page>();
+    else if (page.use_count() > 1)
+      page = std::make_shared<Page>(*page);
+    return (*page)[static_cast<std::size_t>(x) & (kPageSize - 1)];
+  }
+  /// The record of x, or nullptr if no state of its page was touched.
+  const DStarRecord<State>* find(State x) const {
+    const std::shared_ptr<Page>& page = pages_[static_cast<std::size_t>(x) >> PageBits];
+    return page ? &(*page)[static_cast<std::size_t>(x) & (kPageSize - 1)] : nullptr;
+  }
+  /// Forgets every record (releases every page).
+  void clear() {
+    for (auto& page : pages_) page.reset();
+  }
+  /// Pages allocated.
+  std::size_t pagesInUse() const {
+    return static_cast<std::size_t>(
+        std::count_if(pages_.begin(), pages_.end(), [](const auto& p) { return p != nullptr; }));
+  }
+  /// Bytes of memory it holds (pages shared with a snapshot included).
+  std::size_t bytes() const {
+    return pages_.capacity() * sizeof(pages_[0]) + pagesInUse() * sizeof(Page);
+  }
+
+  /// A read-only view of the h values (cost to goal) at the time it was taken.
+  class Snapshot {
+   public:
+    /// An empty view (every h infinite).
+    Snapshot() = default;
+    /// h(x): infinite for a state never touched (NEW) or out of range.
+    double h(State x) const {
+      const std::size_t p = static_cast<std::size_t>(x) >> PageBits;
+      if (p >= pages_.size() || !pages_[p]) return std::numeric_limits<double>::infinity();
+      const DStarRecord<State>& r = (*pages_[p])[static_cast<std::size_t>(x) & (kPageSize - 1)];
+      return r.open == DStarRecord<State>::kNew ? std::numeric_limits<double>::infinity() : r.h;
+    }
+
+   private:
+    friend class PagedStore;
+    std::vector<std::shared_ptr<const Page>> pages_;
+  };
+  /// The current h values as a snapshot sharing the pages.
+  Snapshot snapshot() const {
+    Snapshot s;
+    s.pages_.assign(pages_.begin(), pages_.end());
+    return s;
+  }
+
+ private:
+  std::vector<std::shared_ptr<Page>> pages_;
 };
 
 /// Per-state storage created on demand (for huge implicit graphs such as a coordination
@@ -112,6 +195,11 @@ class HashStore {
   void clear() { records_.clear(); }
   /// Number of states touched so far.
   std::size_t touched() const { return records_.size(); }
+  /// Bytes of memory it holds (estimated: a node and a bucket per record).
+  std::size_t bytes() const {
+    return records_.size() * (sizeof(State) + sizeof(DStarRecord<State>) + 2 * sizeof(void*)) +
+           records_.bucket_count() * sizeof(void*);
+  }
 
  private:
   std::unordered_map<State, DStarRecord<State>> records_;
@@ -136,6 +224,8 @@ class DStar {
   void reset(const Range& goals) {
     store_.clear();
     open_.clear();
+    keys_.clear();
+    freeSlots_.clear();
     expansions_ = 0;
     focused_ = false;
     for (State g : goals) insert(g, 0.0);
@@ -162,7 +252,7 @@ class DStar {
   /// for the head y of every arc x -> y whose cost changed (the state whose value flows on).
   void modifyCost(State y) {
     const auto& r = store_.at(y);
-    if (r.tag == DStarTag::Closed) insert(y, r.h);
+    if (r.open == Record::kClosed) insert(y, r.h);
   }
 
   /// Makes `robot` the state the focussing heuristic measures from (re-keys OPEN when it
@@ -189,7 +279,7 @@ class DStar {
     if (kOld < hx) {
       graph_->forEachSuccessor(x, [&](State y, double cXY) {
         const auto* ry = store_.find(y);
-        if (ry == nullptr || ry->tag == DStarTag::New) return;
+        if (ry == nullptr || ry->open == Record::kNew) return;
         if (ry->h <= kOld && hx > ry->h + cXY) {
           auto& rx = store_.at(x);
           rx.back = y;
@@ -202,7 +292,7 @@ class DStar {
       graph_->forEachPredecessor(x, [&](State y, double cYX) {
         auto& ry = store_.at(y);
         const double viaX = hx + cYX;
-        if (ry.tag == DStarTag::New || (ry.back == x && ry.h != viaX) ||
+        if (ry.open == Record::kNew || (ry.back == x && ry.h != viaX) ||
             (ry.back != x && ry.h > viaX)) {
           ry.back = x;
           insert(y, viaX);
@@ -213,7 +303,7 @@ class DStar {
       graph_->forEachPredecessor(x, [&](State y, double cYX) {
         auto& ry = store_.at(y);
         const double viaX = hx + cYX;
-        if (ry.tag == DStarTag::New || (ry.back == x && ry.h != viaX)) {
+        if (ry.open == Record::kNew || (ry.back == x && ry.h != viaX)) {
           ry.back = x;
           insert(y, viaX);
         } else if (ry.back != x && ry.h > viaX) {
@@ -222,7 +312,7 @@ class DStar {
       });
       graph_->forEachSuccessor(x, [&](State y, double cXY) {
         const auto* ry = store_.find(y);
-        if (ry == nullptr || ry->tag != DStarTag::Closed) return;
+        if (ry == nullptr || ry->open != Record::kClosed) return;
         // L22-L23 (the paper: b(Y) != X, h(X) > h(Y) + c(Y,X), t(Y) = CLOSED, h(Y) > k_old)
         if (ry->back != x && hx > ry->h + cXY && ry->h > kOld) insert(y, ry->h);
       });
@@ -233,12 +323,12 @@ class DStar {
   /// h(x): cost from x to the goal (infinity if unknown or unreachable).
   double h(State x) const {
     const auto* r = store_.find(x);
-    return r == nullptr || r->tag == DStarTag::New ? kInfinity : r->h;
+    return r == nullptr || r->open == Record::kNew ? kInfinity : r->h;
   }
   /// The tag of x.
   DStarTag tag(State x) const {
     const auto* r = store_.find(x);
-    return r == nullptr ? DStarTag::New : r->tag;
+    return r == nullptr ? DStarTag::New : r->tag();
   }
   /// The backpointer of x (kNone for a goal or an untouched state).
   State back(State x) const {
@@ -274,8 +364,14 @@ class DStar {
   std::size_t openSize() const { return open_.size(); }
   /// The per-state storage.
   const Store& store() const { return store_; }
+  /// Bytes of memory it holds: the store, the OPEN heap and the keys of OPEN states.
+  std::size_t bytes() const {
+    return store_.bytes() + open_.capacity() * sizeof(Entry) + keys_.capacity() * sizeof(double) +
+           freeSlots_.capacity() * sizeof(std::uint32_t);
+  }
 
  private:
+  using Record = DStarRecord<State>;
   struct Entry {
     double f;  // k + focus(robot, x); equal to k without focus
     double k;
@@ -292,21 +388,25 @@ class DStar {
   void insert(State x, double hNew) {
     auto& r = store_.at(x);
     double k;
-    switch (r.tag) {
-      case DStarTag::New:
-        k = hNew;
-        break;
-      case DStarTag::Open:
-        k = std::min(r.k, hNew);
-        break;
-      default:
-        k = std::min(r.h, hNew);
-        break;
-    }
+    const bool wasOpen = r.open >= 2;
+    if (r.open == Record::kNew)
+      k = hNew;
+    else if (wasOpen)
+      k = std::min(keys_[r.open - 2], hNew);
+    else
+      k = std::min(r.h, hNew);
     r.h = hNew;
-    const bool wasOpenWithKey = r.tag == DStarTag::Open && r.k == k;
-    r.k = k;
-    r.tag = DStarTag::Open;
+    const bool wasOpenWithKey = wasOpen && keys_[r.open - 2] == k;
+    if (wasOpen) {
+      keys_[r.open - 2] = k;
+    } else if (!freeSlots_.empty()) {
+      r.open = freeSlots_.back() + 2;
+      freeSlots_.pop_back();
+      keys_[r.open - 2] = k;
+    } else {
+      r.open = static_cast<std::uint32_t>(keys_.size()) + 2;
+      keys_.push_back(k);
+    }
     // a state whose key is infinite stays OPEN but out of the heap: it could only be taken
     // after every finite key, when the stop condition already holds, and expanding it would
     // change nothing (its h is infinite); once its key drops it is pushed
@@ -325,7 +425,7 @@ class DStar {
     while (!open_.empty()) {
       const Entry& top = open_.front();
       const auto* r = store_.find(top.x);
-      if (r->tag == DStarTag::Open && r->k == top.k) return;
+      if (r->open >= 2 && keys_[r->open - 2] == top.k) return;
       std::pop_heap(open_.begin(), open_.end(), later);
       open_.pop_back();
     }
@@ -336,13 +436,17 @@ class DStar {
     const State x = open_.front().x;
     std::pop_heap(open_.begin(), open_.end(), later);
     open_.pop_back();
-    store_.at(x).tag = DStarTag::Closed;
+    auto& r = store_.at(x);
+    if (r.open >= 2) freeSlots_.push_back(r.open - 2);
+    r.open = Record::kClosed;
     return x;
   }
 
   const Graph* graph_;
   Store store_;
   std::vector<Entry> open_;
+  std::vector<double> keys_;              // k of each OPEN state, by its record's slot
+  std::vector<std::uint32_t> freeSlots_;  // slots of keys_ no OPEN state uses
   std::uint64_t expansions_ = 0;
   bool focused_ = false;  // robot_ is set (focussed graphs only)
   State robot_ = 0;       // the state focus() measures from

@@ -7,6 +7,7 @@
 
 #include "fleet/core/cell.hpp"
 #include "fleet/core/grid.hpp"
+#include "fleet/planning/shared_array.hpp"
 #include "fleet/world/world_spec.hpp"
 
 namespace fleet {
@@ -15,6 +16,8 @@ namespace fleet {
 /// (DESIGN.md "Grid and cost function"). A diagonal move needs both orthogonal cells free.
 /// With a non-zero turning weight a state is (cell, heading of the move that entered it), so
 /// the turning penalty is an exact arc cost; otherwise a state is a cell.
+/// Copies share their arrays until one of them changes (copy on write): robots whose graphs
+/// are copies of one prior graph hold only what they changed.
 class GridGraph {
  public:
   /// Dense state id.
@@ -105,10 +108,10 @@ class GridGraph {
   GridWeights weights_;
   std::int32_t offset_[8];           // padded index step per direction
   double stepLength_[8];             // 1 or sqrt(2)
-  std::vector<std::uint8_t> flags_;  // free / blocked / outside, padded by one cell
-  std::vector<double> elevation_;    // padded; empty when neither slope weight nor max_slope
-  std::vector<double> penalty_;      // padded; empty when the obstacle weight is 0
-  std::vector<double> extra_;        // padded; empty until setExtraCost is first called
+  SharedArray<std::uint8_t> flags_;  // free / blocked / outside, padded by one cell
+  SharedArray<double> elevation_;    // padded; empty when neither slope weight nor max_slope
+  SharedArray<double> penalty_;      // padded; empty when the obstacle weight is 0
+  SharedArray<double> extra_;        // padded; empty until setExtraCost is first called
   struct Offset {
     int dx, dy;
     double distance;

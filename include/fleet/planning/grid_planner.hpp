@@ -20,16 +20,18 @@ struct GridPlan {
   std::uint64_t expansions = 0;                           ///< PROCESS-STATE calls made by this call
 };
 
+/// Where a grid D* keeps its per-state records: pages allocated as the search reaches them.
+using GridStore = PagedStore<GridGraph::State>;
+
 /// A robot's map and its exact cost to go from every state (what a space-time planner needs
-/// to plan that robot: its graph and a consistent heuristic). Immutable once made.
+/// to plan that robot: its graph and a consistent heuristic). Immutable once made; it shares
+/// the planner's graph arrays and D* pages until the planner changes them.
 struct CostToGo {
-  GridGraph graph;        ///< the robot's belief graph when it was made
-  Cell goal;              ///< the goal cell
-  std::vector<double> h;  ///< cost from each state to the goal (+infinity when unreachable)
+  GridGraph graph;           ///< the robot's belief graph when it was made
+  Cell goal;                 ///< the goal cell
+  GridStore::Snapshot cost;  ///< cost from each state to the goal (+infinity when unreachable)
   /// Cost to go from state s (+infinity outside the table).
-  double at(GridGraph::State s) const {
-    return s < h.size() ? h[s] : std::numeric_limits<double>::infinity();
-  }
+  double at(GridGraph::State s) const { return cost.h(s); }
 };
 
 /// One robot's D* on a grid graph towards a fixed goal: plan, learn of changed cells, repair.
@@ -62,12 +64,12 @@ class GridPlanner {
   /// The goal cell.
   Cell goal() const { return goal_; }
   /// The D* engine (for inspection in tests and tools).
-  const DStar<GridGraph>& engine() const { return dstar_; }
+  const DStar<GridGraph, GridStore>& engine() const { return dstar_; }
 
  private:
   GridGraph graph_;
   Cell goal_;
-  DStar<GridGraph> dstar_;
+  DStar<GridGraph, GridStore> dstar_;
   std::shared_ptr<const CostToGo> costToGo_;  // cleared by every change
 };
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "fleet/core/belief_map.hpp"
 #include "fleet/core/cell.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/core/vec2.hpp"
@@ -44,5 +45,10 @@ struct SensorSpec {
 /// is seen). Deterministic: cells are visited row-major.
 Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
                              const WorldProbe& world, Grid<std::uint8_t>& belief);
+
+/// The same on a belief kept as the shared prior plus this robot's differences (only the
+/// cells that differ from the prior are stored).
+Discrepancies senseAndUpdate(const SensorSpec& sensor, const Vec2& position,
+                             const WorldProbe& world, BeliefMap& belief);
 
 }  // namespace fleet

@@ -17,10 +17,12 @@
 #include "fleet/coordination/grid_fallback.hpp"
 #include "fleet/coordination/spacetime_team.hpp"
 #include "fleet/coordination/track.hpp"
+#include "fleet/core/belief_map.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/core/memo.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"
+#include "fleet/planning/prior_maps.hpp"
 #include "fleet/sensing/sensor.hpp"
 #include "fleet/world/world_spec.hpp"
 
@@ -77,8 +79,10 @@ struct HeardProposal {
 /// One robot's planner, belief and velocity layer.
 class RobotAgent {
  public:
-  /// The agent of robot `id` of `world`, believing the prior map.
-  RobotAgent(int id, const WorldSpec& world);
+  /// The agent of robot `id` of `world`, believing the prior map. `priors` (built from the
+  /// same world) is shared by the agents of a run, so each holds only what it learnt; without
+  /// it the agent builds its own.
+  RobotAgent(int id, const WorldSpec& world, std::shared_ptr<const PriorMaps> priors = nullptr);
 
   /// Shares `memos` with the other agents of the run (they must outlive it).
   void setMemos(TeamMemos* memos) { memos_ = memos; }
@@ -154,8 +158,8 @@ class RobotAgent {
   void beginCoordination() { groupCache_.clear(); }
   /// Every path it adopted, oldest first.
   const std::vector<PathRecord>& paths() const { return paths_; }
-  /// Its belief map (1 = blocked).
-  const Grid<std::uint8_t>& belief() const { return belief_; }
+  /// Its belief map (1 = blocked): the shared prior plus the cells it sensed to differ.
+  const BeliefMap& belief() const { return belief_; }
   /// The latest path each other robot broadcast, by sender id.
   const std::map<int, PathMessage>& othersPaths() const { return othersPaths_; }
   /// Repairs made after sensed changes.
@@ -208,8 +212,8 @@ class RobotAgent {
   int id_;
   RobotSpec spec_;
   SensorSpec sensor_;
-  Grid<std::uint8_t> belief_;
-  int reach_ = 0;  // cells its footprint reaches beyond its own (footprintReach)
+  BeliefMap belief_;  // the shared prior map and what it sensed to differ
+  int reach_ = 0;     // cells its footprint reaches beyond its own (footprintReach)
   std::unique_ptr<GridPlanner> planner_;
   PathFollower follower_;
   RobotMode mode_ = RobotMode::Moving;
