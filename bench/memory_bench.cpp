@@ -1,10 +1,12 @@
 // Memory per robot (issue 15): builds N agents on Berlin_1_256 with seeded random far-apart
 // tasks, plans each one's initial path (and, with `combined`, its exact cost to go, as a
 // coordination round does) and reports the resident memory they hold.
-//   ./build/bench/memory_bench 1000 combined
+//   ./build/bench/memory_bench 1000 combined [deliver]
 // Prints peak RSS (getrusage), RSS before and after the agents, and bytes per agent.
 // Messages are broadcast but never delivered (no agent holds another's path), so the figure
 // is each agent's own state: belief, planner graph, D* store, cost-to-go snapshot, paths.
+// With `deliver`, one round of path messages is then delivered and what the agents' copies
+// of the others' paths add is printed too.
 
 #include <sys/resource.h>
 
@@ -68,6 +70,20 @@ fleet::WorldSpec berlin(int robots, std::uint32_t seed) {
   return w;
 }
 
+// bytes of a D* with store S after the query (and, for `exhaust`, after running OPEN dry as the
+// cost to go for space-time planning does)
+template <class S>
+std::size_t storeBytes(const fleet::GridGraph& graph, fleet::Cell start, fleet::Cell goal,
+                       bool exhaust) {
+  using namespace fleet;
+  DStar<GridGraph, S> dstar(graph, graph.stateCount());
+  dstar.reset(graph.goalStates(goal));
+  dstar.computePath(graph.stateOf(start));
+  if (exhaust)
+    while (dstar.minKey() >= 0 && dstar.minKey() < GridGraph::kInfinity) dstar.processState();
+  return dstar.store().bytes();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +126,34 @@ int main(int argc, char** argv) {
   std::printf("D* engine bytes      %10.0f (store %.0f, OPEN entries %.0f)\n",
               static_cast<double>(engine) / sample, static_cast<double>(store) / sample,
               static_cast<double>(open) / sample);
+  // the same queries with each kind of store
+  const bool exhaust = strategy == "combined";
+  const GridGraph graph = priors->graph(0);
+  std::size_t dense = 0, hash = 0, p4 = 0, p6 = 0, p8 = 0;
+  for (int i = 0; i < sample; ++i) {
+    const Cell start = world.robots[i].start, goal = world.robots[i].goal;
+    dense += storeBytes<DenseStore<GridGraph::State>>(graph, start, goal, exhaust);
+    hash += storeBytes<HashStore<GridGraph::State>>(graph, start, goal, exhaust);
+    p4 += storeBytes<PagedStore<GridGraph::State, 4>>(graph, start, goal, exhaust);
+    p6 += storeBytes<PagedStore<GridGraph::State, 6>>(graph, start, goal, exhaust);
+    p8 += storeBytes<PagedStore<GridGraph::State, 8>>(graph, start, goal, exhaust);
+  }
+  const auto per = [&](std::size_t b) { return static_cast<double>(b) / sample; };
+  std::printf("store bytes: dense %.0f, hash %.0f, paged 16 %.0f, paged 64 %.0f, paged 256 %.0f\n",
+              per(dense), per(hash), per(p4), per(p6), per(p8));
   std::printf("expansions per plan %10.0f\n", static_cast<double>(expansions) / robots);
+  if (argc > 3 && std::string(argv[3]) == "deliver") {
+    // what the team's messages add: every agent keeps each other's latest path (a copy)
+    MessageBus bus(robots);
+    for (int i = 0; i < robots; ++i)
+      agents[i]->broadcastRemainingPath(centreOf(world.robots[i].start), 0.0, bus);
+    bus.flush();
+    for (auto& agent : agents) agent->receive(bus);
+    const long delivered = residentBytes();
+    std::printf("rss with others' paths %7.1f MB (+%.0f bytes per agent)\n",
+                static_cast<double>(delivered) / 1e6,
+                static_cast<double>(delivered - after) / robots);
+    std::printf("peak rss            %10.1f MB\n", static_cast<double>(peakBytes()) / 1e6);
+  }
   return 0;
 }
