@@ -10,7 +10,8 @@
 //   template <class F> void forEachPredecessor(State x, F&& f) const; // f(y, cost of y -> x)
 // Costs are in the direction the robot moves; +infinity marks an arc that cannot be taken.
 // The set of arcs is fixed; only their costs change (then call modifyCost()).
-// and over a Store of per-state records (DenseStore: flat arrays; HashStore: lazily created).
+// and over a Store of per-state records (DenseStore: one flat array; PagedStore: pages allocated
+// on first touch; HashStore: records created lazily).
 // A Graph may also provide
 //   double focus(State robot, State x) const;  // a consistent lower bound on the cost robot -> x
 // Then OPEN is ordered by f = k + focus(robot, x) as in Focussed D* (ties: larger k, i.e. the
