@@ -121,24 +121,26 @@ class PagedStore {
   using Page = std::array<DStarRecord<State>, kPageSize>;
 
   /// Room for states 0..count-1 (no page allocated yet).
-  explicit PagedStore(std::size_t count) : pages_((count + kPageSize - 1) >> PageBits) {}
+  explicit PagedStore(std::size_t count)
+      : pages_((count + kPageSize - 1) >> PageBits),
+        read_(pages_.size(), nullptr),
+        writable_(pages_.size(), 0) {}
   /// The record of x (its page created, or copied if a snapshot shares it, on first write).
   DStarRecord<State>& at(State x) {
-    std::shared_ptr<Page>& page = pages_[static_cast<std::size_t>(x) >> PageBits];
-    if (!page)
-      page = std::make_shared<Page>();
-    else if (page.use_count() > 1)
-      page = std::make_shared<Page>(*page);
-    return (*page)[static_cast<std::size_t>(x) & (kPageSize - 1)];
+    const std::size_t p = static_cast<std::size_t>(x) >> PageBits;
+    if (!writable_[p]) makeWritable(p);
+    return pages_[p]->data()[static_cast<std::size_t>(x) & (kPageSize - 1)];
   }
   /// The record of x, or nullptr if no state of its page was touched.
   const DStarRecord<State>* find(State x) const {
-    const std::shared_ptr<Page>& page = pages_[static_cast<std::size_t>(x) >> PageBits];
-    return page ? &(*page)[static_cast<std::size_t>(x) & (kPageSize - 1)] : nullptr;
+    const DStarRecord<State>* page = read_[static_cast<std::size_t>(x) >> PageBits];
+    return page != nullptr ? page + (static_cast<std::size_t>(x) & (kPageSize - 1)) : nullptr;
   }
   /// Forgets every record (releases every page).
   void clear() {
     for (auto& page : pages_) page.reset();
+    std::fill(read_.begin(), read_.end(), nullptr);
+    std::fill(writable_.begin(), writable_.end(), 0);
   }
   /// Pages allocated.
   std::size_t pagesInUse() const {
@@ -147,7 +149,8 @@ class PagedStore {
   }
   /// Bytes of memory it holds (pages shared with a snapshot included).
   std::size_t bytes() const {
-    return pages_.capacity() * sizeof(pages_[0]) + pagesInUse() * sizeof(Page);
+    return pages_.capacity() * (sizeof(pages_[0]) + sizeof(read_[0]) + sizeof(writable_[0])) +
+           pagesInUse() * sizeof(Page);
   }
 
   /// A read-only view of the h values (cost to goal) at the time it was taken.
@@ -167,15 +170,30 @@ class PagedStore {
     friend class PagedStore;
     std::vector<std::shared_ptr<const Page>> pages_;
   };
-  /// The current h values as a snapshot sharing the pages.
+  /// The current h values as a snapshot sharing the pages (the store's next write to a page
+  /// copies it first, if the snapshot still holds it).
   Snapshot snapshot() const {
     Snapshot s;
     s.pages_.assign(pages_.begin(), pages_.end());
+    std::fill(writable_.begin(), writable_.end(), 0);
     return s;
   }
 
  private:
+  // gives page p to this store alone: allocated if new, copied if a snapshot still holds it
+  void makeWritable(std::size_t p) {
+    std::shared_ptr<Page>& page = pages_[p];
+    if (!page)
+      page = std::make_shared<Page>();
+    else if (page.use_count() > 1)
+      page = std::make_shared<Page>(*page);
+    read_[p] = page->data();
+    writable_[p] = 1;
+  }
+
   std::vector<std::shared_ptr<Page>> pages_;
+  std::vector<const DStarRecord<State>*> read_;  // pages_[p]->data(), or null
+  mutable std::vector<std::uint8_t> writable_;   // 1: pages_[p] is this store's alone
 };
 
 /// Per-state storage created on demand (for huge implicit graphs such as a coordination
