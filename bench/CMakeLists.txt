@@ -45,3 +45,8 @@ target_link_libraries(physics_bench PRIVATE fleet::physics fleet::sensing fleet:
 target_compile_definitions(physics_bench PRIVATE
   FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 fleet_warnings(physics_bench)
+add_executable(memory_bench memory_bench.cpp)
+target_link_libraries(memory_bench PRIVATE fleet::sim fleet::world)
+target_compile_definitions(memory_bench PRIVATE
+  FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+fleet_warnings(memory_bench)

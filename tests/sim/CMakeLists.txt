@@ -9,3 +9,4 @@ fleet_test(step_memory_test SOURCES step_memory_test.cpp DEPS fleet::sim fleet::
 fleet_test(coordination_round_test SOURCES coordination_round_test.cpp DEPS fleet::sim fleet::world nlohmann_json::nlohmann_json)
 fleet_test(footprint_planning_test SOURCES footprint_planning_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(shared_answers_test SOURCES shared_answers_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(belief_overlay_test SOURCES belief_overlay_test.cpp DEPS fleet::sim fleet::world)
