@@ -401,9 +401,10 @@ void checkRobotCells(const WorldSpec& spec, const std::vector<RobotFields>& fiel
   }
 }
 
-// no two robots may start with footprints that touch (Box2D would report a contact at t = 0) or
-// come within the safety margin, nor end so: the collision check would see them collide at
-// once, or forever once both have arrived. Robots of the default size on distinct cells pass.
+// no two robots may start with footprints (grown by the safety margin) that overlap, nor end
+// so: the collision check would see them collide at once, or forever once both have arrived.
+// Robots of the default size on distinct cells pass; footprints that only touch are allowed,
+// as in the collision check.
 void checkFootprintSpacing(const WorldSpec& spec, const std::vector<RobotFields>& fields) {
   const double margin = spec.coordination.safetyMargin;
   for (std::size_t j = 1; j < spec.robots.size(); ++j)
@@ -415,12 +416,12 @@ void checkFootprintSpacing(const WorldSpec& spec, const std::vector<RobotFields>
            {std::tuple{a.start, b.start, &fields[j].start, "start"},
             std::tuple{a.goal, b.goal, &fields[j].goal, "goal"}}) {
         const int apart = std::max(std::abs(ca.x - cb.x), std::abs(ca.y - cb.y));
-        if (static_cast<double>(apart) > need) continue;
+        if (static_cast<double>(apart) >= need) continue;  // as the collision check: overlap
         at->fail("robots \"" + a.name + "\" and \"" + b.name + "\" " + what + " too close: " +
                  cellText(ca) + " and " + cellText(cb) + " are " + std::to_string(apart) +
                  " cells apart, and their footprints (sizes " + formatNumber(a.size) + " and " +
                  formatNumber(b.size) + ") with the safety margin of " + formatNumber(margin) +
-                 " need more than " + formatNumber(need) + " cells between centres along x or y");
+                 " need at least " + formatNumber(need) + " cells between centres along x or y");
       }
     }
 }

@@ -338,7 +338,7 @@ TEST(WorldLimits, WideRobotsMayNotStartOrEndTouching) {
                               "  - {name: Ben, start: [2, 5], goal: [18, 8], size: 2.5}")),
             "inline.yaml:4:24: robots[1].start: robots \"Ana\" and \"Ben\" start too close: (2,3) "
             "and (2,5) are 2 cells apart, and their footprints (sizes 2.5 and 2.5) with the safety "
-            "margin of 0.1 need more than 2.6 cells between centres along x or y");
+            "margin of 0.1 need at least 2.6 cells between centres along x or y");
   // goals whose footprints with the margin overlap could never both be reached
   EXPECT_NE(errorOf(withRobot("{name: Ana, start: [2, 11], goal: [18, 10], size: 1.5}\n"
                               "  - {name: Ben, start: [2, 3], goal: [18, 8], size: 2.5}"))
