@@ -20,3 +20,9 @@ target_link_libraries(fleet_python PRIVATE fleet::render fleet::sim fleet::plann
 fleet_warnings(fleet_python)
 set(FLEET_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(FLEET_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
+# installed where Debian's python3 looks for modules under the prefix (/usr/local by default:
+# /usr/local/lib/python3.11/dist-packages)
+set(FLEET_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the fleet Python module, relative to the prefix")
+install(TARGETS fleet_python LIBRARY DESTINATION ${FLEET_PYTHON_INSTALL_DIR})
