@@ -1,7 +1,7 @@
 #pragma once
 
 // An independent reference planner for the tests: a textbook forward Dijkstra over
-// (cell, heading) with the cost function of DESIGN.md written out again from the spec, sharing
+// (cell, heading) with the cost function of docs/design.md written out again from the spec, sharing
 // no code with src/planning.
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 
-// Collision check between timed paths (DESIGN.md "Timed paths and collisions"): robots moving
+// Collision check between timed paths (docs/design.md "Timed paths and collisions"): robots moving
 // without halting from t = 0 at their fixed speeds, footprints as squares, exact on continuous
 // positions.
 

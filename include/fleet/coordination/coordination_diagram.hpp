@@ -1,7 +1,7 @@
 #pragma once
 
 // The coordination diagram of a group as a graph for the same Stentz D* engine as the grid
-// (DESIGN.md "Coordination diagram"). Axis i is time-indexed progress of robot i: index k
+// (docs/design.md "Coordination diagram"). Axis i is time-indexed progress of robot i: index k
 // means robot i has walked min(k * speed_i * dt, L_i); a move advances any non-empty subset of
 // the unfinished robots by one index (the others halt for that step), taking dt seconds.
 // States are generated lazily (collision tests are read from per-pair tables of size

@@ -1,6 +1,6 @@
 #pragma once
 
-// The complete fallback for a team on a grid (DESIGN.md "Detour + velocity control"): when no
+// The complete fallback for a team on a grid (docs/design.md "Detour + velocity control"): when no
 // priority order succeeds, LaCAM (Okumura, "LaCAM: Search-Based Algorithm for Quick Multi-Agent
 // Pathfinding", AAAI 2023) with a PIBT-style configuration generator (Okumura et al., "Priority
 // Inheritance with Backtracking for Iterative Multi-agent Path Finding", AIJ 2022) on

@@ -1,7 +1,7 @@
 #pragma once
 
 // Prioritised coordination, the fallback for groups too large for the exact N-dimensional
-// diagram (DESIGN.md "Coordination diagram"): robots in priority order, each planned by the
+// diagram (docs/design.md "Coordination diagram"): robots in priority order, each planned by the
 // same D* over a two-dimensional diagram (its own progress against time) in which the robots
 // planned before it move along their fixed profiles. And the cost of any joint schedule,
 // with the exact diagram's move-cost terms, for groups of any size.

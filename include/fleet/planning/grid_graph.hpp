@@ -13,7 +13,7 @@
 namespace fleet {
 
 /// The 8-connected grid as a graph for D*, with the report's weighted arc cost
-/// (DESIGN.md "Grid and cost function"). A diagonal move needs both orthogonal cells free.
+/// (docs/design.md "Grid and cost function"). A diagonal move needs both orthogonal cells free.
 /// With a non-zero turning weight a state is (cell, heading of the move that entered it), so
 /// the turning penalty is an exact arc cost; otherwise a state is a cell.
 /// Copies share their arrays until one of them changes (copy on write): robots whose graphs

@@ -12,7 +12,7 @@
 
 namespace fleet {
 
-/// Weights of the grid arc cost (DESIGN.md "Grid and cost function"); all non-negative.
+/// Weights of the grid arc cost (docs/design.md "Grid and cost function"); all non-negative.
 struct GridWeights {
   double distance = 1.0;        ///< weight of the Euclidean step length (cells)
   double slope = 0.0;           ///< weight of |delta elevation| / (step length * cell_size)
@@ -23,7 +23,7 @@ struct GridWeights {
   double maxSlope = std::numeric_limits<double>::infinity();
 };
 
-/// Weights of the coordination-diagram move cost (DESIGN.md "Coordination diagram").
+/// Weights of the coordination-diagram move cost (docs/design.md "Coordination diagram").
 struct CoordinationSpec {
   double obstacle = 0.0;       ///< penalty next to collision states
   double distance = 1.0;       ///< weight of the N-dimensional step length
@@ -147,7 +147,7 @@ struct RobotSpec {
   bool lineOfSight = true;   ///< `line_of_sight`: cells behind obstacles are not sensed
 };
 
-/// A validated world: immutable once loaded (DESIGN.md "World file").
+/// A validated world: immutable once loaded (docs/design.md "World file").
 struct WorldSpec {
   std::string name;                     ///< world name (defaults to the file's stem)
   std::string sourcePath;               ///< file it was loaded from
