@@ -6,7 +6,7 @@
 1. `fleet.run` of worlds/crossing.yaml (median of --repeat runs, threads=1) against the CLI's
    in-process time for the same run: plan + coordinate + simulate of `fleet run --no-frames`'s
    timings.json (median of --repeat runs; loading and writing files are the CLI's own costs).
-2. Four worlds run in four Python threads at once against the same four one after another
+2. Four worlds (the warehouse with four idle weights) run in four Python threads at once against the same four one after another
    (threads=1 each, so the overlap comes from the GIL being released, not from Fleet's pool).
 """
 
@@ -23,7 +23,7 @@ import fleet
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BINARY = os.path.join(ROOT, "build", "fleet")
-FOUR = ["warehouse", "three_robots", "dense", "showcase"]
+FOUR_IDLE = [0.5, 1.0, 1.5, 2.0]  # four warehouse worlds of about the same cost
 
 
 def cli_in_process(world, repeat):
@@ -58,7 +58,8 @@ def main():
     print(f"crossing: fleet.run {py * 1e3:.2f} ms, CLI in-process {cli * 1e3:.2f} ms "
           f"(ratio {py / cli:.3f})")
 
-    worlds = [fleet.load_world(os.path.join(ROOT, "worlds", n + ".yaml")) for n in FOUR]
+    warehouse = os.path.join(ROOT, "worlds", "warehouse.yaml")
+    worlds = [fleet.load_world(warehouse, {"coordination.idle": v}) for v in FOUR_IDLE]
     sequential, threaded = [], []
     for _ in range(max(3, args.repeat // 2)):
         began = time.perf_counter()
@@ -74,7 +75,7 @@ def main():
             t.join()
         threaded.append(time.perf_counter() - began)
     s, t = statistics.median(sequential), statistics.median(threaded)
-    print(f"four worlds ({', '.join(FOUR)}): one after another {s:.3f} s, four Python threads "
+    print(f"four warehouse worlds (coordination.idle {FOUR_IDLE}): one after another {s:.3f} s, four Python threads "
           f"{t:.3f} s (ratio {t / s:.3f}) on {os.cpu_count()} cores")
 
 
