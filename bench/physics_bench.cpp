@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet/physics/physics_probe.hpp"
 #include "fleet/physics/physics_world.hpp"
 #include "fleet/sensing/sensor.hpp"
 #include "fleet/sim/run_outputs.hpp"
@@ -88,21 +89,6 @@ const Grid<std::uint8_t>& berlin() {
       loadMovingAiMap(FLEET_TEST_DATA_DIR "/movingai/Berlin_1_256.map").blocked;
   return map;
 }
-
-// the sensor's view through the physics world's Box2D queries (as the simulation's)
-class Probe final : public WorldProbe {
- public:
-  explicit Probe(const PhysicsWorld& physics) : physics_(physics) {}
-  std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const override {
-    return physics_.obstacleCellsInBox(lo, hi);
-  }
-  std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const override {
-    return physics_.firstObstacleHit(from, to);
-  }
-
- private:
-  const PhysicsWorld& physics_;
-};
 
 // Building the true world of the 2048x2048 map (merging 4M cells into blocks, indexing them).
 void BM_BuildRandom2048(benchmark::State& state) {
@@ -184,7 +170,7 @@ void BM_Sense1000RobotsBerlin(benchmark::State& state) {
   }
   w.hiddenObstacles.push_back(hidden);
   PhysicsWorld world(w);
-  const Probe probe(world);
+  const PhysicsProbe probe(world);
   std::vector<Grid<std::uint8_t>> beliefs(starts.size(), berlin());
   const SensorSpec sensor;  // range 3, line of sight
   std::size_t found = 0;

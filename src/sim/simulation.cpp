@@ -9,25 +9,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fleet/physics/physics_probe.hpp"
 #include "fleet/world/physics_substeps.hpp"
 
 namespace fleet {
 namespace {
-
-// the sensor's view of the true world, through Box2D queries
-class PhysicsProbe final : public WorldProbe {
- public:
-  explicit PhysicsProbe(const PhysicsWorld& physics) : physics_(physics) {}
-  std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const override {
-    return physics_.obstacleCellsInBox(lo, hi);
-  }
-  std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const override {
-    return physics_.firstObstacleHit(from, to);
-  }
-
- private:
-  const PhysicsWorld& physics_;
-};
 
 bool stopped(RobotMode m) {
   return m == RobotMode::Halted || m == RobotMode::Unreachable || m == RobotMode::Deadlocked ||
