@@ -76,7 +76,7 @@ fleet_module(coordination
           src/coordination/reservation_table.cpp src/coordination/spacetime_planner.cpp
           src/coordination/spacetime_team.cpp src/coordination/grid_fallback.cpp
           src/coordination/grid_fallback_search.cpp src/coordination/grid_fallback_compact.cpp
-          src/coordination/schedule_check.cpp
+          src/coordination/schedule_check.cpp src/coordination/local_round.cpp
   DEPS fleet::core fleet::world fleet::planning)
 fleet_module(comms
   SOURCES src/comms/message_bus.cpp

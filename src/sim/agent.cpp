@@ -196,12 +196,22 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
     message.heading = heading;
     message.movable = !stuckForGood() && !belief_[cell];
     if (message.movable) message.model = planner_->costToGo();
-    message.schedule = scheduleFrom(position, time);
     message.repaired = repairedSinceRound_;
     message.onSchedule = onSchedule_;
   }
+  // what a round that re-coordinates only what changed needs: what it will do, with whom it
+  // was coordinated, and whether that changed
+  message.schedule = scheduleFrom(position, time);
+  // off its plan (held back by a contact, late round a corner): its group's timing is void
+  const bool offPlan = !lastPlan_.points.empty() &&
+                       (lastPlan_.at(time) - position).norm() > coordination_.safetyMargin;
+  message.touched = repairedSinceRound_ || trappedSinceRound_ || offPlan ||
+                    mode_ == RobotMode::Deadlocked;
+  if (adopted_ != nullptr) message.group = adopted_->group;
+  if (message.group.empty()) message.group = {id_};
   repairedNow_ = repairedSinceRound_;
   repairedSinceRound_ = false;
+  trappedSinceRound_ = false;
   const std::shared_ptr<const MessageBody> sent = bus.broadcast(id_, time, std::move(message));
   ownPath_ = std::shared_ptr<const PathMessage>(sent, &std::get<PathMessage>(*sent));
 }
@@ -302,12 +312,16 @@ void RobotAgent::propose(const Vec2& /*position: its broadcast path starts there
   split_.reset();
   incremental_ = false;
   wantsFullRound_ = false;
+  local_.reset();
   predicted_.reset();
   roundTracks_ = tracks();
   const std::vector<RobotTrack>& all = *roundTracks_;
   // the tracks' memo answer stands for their bytes in the keys below (one answer per content)
   const std::vector<RobotTrack>* const tracksKey = roundTracks_.get();
-  if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
+  const bool waitsOnly = weights.strategy == CoordinationSpec::Strategy::VelocityOnly;
+  if (!full && !waitsOnly && proposeRepaired(all, time, weights)) return;
+  if (!full && proposeLocal(roundTracks_, time, weights)) return;
+  if (waitsOnly) {
     // the report's method: waits only; robots of groups without a profile parked; every
     // agent asks it of the same tracks: computed once
     const std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
@@ -323,7 +337,6 @@ void RobotAgent::propose(const Vec2& /*position: its broadcast path starts there
     proposeWaitsOnly(velocity->plan, velocity->blocked, roundTracks_, time);
     return;
   }
-  if (!full && proposeRepaired(all, time, weights)) return;
   // every agent splits the same team from the same messages: computed once
   std::vector<int> immovable;
   std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
@@ -437,6 +450,36 @@ bool RobotAgent::proposeRepaired(const std::vector<RobotTrack>& all, double time
   return true;
 }
 
+bool RobotAgent::proposeLocal(const std::shared_ptr<const std::vector<RobotTrack>>& allShared,
+                              double time, const CoordinationSpec& weights) {
+  if (adopted_ == nullptr) return false;  // the first round plans the whole team
+  // every agent asks the same of the same messages (the tracks' payloads): computed once
+  const std::vector<RobotTrack>* const tracksKey = allShared.get();
+  const std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
+  const auto local = memos().locals.get(key, [&] {
+    std::vector<KeptRobot> kept;
+    for (const RobotTrack& t : *allShared) {
+      const PathMessage& m = t.robot == id_ ? *ownPath_ : *othersPaths_.at(t.robot);
+      kept.push_back({m.schedule, m.group, m.touched, m.movable});
+    }
+    return planLocalRound(*allShared, kept, weights, time);
+  });
+  if (local->robots.empty() || local->everyone) return false;
+  local_ = local;
+  split_ = std::shared_ptr<const TeamSplit>(local, &local->split);
+  predicted_ = std::shared_ptr<const std::vector<CollisionFinding>>(local, &local->predicted);
+  spacetimeGroup_ = local->split.spacetime;
+  if (!inScope()) return true;  // it keeps its schedule
+  if (weights.strategy == CoordinationSpec::Strategy::VelocityOnly) {
+    proposeWaitsOnly(local->split.diagram, local->blocked, local->tracks, time);
+  } else if (!std::binary_search(spacetimeGroup_.begin(), spacetimeGroup_.end(), id_)) {
+    proposeWaitsOnly(local->split.diagram, {}, local->tracks, time);
+  } else {
+    proposeSpaceTime(*local->tracks, time, weights, &local->kept);
+  }
+  return true;
+}
+
 void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
                                   const CoordinationSpec& weights,
                                   const std::vector<TimedPath>* keptSchedules) {
@@ -542,6 +585,7 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
 }
 
 void RobotAgent::sendProposal(MessageBus& bus) {
+  if (!inScope()) return;  // a round that does not re-coordinate it: nothing to propose
   bus.broadcast(id_, ownProposal_.startTime, ownProposal_);
 }
 
@@ -563,6 +607,15 @@ double RobotAgent::adopt() {
       if (bestSpaceTime == nullptr || p.performanceIndex < bestSpaceTime->performanceIndex)
         bestSpaceTime = shared;
     }
+  if (local_ != nullptr) {
+    // only the groups that changed (and those they met) were planned; when their space-time
+    // group found no plan among the others' schedules, the round is run for the whole team
+    if (!spacetimeGroup_.empty() && bestSpaceTime == nullptr) {
+      wantsFullRound_ = true;
+      return 0.0;
+    }
+    if (!inScope()) return 0.0;  // it keeps what it does
+  }
   if (incremental_) {
     // only the robots that repaired were planned; the others keep what they do
     if (bestSpaceTime == nullptr) {
@@ -804,6 +857,7 @@ void RobotAgent::settle(const Vec2& position) {
 
 void RobotAgent::trap() {
   mode_ = RobotMode::Trapped;
+  trappedSinceRound_ = true;
   follower_.setPath({});
   plannedHalts_.clear();
   holds_.clear();

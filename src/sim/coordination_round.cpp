@@ -184,8 +184,8 @@ double supersededAt(const std::vector<CoordinationRound>& rounds, std::size_t k,
 void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   const double margin = world_.coordination.safetyMargin;
   const RobotAgent& first = *agents_.front();
-  const bool onlyRepaired = first.replannedOnlyRepaired();
-  const std::vector<int>& replannedGroup = first.spaceTimeGroup();
+  // the robots it re-coordinated when not the whole team
+  const std::vector<int>* const scope = first.replannedRobots();
   CoordinationRound round;
   round.index = static_cast<int>(rounds_.size());
   round.time = now;
@@ -197,11 +197,11 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
     if (agents_[i]->mode() == RobotMode::Trapped) round.trapped.push_back(static_cast<int>(i));
   for (int r : round.repaired)
     if (agents_[r]->mode() == RobotMode::Unreachable) round.unreachable.push_back(r);
-  round.scope = onlyRepaired ? "repaired" : "team";
-  round.collisions = onlyRepaired ? collisionsWith(first.roundTracks(), replannedGroup, margin)
-                                  : first.predictedCollisions();
+  round.scope = first.replannedOnlyRepaired() ? "repaired" : scope != nullptr ? "groups" : "team";
+  round.collisions = scope != nullptr ? collisionsWith(first.roundTracks(), *scope, margin)
+                                      : first.predictedCollisions();
   round.performanceIndex = summary_.performanceIndex;
-  const auto replanned = [&](int id) { return !onlyRepaired || inList(replannedGroup, id); };
+  const auto replanned = [&](int id) { return scope == nullptr || inList(*scope, id); };
 
   // the groups it planned: each as its lowest-id member adopted it; groups left without a
   // plan (deadlocked) as their lowest member saw them
@@ -277,13 +277,12 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
     round.robots.push_back(std::move(robot));
   }
 
-  // the groups in force: this round's, and, when it re-planned only the robots that
-  // repaired, the earlier groups some robot still follows (not all of them re-planned)
+  // the groups in force: this round's, and, when it re-planned only some robots, the
+  // earlier groups some robot still follows (not all of them re-planned)
   std::vector<RoundGroup> inForce;
-  if (onlyRepaired)
+  if (scope != nullptr)
     for (const RoundGroup& g : groupsInForce_)
-      if (!std::all_of(g.robots.begin(), g.robots.end(),
-                       [&](int r) { return inList(replannedGroup, r); }))
+      if (!std::all_of(g.robots.begin(), g.robots.end(), [&](int r) { return inList(*scope, r); }))
         inForce.push_back(g);
   for (const RoundGroup& g : round.groups) inForce.push_back(g);
   std::stable_sort(inForce.begin(), inForce.end(),

@@ -141,6 +141,7 @@ void Simulation::coordinate() {
   ++coordinationRounds_;
   summary_.coordinationRounds = coordinationRounds_;
   recordRound(positions, now);
+  for (std::size_t i = 0; i < agents_.size(); ++i) agents_[i]->rememberPlan(positions[i], now);
 }
 
 std::string withRobotNames(const std::string& text, const std::vector<int>& ids,

@@ -6,3 +6,4 @@ fleet_test(deadlock_parking_test SOURCES deadlock_parking_test.cpp DEPS fleet::c
 fleet_test(spacetime_planner_test SOURCES spacetime_planner_test.cpp DEPS fleet::coordination)
 fleet_test(grid_fallback_test SOURCES grid_fallback_test.cpp DEPS fleet::coordination)
 fleet_test(schedule_check_test SOURCES schedule_check_test.cpp DEPS fleet::coordination)
+fleet_test(local_round_test SOURCES local_round_test.cpp DEPS fleet::coordination)

@@ -240,5 +240,56 @@ robots:
   EXPECT_TRUE(teamGroup);
 }
 
+// two crossings forty cells apart; a block dropped on Ana's way makes her repair
+const char* kTwoCrossings = R"(
+name: two_crossings
+grid: {width: 61, height: 21}
+events:
+  - {at: 2.0, drop: {rect: [6, 6, 7, 7], color: purple}}
+robots:
+  - {name: Ana, color: red, start: [0, 0], goal: [20, 20]}
+  - {name: Ben, color: blue, start: [20, 0], goal: [0, 20]}
+  - {name: Cai, color: green, start: [40, 0], goal: [60, 20]}
+  - {name: Dee, color: orange, start: [60, 0], goal: [40, 20]}
+)";
+
+TEST(CoordinationRounds, ARepairReCoordinatesOnlyItsGroupAndFarGroupsKeepTheirPlan) {
+  Simulation sim(parseWorld(kTwoCrossings, "two_crossings.yaml"));
+  const RunSummary& s = sim.run();
+  ASSERT_EQ(s.status, "ok");
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  const auto& rounds = sim.rounds();
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].scope, "team");
+  ASSERT_EQ(rounds[0].groups.size(), 2u);
+  for (std::size_t k = 1; k < rounds.size(); ++k) {
+    // each repair is Ana's; her group is re-coordinated (at the first, Ana and Ben; later
+    // the group her last round left her in), Cai and Dee are not
+    EXPECT_EQ(rounds[k].repaired, std::vector<int>{0});
+    EXPECT_EQ(rounds[k].scope, "groups");
+    EXPECT_TRUE(rounds[k].robots[0].replanned);
+    if (k == 1) EXPECT_TRUE(rounds[k].robots[1].replanned);
+    EXPECT_FALSE(rounds[k].robots[2].replanned);
+    EXPECT_FALSE(rounds[k].robots[3].replanned);
+    for (const RoundGroup& g : rounds[k].groups)
+      for (int r : g.robots) EXPECT_LT(r, 2);
+  }
+  // the far pair's group from the start is still in force
+  const bool farGroup = std::any_of(s.groups.begin(), s.groups.end(), [](const GroupSummary& g) {
+    return g.robots == std::vector<std::string>{"Cai", "Dee"};
+  });
+  EXPECT_TRUE(farGroup);
+  // and Cai and Dee move exactly as they do when nothing is dropped
+  WorldSpec calm = parseWorld(kTwoCrossings, "two_crossings.yaml");
+  calm.events.clear();
+  Simulation quiet(calm);
+  const RunSummary& q = quiet.run();
+  for (int r : {2, 3}) {
+    EXPECT_EQ(s.robots[r].arrivalTime, q.robots[r].arrivalTime) << s.robots[r].name;
+    EXPECT_EQ(s.robots[r].idleTime, q.robots[r].idleTime) << s.robots[r].name;
+    EXPECT_EQ(s.robots[r].pathLength, q.robots[r].pathLength) << s.robots[r].name;
+  }
+}
+
 }  // namespace
 }  // namespace fleet

@@ -39,6 +39,8 @@ struct PathMessage {
   TimedPath schedule;       ///< its plan from now on, halts included (what it will do)
   bool repaired = false;    ///< it repaired its path since the last coordination round
   bool onSchedule = false;  ///< its plan came from space-time planning (not waits only)
+  bool touched = false;     ///< repaired or trapped since the last round, or deadlocked
+  std::vector<int> group;   ///< robot ids it was coordinated with in the last round
 };
 
 /// "For my group, halt like this; it costs J" (seed steps 4-5): a velocity-profile proposal.

@@ -3,6 +3,7 @@
 // One agent per robot: its own belief map, its own D*, its own velocity layer, and what it
 // heard from the others. Agents share nothing but messages on the bus.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "fleet/control/path_follower.hpp"
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/grid_fallback.hpp"
+#include "fleet/coordination/local_round.hpp"
 #include "fleet/coordination/spacetime_team.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/core/belief_map.hpp"
@@ -69,7 +71,8 @@ struct TeamMemos {
   SharedMemo<TeamSplit> splits;                ///< the waits-only plan and the space-time group
   SharedMemo<VelocityPlan> velocity;           ///< strategy velocity's team plan
   SharedMemo<FallbackPlan> fallbacks;          ///< the complete fallback for the whole team
-  SharedMemo<TeamPlan> parked;  ///< the waits-only plan with a deadlocked group parked
+  SharedMemo<TeamPlan> parked;    ///< the waits-only plan with a deadlocked group parked
+  SharedMemo<LocalRound> locals;  ///< the scope of a round after repairs and its plan
   /// Forgets every answer (at the start of a round).
   void clear() {
     tracks.clear();
@@ -77,6 +80,7 @@ struct TeamMemos {
     velocity.clear();
     fallbacks.clear();
     parked.clear();
+    locals.clear();
   }
 };
 
@@ -160,9 +164,22 @@ class RobotAgent {
   const std::vector<int>& spaceTimeGroup() const { return spacetimeGroup_; }
   /// True when its last round re-planned only the robots that repaired.
   bool replannedOnlyRepaired() const { return incremental_; }
+  /// The robots its last round re-coordinated when that was not the whole team (those that
+  /// repaired, or the groups that changed and those they met); nullptr for the whole team.
+  const std::vector<int>* replannedRobots() const {
+    if (incremental_) return &spacetimeGroup_;
+    if (local_) return &local_->robots;
+    return nullptr;
+  }
   /// Every robot's track in its last round (its own remaining path and what it heard).
   const std::vector<RobotTrack>& roundTracks() const {
     return roundTracks_ ? *roundTracks_ : kNoTracks;
+  }
+  /// After a round: remembers the plan it follows from `position` at `time` when the round
+  /// re-coordinated it, to tell later whether it kept to it (a robot that fell behind its
+  /// plan by more than the safety margin is re-coordinated with its group at the next round).
+  void rememberPlan(const Vec2& position, double time) {
+    if (inScope()) lastPlan_ = scheduleFrom(position, time);
   }
   /// Its adopted plan from `position` at `time` as a schedule (halts included).
   TimedPath plannedSchedule(const Vec2& position, double time) const {
@@ -207,6 +224,15 @@ class RobotAgent {
   // after repairs: re-plans only the robots that repaired, among the others' schedules
   bool proposeRepaired(const std::vector<RobotTrack>& all, double time,
                        const CoordinationSpec& weights);
+  // after repairs: re-coordinates only the groups that changed and those their plan meets
+  // (planLocalRound, a memo); false when that is nobody or the whole team
+  bool proposeLocal(const std::shared_ptr<const std::vector<RobotTrack>>& all, double time,
+                    const CoordinationSpec& weights);
+  // whether this round re-coordinates it
+  bool inScope() const {
+    return local_ == nullptr ||
+           std::binary_search(local_->robots.begin(), local_->robots.end(), id_);
+  }
   // space-time proposal for the group `spacetimeGroup_`
   void proposeSpaceTime(const std::vector<RobotTrack>& all, double time,
                         const CoordinationSpec& weights,
@@ -282,6 +308,9 @@ class RobotAgent {
   bool repairedNow_ = false;         // it had repaired when this round began
   bool incremental_ = false;         // this round re-plans only the robots that repaired
   bool wantsFullRound_ = false;      // the incremental round found no plan
+  bool trappedSinceRound_ = false;   // trapped since the last coordination round
+  std::shared_ptr<const LocalRound> local_;  // this round's scope when only groups re-plan
+  TimedPath lastPlan_;  // the plan of the last round that re-coordinated it (rememberPlan)
 };
 
 }  // namespace fleet
