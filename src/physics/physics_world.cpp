@@ -188,6 +188,25 @@ class ClosestObstacleRay : public b2RayCastCallback {
   b2Vec2 bestNormal{0, 0};  ///< its face normal
 };
 
+// A static body at `centre` with one box fixture of half extents `halfExtent`, frictionless
+// and inelastic, body and fixture tagged `data`: a border wall or an obstacle block.
+b2Body* createStaticBox(b2World& world, b2Vec2 centre, b2Vec2 halfExtent, std::uintptr_t data) {
+  b2BodyDef def;
+  def.type = b2_staticBody;
+  def.position = centre;
+  def.userData.pointer = data;
+  b2Body* body = world.CreateBody(&def);
+  b2PolygonShape box;
+  box.SetAsBox(halfExtent.x, halfExtent.y);
+  b2FixtureDef fixture;
+  fixture.shape = &box;
+  fixture.friction = 0.0f;
+  fixture.restitution = 0.0f;
+  fixture.userData.pointer = data;
+  body->CreateFixture(&fixture);
+  return body;
+}
+
 bool touchesAnything(const b2Body* body) {
   for (const b2ContactEdge* edge = body->GetContactList(); edge != nullptr; edge = edge->next)
     if (edge->contact->IsTouching()) return true;
@@ -320,21 +339,8 @@ void PhysicsWorld::Impl::addBorder(int width, int height) {
       {(w - 1) / 2, -0.5f - t / 2, w / 2, t / 2},         // bottom
       {(w - 1) / 2, h - 0.5f + t / 2, w / 2, t / 2},      // top
   };
-  for (const Wall& wall : walls) {
-    b2BodyDef def;
-    def.type = b2_staticBody;
-    def.position.Set(wall.cx, wall.cy);
-    def.userData.pointer = encode(kBorderTag, 0);
-    b2Body* body = world.CreateBody(&def);
-    b2PolygonShape box;
-    box.SetAsBox(wall.hx, wall.hy);
-    b2FixtureDef fixture;
-    fixture.shape = &box;
-    fixture.friction = 0.0f;
-    fixture.restitution = 0.0f;
-    fixture.userData.pointer = def.userData.pointer;
-    body->CreateFixture(&fixture);
-  }
+  for (const Wall& wall : walls)
+    createStaticBox(world, {wall.cx, wall.cy}, {wall.hx, wall.hy}, encode(kBorderTag, 0));
 }
 
 void PhysicsWorld::Impl::addBlocks(const std::vector<ObstacleBlock>& newBlocks) {
@@ -361,23 +367,12 @@ void PhysicsWorld::Impl::addBlocks(const std::vector<ObstacleBlock>& newBlocks) 
 
 void PhysicsWorld::Impl::createBlockBody(int index) {
   const ObstacleBlock& block = blocks[static_cast<std::size_t>(index)];
-  b2BodyDef def;
-  def.type = b2_staticBody;
-  def.position.Set(static_cast<float>(0.5 * (block.lo.x + block.hi.x)),
-                   static_cast<float>(0.5 * (block.lo.y + block.hi.y)));
-  def.userData.pointer = encode(kObstacleTag, index);
-  b2Body* body = world.CreateBody(&def);
-
-  b2PolygonShape box;
-  box.SetAsBox(static_cast<float>(0.5 * (block.hi.x - block.lo.x + 1)),
-               static_cast<float>(0.5 * (block.hi.y - block.lo.y + 1)));
-  b2FixtureDef fixture;
-  fixture.shape = &box;
-  fixture.friction = 0.0f;
-  fixture.restitution = 0.0f;
-  fixture.userData.pointer = def.userData.pointer;
-  body->CreateFixture(&fixture);
-  blockBodies[static_cast<std::size_t>(index)] = body;
+  const b2Vec2 centre(static_cast<float>(0.5 * (block.lo.x + block.hi.x)),
+                      static_cast<float>(0.5 * (block.lo.y + block.hi.y)));
+  const b2Vec2 halfExtent(static_cast<float>(0.5 * (block.hi.x - block.lo.x + 1)),
+                          static_cast<float>(0.5 * (block.hi.y - block.lo.y + 1)));
+  blockBodies[static_cast<std::size_t>(index)] =
+      createStaticBox(world, centre, halfExtent, encode(kObstacleTag, index));
   ++liveBodies;
 }
 

@@ -18,6 +18,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fleet/core/csv.hpp"
+
 namespace fleet {
 namespace {
 
@@ -95,17 +97,6 @@ void appendNumber(std::string& out, double v) {
     *t++ = static_cast<char>('0' + magnitude % 10);
   }
   out.append(text, static_cast<std::size_t>(t - text));
-}
-
-// one CSV field per RFC 4180 (as sweep's csvField; sim cannot depend on sweep/)
-std::string csvQuoted(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -188,14 +179,14 @@ void appendTraceCsvLine(std::string& out, const TraceRow& row, std::string_view 
 
 std::string traceCsvLine(const TraceRow& row, const std::string& robot) {
   std::string out;
-  appendTraceCsvLine(out, row, csvQuoted(robot));
+  appendTraceCsvLine(out, row, csvField(robot));
   return out;
 }
 
 std::string traceCsv(const Simulation& sim) {
   std::string out = traceCsvHeader();
   std::vector<std::string> names;
-  for (const RobotSpec& r : sim.world().robots) names.push_back(csvQuoted(r.name));
+  for (const RobotSpec& r : sim.world().robots) names.push_back(csvField(r.name));
   for (const TraceRow& row : sim.trace())
     appendTraceCsvLine(out, row, names[static_cast<std::size_t>(row.robot)]);
   return out;
@@ -207,7 +198,7 @@ TraceCsvWriter::TraceCsvWriter(const std::string& path, std::vector<std::string>
   if (everySteps < 1)
     throw std::invalid_argument("TraceCsvWriter: everySteps must be >= 1, got " +
                                 std::to_string(everySteps));
-  for (const std::string& name : names) names_.push_back(csvQuoted(name));
+  for (const std::string& name : names) names_.push_back(csvField(name));
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   buffer_ = traceCsvHeader();

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "fleet/core/csv.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_params.hpp"
 
@@ -118,39 +119,6 @@ std::string timingsLine(const RunResult& r) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6f", r.wallSeconds);
   return runColumns(r.run) + "," + buffer + "\n";
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::optional<std::vector<std::string>> splitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  if (quoted) return std::nullopt;
-  return fields;
 }
 
 namespace {

@@ -22,8 +22,9 @@ std::string traceCsvHeader();
 /// One trace.csv line (newline included) for `row` of the robot named `robot`; the name is
 /// quoted per RFC 4180 (in `"`, quotes doubled) when it holds a comma, a quote, CR or LF.
 std::string traceCsvLine(const TraceRow& row, const std::string& robot);
-/// Appends traceCsvLine(row, name) to `out` for a name already quoted (csvQuoted form); what
-/// the trace writer calls per row (no allocation beyond `out`'s growth).
+/// Appends traceCsvLine(row, name) to `out` for a name already quoted (csvField, in
+/// fleet/core/csv.hpp); what the trace writer calls per row (no allocation beyond `out`'s
+/// growth).
 void appendTraceCsvLine(std::string& out, const TraceRow& row, std::string_view quotedName);
 /// trace.csv text of the trace kept in memory (Simulation::trace()): the header and one line
 /// per robot per step, as TraceCsvWriter streams it.

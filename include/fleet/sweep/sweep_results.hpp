@@ -81,9 +81,4 @@ std::string printableText(std::string_view text, std::size_t maxBytes = 80);
 std::map<std::string, double> readTimings(const std::string& path,
                                           const std::vector<std::string>& paramNames);
 
-/// One CSV field, quoted when it holds a comma, a quote or a newline.
-std::string csvField(const std::string& text);
-/// Splits one CSV line (RFC 4180 quoting); nullopt for an unterminated quote.
-std::optional<std::vector<std::string>> splitCsvLine(const std::string& line);
-
 }  // namespace fleet
