@@ -13,6 +13,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -37,12 +38,7 @@ class GrayPng : public ::testing::Test {
   }
   // the message readGrayPng throws for `file`, or a marker
   static std::string errorOf(const std::string& file) {
-    try {
-      readGrayPng(file);
-    } catch (const std::runtime_error& e) {
-      return e.what();
-    }
-    return "no error";
+    return testing::thrownError<std::runtime_error>([&] { readGrayPng(file); });
   }
   // the error of loading a 3x2 world whose heightmap is `png`
   std::string worldErrorOf(const std::string& png) const {
@@ -51,14 +47,9 @@ class GrayPng : public ::testing::Test {
                                   << png
                                   << ", scale: 1}\n"
                                      "robots:\n  - {name: a, start: [0, 0], goal: [2, 1]}\n";
-    try {
-      WorldLoadOptions options;
-      options.readHeightmap = readGrayPng;
-      loadWorld(path("w.yaml"), options);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "no error";
+    WorldLoadOptions options;
+    options.readHeightmap = readGrayPng;
+    return testing::thrownError([&] { loadWorld(path("w.yaml"), options); });
   }
 
   const GrayImage sixteen{3, 2, 16, {0, 1, 256, 40000, 65534, 65535}};

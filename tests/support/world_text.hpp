@@ -2,11 +2,10 @@
 
 // Shared helpers for tests that parse small inline worlds.
 
-#include <exception>
 #include <string>
 
-#include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet::testing {
 
@@ -17,16 +16,19 @@ inline const std::string kTwoRobots =
     "  - {name: Jay, start: [0, 0], goal: [20, 20]}\n"
     "  - {name: Stella, start: [20, 0], goal: [0, 20]}\n";
 
+/// The 21x21 grid line that kTwoRobots starts with.
+inline const std::string kGrid = "grid: {width: 21, height: 21}\n";
+/// Jay from corner to corner of that grid, as one `robots:` entry.
+inline const std::string kJay = "{name: Jay, start: [0, 0], goal: [20, 20]}";
+
+/// A kGrid world with one `robots:` entry and `more` (further keys) appended.
+inline std::string withRobot(const std::string& robot, const std::string& more = "") {
+  return kGrid + "robots:\n  - " + robot + "\n" + more;
+}
+
 /// The formatted error of parsing `yaml` as "inline.yaml", or a marker if nothing was thrown.
 inline std::string errorOf(const std::string& yaml) {
-  try {
-    parseWorld(yaml, "inline.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("unexpected exception: ") + e.what();
-  }
-  return "no error";
+  return thrownError([&] { parseWorld(yaml, "inline.yaml"); });
 }
 
 }  // namespace fleet::testing

@@ -6,17 +6,13 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_params.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseSweepParam(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::thrownError([&] { parseSweepParam(text); });
 }
 
 TEST(SweepParams, ListsAreCanonicalised) {

@@ -12,6 +12,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_best.hpp"
 #include "fleet/sweep/sweep_results.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -91,12 +92,7 @@ std::string corruptResults(const std::string& name, const std::string& bad) {
 }
 
 std::string strictError(const std::string& path) {
-  try {
-    readResults(path, resultsHeader({"weights.turn"}), true);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::thrownError([&] { readResults(path, resultsHeader({"weights.turn"}), true); });
 }
 
 TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {

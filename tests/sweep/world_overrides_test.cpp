@@ -5,6 +5,7 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -18,12 +19,7 @@ weights: {distance: 1.0}
 )";
 
 std::string errorOf(const std::vector<WorldOverride>& overrides) {
-  try {
-    parseWorldWithOverrides(kWorld, "tiny.yaml", overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::thrownError([&] { parseWorldWithOverrides(kWorld, "tiny.yaml", overrides); });
 }
 
 TEST(WorldOverrides, SetsExistingAndNewKeysAndRobotsByName) {

@@ -16,6 +16,7 @@
 #include "fleet/render/image.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -40,22 +41,18 @@ std::string readBytes(const fs::path& p) {
   return text.str();
 }
 
-// the world fuzz target's call: the text as a world file in worlds/; "" on success
+// the world fuzz target's call: the text as a world file in worlds/; its InputError's message
 std::string worldError(const std::string& text) {
   WorldLoadOptions options;
   options.readHeightmap = readGrayPng;
-  try {
-    parseWorld(text, std::string(FLEET_SOURCE_DIR) + "/worlds/fuzz.yaml", options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::thrownError(
+      [&] { parseWorld(text, std::string(FLEET_SOURCE_DIR) + "/worlds/fuzz.yaml", options); });
 }
 
 TEST(FuzzRegressions, WorldLoaderInputsGiveCleanErrors) {
   const std::vector<fs::path> files = inputsOf("world_loader");
   ASSERT_FALSE(files.empty());
-  for (const fs::path& f : files) EXPECT_NE(worldError(readBytes(f)), "") << f;
+  for (const fs::path& f : files) EXPECT_NE(worldError(readBytes(f)), "no error") << f;
 }
 
 TEST(FuzzRegressions, HugeGridsAndObstacleListsAreRejectedBeforeAllocating) {

@@ -11,6 +11,7 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -38,12 +39,7 @@ class HeightmapWorld : public ::testing::Test {
     return parseWorld(yaml, worldPath(), options);
   }
   std::string errorOf(const std::string& terrain) const {
-    try {
-      load(terrain);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "no error";
+    return testing::thrownError([&] { load(terrain); });
   }
 
   // the reader hands out `image` and remembers the path it was asked for

@@ -11,6 +11,7 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/limits.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -25,12 +26,7 @@ std::filesystem::path scratch(const std::string& name) {
 }
 
 std::string readError(const std::string& path) {
-  try {
-    readInputFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::thrownError([&] { readInputFile(path); });
 }
 
 TEST(InputFile, ReadsARegularFileWhole) {

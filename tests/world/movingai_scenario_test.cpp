@@ -7,12 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/color.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/temp_dir.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
@@ -30,40 +31,12 @@ std::string row(int sx, int sy, int gx, int gy, int width = 4) {
 const std::string kScen = "version 1\n" + row(0, 0, 3, 3) + row(0, 0, 2, 3) + row(1, 0, 3, 3) +
                           row(3, 0, 0, 3) + row(2, 2, 2, 0);
 
-// a scratch directory named after the running test, removed at the end
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("fleet_movingai_scenario_") + info->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
 Grid<std::uint8_t> mapGrid() {
   return parseMovingAiMap(kMap, "m.map").blocked;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::TempDir;
+using testing::thrownError;
 
 TEST(MovingAiScenario, RowsRepeatingAStartOrAGoalAreSkippedAndYIsFlipped) {
   const MovingAiScenarioFile scen = parseMovingAiScenarioFile(kScen, "s.scen");
@@ -106,11 +79,11 @@ TEST(MovingAiScenario, TooFewRowsIsAnErrorNamingTheFile) {
   const std::string scen = dir.write("s.scen", kScen);
   EXPECT_EQ(selectScenarioRobots(parseMovingAiScenarioFile(kScen, scen), mapGrid(), 4, 0).size(),
             3u);
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 4, 0); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map, scen, 4, 0); }),
             scen +
                 ": agents: has 5 rows; from row 0 on they give 3 robots with distinct starts and "
                 "goals, 4 requested");
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 1, 9); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map, scen, 1, 9); }),
             scen +
                 ": agents: has 5 rows; from row 9 on they give 0 robots with distinct starts and "
                 "goals, 1 requested");
@@ -124,7 +97,7 @@ TEST(MovingAiScenario, TooFewRowsIsAnErrorNamingTheFile) {
 TEST(MovingAiScenario, ARowUsedThatIsBlockedOrForAnotherMapIsLocatedInTheScenFile) {
   // row 1 sits on line 4 (after an empty line); its start_x field is at column 13
   const std::string blocked = "version 1\n" + row(0, 0, 3, 3) + "\n" + row(1, 1, 3, 2);
-  EXPECT_EQ(errorOf([&] {
+  EXPECT_EQ(thrownError([&] {
               selectScenarioRobots(parseMovingAiScenarioFile(blocked, "b.scen"), mapGrid(), 2, 0);
             }),
             "b.scen:4:13: start: cell (1,1) of row 1 (file coordinates, y down) is blocked");
@@ -133,12 +106,12 @@ TEST(MovingAiScenario, ARowUsedThatIsBlockedOrForAnotherMapIsLocatedInTheScenFil
       selectScenarioRobots(parseMovingAiScenarioFile(blocked, "b.scen"), mapGrid(), 1, 0).size(),
       1u);
   const std::string outside = "version 1\n" + row(0, 0, 4, 3);
-  EXPECT_EQ(errorOf([&] {
+  EXPECT_EQ(thrownError([&] {
               selectScenarioRobots(parseMovingAiScenarioFile(outside, "o.scen"), mapGrid(), 1, 0);
             }),
             "o.scen:2:17: goal: cell (4,3) of row 0 is outside the 4x4 map");
   const std::string wide = "version 1\n" + row(0, 0, 3, 3, 5);
-  EXPECT_EQ(errorOf([&] {
+  EXPECT_EQ(thrownError([&] {
               selectScenarioRobots(parseMovingAiScenarioFile(wide, "w.scen"), mapGrid(), 1, 0);
             }),
             "w.scen:2:9: width: row 0 is for a 5x4 map, the map is 4x4");
@@ -153,15 +126,15 @@ TEST(MovingAiScenario, EveryRowMustBeForThisMap) {
   const std::string map8 = dir.write("m8.map", "type octile\nheight 8\nwidth 8\nmap\n" + rows8);
   const std::string s99 = dir.write(
       "s.scen", "version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\t1.4\n0\tm.map\t99\t99\t1\t1\t2\t2\t1.4\n");
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, s99, 1, 0); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map8, s99, 1, 0); }),
             s99 + ":3:9: width: row 1 is for a 99x99 map, the map is 8x8");
   const std::string tall = dir.write("t.scen", "version 1\n0\tm.map\t8\t9\t0\t0\t1\t1\t1.4\n");
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, tall, 1, 0); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map8, tall, 1, 0); }),
             tall + ":2:11: height: row 0 is for a 8x9 map, the map is 8x8");
   // a y outside the map is reported at the y column
   const std::string outside = dir.write(
       "o.scen", "version 1\n0\tm.map\t8\t8\t0\t0\t1\t1\t1.4\n0\tm.map\t8\t8\t1\t8\t2\t2\t1\n");
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map8, outside, 1, 0); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map8, outside, 1, 0); }),
             outside + ":3:15: start: cell (1,8) of row 1 is outside the 8x8 map");
 }
 
@@ -170,7 +143,7 @@ TEST(MovingAiScenario, TooManyAgentsForTheDefaultSimAreRefused) {
   const std::string map = dir.write("m.map", kMap);
   const std::string scen = dir.write("s.scen", kScen);
   // (fleet run --agents stops at 1000, which the default sim allows)
-  EXPECT_EQ(errorOf([&] { loadMovingAiScenarioWorld(map, scen, 1112, 0); }),
+  EXPECT_EQ(thrownError([&] { loadMovingAiScenarioWorld(map, scen, 1112, 0); }),
             scen +
                 ": agents: 1112 robots for the default 18000 steps are more than the limit of "
                 "20000000 robot-steps; use a world file with a shorter sim.max_time");
@@ -203,7 +176,7 @@ class ScenarioKey : public ::testing::Test {
   }
   WorldSpec parse(const std::string& text) const { return parseWorld(text, dir_.path("w.yaml")); }
   std::string errorOfWorld(const std::string& text) const {
-    return errorOf([&] { parse(text); });
+    return thrownError([&] { parse(text); });
   }
   std::string where() const { return dir_.path("w.yaml"); }
   TempDir dir_;

@@ -7,26 +7,17 @@
 #include <string>
 
 #include "fleet/core/diagnostic.hpp"
+#include "support/thrown_error.hpp"
 
 namespace fleet {
 namespace {
 
 std::string mapError(const std::string& text) {
-  try {
-    parseMovingAiMap(text, "m.map");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::thrownError([&] { parseMovingAiMap(text, "m.map"); });
 }
 
 std::string scenError(const std::string& text) {
-  try {
-    parseMovingAiScenarios(text, "s.scen");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::thrownError([&] { parseMovingAiScenarios(text, "s.scen"); });
 }
 
 TEST(MovingAi, MapIsFlippedToYUp) {

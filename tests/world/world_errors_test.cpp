@@ -8,42 +8,17 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/temp_dir.hpp"
 #include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
-const std::string kGrid = "grid: {width: 21, height: 21}\n";
-
 using testing::errorOf;
-
-// a world with one robot line (after `robots:`) and anything else appended
-std::string withRobot(const std::string& robot, const std::string& more = "") {
-  return kGrid + "robots:\n  - " + robot + "\n" + more;
-}
-
-const std::string kJay = "{name: Jay, start: [0, 0], goal: [20, 20]}";
-
-// a scratch directory named after the running test, removed at the end
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("fleet_world_errors_") + info->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using testing::kGrid;
+using testing::kJay;
+using testing::TempDir;
+using testing::withRobot;
 
 TEST(WorldErrors, ValidBaseWorldLoads) {
   EXPECT_EQ(errorOf(withRobot(kJay)), "no error");

@@ -12,52 +12,21 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/world/limits.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/temp_dir.hpp"
+#include "support/thrown_error.hpp"
 #include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
 using testing::errorOf;
-
-const std::string kGrid = "grid: {width: 21, height: 21}\n";
-
-std::string withRobot(const std::string& robot, const std::string& more = "") {
-  return kGrid + "robots:\n  - " + robot + "\n" + more;
-}
-
-const std::string kJay = "{name: Jay, start: [0, 0], goal: [20, 20]}";
-
-// a scratch directory named after the running test, removed at the end
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("fleet_world_limits_") + info->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using testing::kGrid;
+using testing::kJay;
+using testing::TempDir;
+using testing::withRobot;
 
 std::string errorOfFile(const std::string& path) {
-  try {
-    loadWorld(path);
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("unexpected exception: ") + e.what();
-  }
-  return "no error";
+  return testing::thrownError([&] { loadWorld(path); });
 }
 
 // ---- robot size and speed -----------------------------------------------------------------

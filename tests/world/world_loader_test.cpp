@@ -11,34 +11,14 @@
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/temp_dir.hpp"
 #include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
 using testing::kTwoRobots;
-
-// a scratch directory named after the running test, removed at the end
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("fleet_world_loader_") + info->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = path_ / name;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using testing::TempDir;
 
 int countBlocked(const Grid<std::uint8_t>& g) {
   int n = 0;
