@@ -15,6 +15,7 @@
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/options.sh
 map=tests/data/movingai/random-32-32-10.map
 scen=
 agents="10 20 50 100 150 200 300"
@@ -22,23 +23,13 @@ offsets="0 100 200 300 400"
 fleet=build/fleet
 timeout_seconds=${MAPF_TIMEOUT:-120}
 
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --map) map=$2; shift 2 ;;
-    --scen) scen=$2; shift 2 ;;
-    --agents) agents=$2; shift 2 ;;
-    --offsets) offsets=$2; shift 2 ;;
-    --fleet) fleet=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
-    *) echo "mapf_benchmark: unknown argument $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
+script_options "--map map" "--scen scen" "--agents agents" "--offsets offsets" "--fleet fleet" \
+  -- "$@"
 [[ -n "$scen" ]] || scen=${map%.map}-random-1.scen
-for f in "$map" "$scen"; do
-  [[ -f "$f" ]] || { echo "mapf_benchmark: no such file: $f" >&2; exit 2; }
-done
-[[ -x "$fleet" ]] || { echo "mapf_benchmark: $fleet is not built (cmake --build build)" >&2; exit 2; }
-command -v python3 >/dev/null || { echo "mapf_benchmark: python3 is needed" >&2; exit 2; }
+require_file "$map"
+require_file "$scen"
+require_fleet "$fleet"
+require_command python3
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

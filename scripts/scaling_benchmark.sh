@@ -12,6 +12,7 @@
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/options.sh
 robots="10 30 100 300 1000"
 strategies="combined none"
 seed=1
@@ -19,21 +20,12 @@ fleet=build/fleet
 map=tests/data/movingai/Berlin_1_256.map
 timeout_seconds=${SCALING_TIMEOUT:-1800}
 
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --robots) robots=$2; shift 2 ;;
-    --strategies) strategies=$2; shift 2 ;;
-    --seed) seed=$2; shift 2 ;;
-    --fleet) fleet=$2; shift 2 ;;
-    --map) map=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
-    *) echo "scaling_benchmark: unknown argument $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
-[[ -f "$map" ]] || { echo "scaling_benchmark: no such file: $map" >&2; exit 2; }
-[[ -x "$fleet" ]] || { echo "scaling_benchmark: $fleet is not built (cmake --build build)" >&2; exit 2; }
-[[ -x /usr/bin/time ]] || { echo "scaling_benchmark: /usr/bin/time is needed (apt install time)" >&2; exit 2; }
-command -v python3 >/dev/null || { echo "scaling_benchmark: python3 is needed" >&2; exit 2; }
+script_options "--robots robots" "--strategies strategies" "--seed seed" "--fleet fleet" \
+  "--map map" -- "$@"
+require_file "$map"
+require_fleet "$fleet"
+[[ -x /usr/bin/time ]] || script_fail "/usr/bin/time is needed (apt install time)"
+require_command python3
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -9,12 +9,11 @@ FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev l
                 libfreetype-dev fonts-dejavu-core pkg-config
                 pybind11-dev python3-dev python3-numpy python3-optuna)
 
+source "$(dirname "${BASH_SOURCE[0]}")/options.sh"  # missing_packages
+
 fleet_install_packages() {
   local missing=()
-  local p
-  for p in "${FLEET_PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
+  mapfile -t missing < <(missing_packages "${FLEET_PACKAGES[@]}")
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "fleet: installing Debian packages: ${missing[*]}" >&2
   local sudo=""

@@ -16,6 +16,7 @@
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/options.sh
 root=$(pwd)
 shards=8
 turn=0:2:0.1
@@ -23,29 +24,16 @@ idle=0:5:0.5
 world=worlds/warehouse.yaml
 fleet=build/fleet
 keep=0
-while (($#)); do
-  case "$1" in
-    --shards) shards=$2; shift 2 ;;
-    --turn) turn=$2; shift 2 ;;
-    --idle) idle=$2; shift 2 ;;
-    --world) world=$2; shift 2 ;;
-    --fleet) fleet=$2; shift 2 ;;
-    --keep) keep=1; shift ;;
-    -h | --help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "slurm_local.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "slurm_local.sh: --shards wants a number >= 1, got $shards" >&2; exit 2; }
+script_options "--shards shards" "--turn turn" "--idle idle" "--world world" "--fleet fleet" \
+  "--keep keep=1" -- "$@"
+[[ "$shards" =~ ^[1-9][0-9]*$ ]] || script_fail "--shards wants a number >= 1, got $shards"
+require_fleet "$fleet"
 fleet=$(cd "$(dirname "$fleet")" && pwd)/$(basename "$fleet")
-[[ -x "$fleet" ]] || { echo "slurm_local.sh: no fleet binary at $fleet (build first: ./run.sh or ./test.sh)" >&2; exit 2; }
 
 skip() { echo "slurm_local.sh: SKIPPED: $*" >&2; exit 77; }
 
 # --- install -----------------------------------------------------------------------------------
-missing=()
-for p in slurm-wlm munge; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
+mapfile -t missing < <(missing_packages slurm-wlm munge)
 if ((${#missing[@]})); then
   [[ $(id -u) -eq 0 ]] || skip "needs root to install ${missing[*]} (apt-get)"
   echo "slurm_local.sh: installing ${missing[*]}" >&2

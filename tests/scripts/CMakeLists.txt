@@ -6,3 +6,5 @@ add_test(NAME slurm_local
           --fleet $<TARGET_FILE:fleet>)
 set_tests_properties(slurm_local PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
   PASS_REGULAR_EXPRESSION "merged results identical")
+# scripts/options.sh, the scripts' shared option parsing and checks
+add_test(NAME script_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/options_test.sh)
