@@ -54,7 +54,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 fleet_module(core
   SOURCES src/core/diagnostic.cpp src/core/polyline.cpp src/core/vec2.cpp
-          src/core/content_hash.cpp src/core/safe_file_name.cpp
+          src/core/content_hash.cpp src/core/safe_file_name.cpp src/core/csv.cpp
   DEPS Eigen3::Eigen)
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
