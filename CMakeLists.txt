@@ -143,7 +143,6 @@ add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command
                      src/app/sweep_command.cpp src/app/check_schedule_command.cpp
                      src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(fleet PRIVATE FLEET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fleet PRIVATE fleet::render_2d fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
@@ -154,6 +153,8 @@ add_dependencies(fleet fleet_gl)
 include(GNUInstallDirs)
 install(TARGETS fleet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fleet_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fleet)
+# the version header, the libraries, headers, man page and CMake package (find_package(fleet))
+include(FleetPackage)
 file(RELATIVE_PATH FLEET_GL_MODULE_INSTALL_DIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/fleet)
 set_source_files_properties(src/app/render_module.cpp PROPERTIES COMPILE_DEFINITIONS

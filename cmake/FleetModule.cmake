@@ -12,12 +12,15 @@ function(fleet_warnings target)
 endfunction()
 
 # fleet_module(name SOURCES... DEPS...): one static library per module, include/ PUBLIC,
-# src/ PRIVATE.
+# src/ PRIVATE; fleet::name in the build tree and in the installed package (FleetPackage.cmake
+# installs every module).
 function(fleet_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(fleet_${name} STATIC ${ARG_SOURCES})
   add_library(fleet::${name} ALIAS fleet_${name})
-  target_include_directories(fleet_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+  set_target_properties(fleet_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY FLEET_MODULE_TARGETS fleet_${name})
+  target_include_directories(fleet_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(fleet_${name} PUBLIC ${ARG_DEPS})
   target_compile_features(fleet_${name} PUBLIC cxx_std_20)

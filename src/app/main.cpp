@@ -15,10 +15,7 @@
 
 #include "app/commands.hpp"
 #include "fleet/core/diagnostic.hpp"
-
-#ifndef FLEET_VERSION
-#define FLEET_VERSION "unknown"
-#endif
+#include "fleet/version.hpp"
 
 namespace fleet::app {
 namespace {

@@ -6,10 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fleet/core/content_hash.hpp"
-
-#ifndef FLEET_VERSION
-#define FLEET_VERSION "unknown"
-#endif
+#include "fleet/version.hpp"
 
 namespace fleet::app {
 namespace {
