@@ -205,8 +205,8 @@ void RobotAgent::broadcastRemainingPath(const Vec2& position, double time, Messa
   // off its plan (held back by a contact, late round a corner): its group's timing is void
   const bool offPlan = !lastPlan_.points.empty() &&
                        (lastPlan_.at(time) - position).norm() > coordination_.safetyMargin;
-  message.touched = repairedSinceRound_ || trappedSinceRound_ || offPlan ||
-                    mode_ == RobotMode::Deadlocked;
+  message.touched =
+      repairedSinceRound_ || trappedSinceRound_ || offPlan || mode_ == RobotMode::Deadlocked;
   if (adopted_ != nullptr) message.group = adopted_->group;
   if (message.group.empty()) message.group = {id_};
   repairedNow_ = repairedSinceRound_;
@@ -491,8 +491,10 @@ void RobotAgent::proposeSpaceTime(const std::vector<RobotTrack>& all, double tim
   deadlocked_ = false;
   takeGroupTracks(roundTracks_, group);
   const auto rank = static_cast<int>(std::find(group.begin(), group.end(), id_) - group.begin());
-  if (rank >= weights.proposers) {
-    proposal.abstained = true;  // enough agents propose for this group
+  // the group's first `proposers` members propose; the rest, and robots outside the group
+  // (after repairs everyone takes part in the round), abstain
+  if (rank >= weights.proposers || rank == static_cast<int>(group.size())) {
+    proposal.abstained = true;
     ownProposal_ = proposal;
     proposals_[id_] = std::make_shared<const ProposalMessage>(proposal);
     return;
