@@ -268,7 +268,9 @@ TEST(CoordinationRounds, ARepairReCoordinatesOnlyItsGroupAndFarGroupsKeepTheirPl
     EXPECT_EQ(rounds[k].repaired, std::vector<int>{0});
     EXPECT_EQ(rounds[k].scope, "groups");
     EXPECT_TRUE(rounds[k].robots[0].replanned);
-    if (k == 1) EXPECT_TRUE(rounds[k].robots[1].replanned);
+    if (k == 1) {
+      EXPECT_TRUE(rounds[k].robots[1].replanned);
+    }
     EXPECT_FALSE(rounds[k].robots[2].replanned);
     EXPECT_FALSE(rounds[k].robots[3].replanned);
     for (const RoundGroup& g : rounds[k].groups)
