@@ -107,7 +107,7 @@ fleet_module(render_2d
   SOURCES src/render/image.cpp src/render/scene.cpp
           src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
           src/render/coordination_image.cpp src/render/terrain.cpp
-          src/render/sweep_plot.cpp src/render/plot_canvas.cpp
+          src/render/sweep_plot.cpp src/render/plot_canvas.cpp src/render/scaling_plot.cpp
           src/render/hud.cpp
   DEPS fleet::core fleet::sim fleet::coordination Threads::Threads)
 fleet_module(render
@@ -141,7 +141,8 @@ target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
                      src/app/validate_command.cpp src/app/run_command.cpp
                      src/app/sweep_command.cpp src/app/check_schedule_command.cpp
-                     src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp)
+                     src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp
+                     src/app/plot_scaling_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(fleet PRIVATE FLEET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fleet PRIVATE fleet::render_2d fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11

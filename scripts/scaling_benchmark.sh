@@ -4,10 +4,13 @@
 # (256 x 256), run headless with `fleet run --no-frames` under /usr/bin/time -v; prints a
 # markdown table: simulated seconds, wall seconds, x real time (simulated / wall), wall
 # seconds per simulated second, coordination rounds, status and peak memory (maximum
-# resident set size).
+# resident set size). The same rows go to a CSV (--csv), which `fleet plot-scaling` then draws
+# as a log-log plot of x real time against robots, one line per strategy (--plot).
 #
 #   scripts/scaling_benchmark.sh [--robots "10 30 100 300 1000"] [--strategies "combined none"]
 #                                [--seed 1] [--fleet build/fleet] [--map FILE.map]
+#                                [--csv renders/readme/scaling.csv] [--plot renders/readme/scaling.png]
+#   --plot ''              no plot;  --csv ''  no CSV (and no plot)
 #   SCALING_TIMEOUT=1800   seconds allowed per run (a longer run is reported as a timeout)
 set -euo pipefail
 
@@ -17,6 +20,8 @@ strategies="combined none"
 seed=1
 fleet=build/fleet
 map=tests/data/movingai/Berlin_1_256.map
+csv=renders/readme/scaling.csv
+plot=renders/readme/scaling.png
 timeout_seconds=${SCALING_TIMEOUT:-1800}
 
 while [[ $# -gt 0 ]]; do
@@ -26,7 +31,9 @@ while [[ $# -gt 0 ]]; do
     --seed) seed=$2; shift 2 ;;
     --fleet) fleet=$2; shift 2 ;;
     --map) map=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --csv) csv=$2; shift 2 ;;
+    --plot) plot=$2; shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "scaling_benchmark: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +45,8 @@ command -v python3 >/dev/null || { echo "scaling_benchmark: python3 is needed" >
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mapPath=$(realpath "$map")
+# the CSV is written whole in $work and moved into place at the end (complete or absent)
+echo "robots,strategy,status,simulated_s,wall_s,x_real_time,wall_s_per_simulated_s,coordination_rounds,peak_memory_mb" > "$work/scaling.csv"
 
 echo "| robots | strategy | status | simulated (s) | wall (s) | × real time | wall s per simulated s | coordination rounds | peak memory (MB) |"
 echo "|---|---|---|---|---|---|---|---|---|"
@@ -55,9 +64,10 @@ YAML
     rc=0
     timeout "$timeout_seconds" /usr/bin/time -v -o "$work/time_${strategy}_$n.txt" \
       "$fleet" run "$world" --no-frames --out "$out" >"$work/log_${strategy}_$n.txt" 2>&1 || rc=$?
-    python3 - "$out/summary.json" "$work/time_${strategy}_$n.txt" "$n" "$strategy" "$rc" <<'PY'
+    python3 - "$out/summary.json" "$work/time_${strategy}_$n.txt" "$n" "$strategy" "$rc" \
+      "$work/scaling.csv" <<'PY'
 import json, re, sys
-summary, timing, n, strategy, rc = sys.argv[1:6]
+summary, timing, n, strategy, rc, csv = sys.argv[1:7]
 wall = peak = None
 try:
     text = open(timing).read()
@@ -75,10 +85,24 @@ try:
 except (OSError, ValueError):
     status = "timeout" if rc == "124" else f"failed (exit {rc})"
     print(f"| {n} | {strategy} | {status} | — | {wall or 0:.1f} | — | — | — | {peak or 0:.0f} |")
+    with open(csv, "a") as f:  # no figures: an empty x_real_time is not drawn
+        f.write(f"{n},{strategy},{status},,{wall or 0:.1f},,,,{peak or 0:.0f}\n")
     sys.exit(0)
 sim = s["time"]
 print(f"| {n} | {strategy} | {s['status']} | {sim:.1f} | {wall:.1f} | {sim / wall:.1f}× | "
       f"{wall / sim:.4f} | {s['coordination_rounds']} | {peak:.0f} |")
+with open(csv, "a") as f:
+    f.write(f"{n},{strategy},{s['status']},{sim:.1f},{wall:.1f},{sim / wall:.4g},"
+            f"{wall / sim:.4f},{s['coordination_rounds']},{peak:.0f}\n")
 PY
   done
 done
+if [[ -n "$csv" ]]; then
+  mkdir -p "$(dirname "$csv")"
+  mv "$work/scaling.csv" "$csv"
+  echo "CSV: $csv"
+  if [[ -n "$plot" ]]; then
+    mkdir -p "$(dirname "$plot")"
+    "$fleet" plot-scaling "$csv" "$plot" --title "$(basename "$map" .map): × real time against robots"
+  fi
+fi

@@ -28,6 +28,10 @@ inline constexpr int kExitInternalError = 4;
 std::chrono::steady_clock::time_point processStart();
 /// The command line as given (argv), for manifests.
 const std::vector<std::string>& commandLine();
+/// Ends the process with `status` after a command returned (its outputs complete): flushes
+/// stdio and calls _exit, skipping the freeing of memory; in sanitizer builds returns
+/// `status` for main to return normally.
+int endProcess(int status);
 
 /// A registered subcommand and the body to run when it was chosen.
 struct Command {
@@ -47,5 +51,7 @@ Command addSweepCommand(CLI::App& app);
 Command addSweepMergeCommand(CLI::App& app);
 /// Registers `fleet check-schedule (--map FILE.map | WORLD.yaml) SCHEDULE.json [--margin M]`.
 Command addCheckScheduleCommand(CLI::App& app);
+/// Registers `fleet plot-scaling RESULTS.csv OUT.png [--title T]`.
+Command addPlotScalingCommand(CLI::App& app);
 
 }  // namespace fleet::app

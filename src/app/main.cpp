@@ -56,6 +56,25 @@ std::vector<std::string> gCommandLine;
 
 }  // namespace
 
+int endProcess(int status) {
+  // A command returns only once its outputs are complete: every file written, closed and
+  // renamed into place. What is left is freeing memory (a 1000-robot simulation: seconds, see
+  // run_command.cpp) and static destructors, which the kernel does at once; so stdio is
+  // flushed and the process ends with _exit. Not in sanitizer builds: their leak check runs
+  // at exit and must see everything freed. (The Python module never gets here.)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return status;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+  return status;
+#endif
+#endif
+  std::fflush(stdout);
+  std::fflush(stderr);
+  _exit(status);
+}
+
 std::chrono::steady_clock::time_point processStart() {
   return kProcessStart;
 }
@@ -79,7 +98,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Command commands[] = {addValidateCommand(app),   addPlanCommand(app),
                               addRunCommand(app),        addSweepCommand(app),
-                              addSweepMergeCommand(app), addCheckScheduleCommand(app)};
+                              addSweepMergeCommand(app), addCheckScheduleCommand(app),
+                              addPlotScalingCommand(app)};
   for (const Command& c : commands) c.cli->footer(exitStatus);
   try {
     app.parse(argc, argv);
@@ -94,7 +114,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Command& c : commands)
-      if (c.cli->parsed()) return c.run();
+      if (c.cli->parsed()) return endProcess(c.run());
   } catch (const fleet::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -48,6 +48,12 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// The last world's simulation, kept until the process ends: freeing a large one costs seconds
+// (1000 robots: about a million D* pages and two million message-map nodes, each a cache miss),
+// and `fleet` ends with _exit once every output is written (main.cpp, endProcess), so the
+// kernel reclaims it at once. Sanitizer builds exit normally and destroy it here.
+std::unique_ptr<Simulation> gLastSimulation;
+
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -406,7 +412,9 @@ int runWorlds(const RunOptions& o) {
     t.load = loadSeconds[i];
     const auto began = Clock::now();
     fs::create_directories(staged);
-    Simulation sim(world);  // every robot plans and the team coordinates at t = 0
+    gLastSimulation.reset();  // the previous world's, freed before this one is built
+    gLastSimulation = std::make_unique<Simulation>(world);  // every robot plans, the team
+    Simulation& sim = *gLastSimulation;                     // coordinates at t = 0
     const double planned = sim.thinkingSeconds().plan + sim.thinkingSeconds().coordinate;
     std::vector<std::string> names;
     for (const RobotSpec& r : world.robots) names.push_back(r.name);
@@ -433,6 +441,7 @@ int runWorlds(const RunOptions& o) {
     }
     simulate(sim, frames.get(), t.render);
     trace.close();
+    sim.setTraceSink(nullptr);  // the writer goes with this iteration, the simulation may not
     RunSummary summary = sim.summary();
     if (frames) {
       const auto renderBegan = Clock::now();

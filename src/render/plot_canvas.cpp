@@ -65,4 +65,41 @@ int textLineHeight(int size) {
   return static_cast<int>(std::ceil(1.17 * size));
 }
 
+void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
+                   const Rgba& c) {
+  const double reach = hw + 1.0;
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  for (int y = static_cast<int>(std::floor(std::min(ay, by) - reach));
+       y <= static_cast<int>(std::ceil(std::max(ay, by) + reach)); ++y) {
+    for (int x = static_cast<int>(std::floor(std::min(ax, bx) - reach));
+         x <= static_cast<int>(std::ceil(std::max(ax, bx) + reach)); ++x) {
+      const double px = x + 0.5 - ax, py = y + 0.5 - ay;
+      const double t = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(px - t * dx, py - t * dy);
+      blend(image, x, y, c, static_cast<float>(std::clamp(hw + 0.5 - d, 0.0, 1.0)));
+    }
+  }
+}
+
+void ring(Image& image, double cx, double cy, double r, double hw, const Rgba& c) {
+  for (int y = static_cast<int>(cy - r - hw - 1); y <= static_cast<int>(cy + r + hw + 1); ++y)
+    for (int x = static_cast<int>(cx - r - hw - 1); x <= static_cast<int>(cx + r + hw + 1); ++x) {
+      const double d = std::fabs(std::hypot(x + 0.5 - cx, y + 0.5 - cy) - r);
+      blend(image, x, y, c, static_cast<float>(std::clamp(hw + 0.5 - d, 0.0, 1.0)));
+    }
+}
+
+void drawVertical(Image& image, const std::string& s, int x, int cy, int size,
+                  const TextPainter& text, const Rgba& color) {
+  const int w = text.measure(s, size) + 2;
+  const int h = textLineHeight(size) + 1;
+  Image tmp = Image::filled(w, h, 0, 0, 0, 0);
+  text.draw(tmp, s, 1, textAscent(size), size, Rgba{1, 1, 1, 1});
+  for (int ty = 0; ty < h; ++ty)
+    for (int tx = 0; tx < w; ++tx) {
+      const float a = tmp.at(tx, ty)[3] / 255.0f;
+      if (a > 0) blend(image, x + ty, cy + w / 2 - 1 - tx, color, a);
+    }
+}
+
 }  // namespace fleet::plot

@@ -1,7 +1,8 @@
 #pragma once
 
-// Drawing helpers shared by the CPU-drawn plots (coordination diagrams, sweep plots): pixel
-// blending, anti-aliased rectangles, axis ticks and the text metrics of the HUD font.
+// Drawing helpers shared by the CPU-drawn plots (coordination diagrams, sweep plots, the
+// scaling plot): pixel blending, anti-aliased rectangles, segments and rings, axis ticks,
+// vertical text and the text metrics of the HUD font.
 
 #include <cstdint>
 #include <string>
@@ -27,5 +28,14 @@ std::string tickLabel(double value, double step);
 int textAscent(int size);
 /// Pixels a line of text of `size` takes.
 int textLineHeight(int size);
+/// An anti-aliased segment from (ax, ay) to (bx, by) of half width `hw` with round caps
+/// (a dot when both ends coincide).
+void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
+                   const Rgba& c);
+/// An anti-aliased circle of radius `r` around (cx, cy), its line `hw` half wide.
+void ring(Image& image, double cx, double cy, double r, double hw, const Rgba& c);
+/// Text rotated 90 degrees counter-clockwise, centred vertically on `cy`, left edge at `x`.
+void drawVertical(Image& image, const std::string& s, int x, int cy, int size,
+                  const TextPainter& text, const Rgba& color);
 
 }  // namespace fleet::plot
