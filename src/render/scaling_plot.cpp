@@ -337,7 +337,7 @@ Image plotLogLog(const LogLogPlot& plot, int width, int height, const TextPainte
     const int sample = m.tickSize * 3, rowH = textLineHeight(m.tickSize) + m.gap;
     int textW = 0;
     for (const std::string& r : rows) textW = std::max(textW, text.measure(r, m.tickSize));
-    const double bw = m.gap * 3 + sample + m.gap * 2 + textW;
+    const double bw = m.gap * 3 + sample + m.gap * 2 + textW + m.gap * 3;
     const double bh = m.gap * 2 + rowH * static_cast<double>(rows.size());
     const double inset = m.gap * 3;
     // top right, top left, bottom right, bottom left: the first with the least data in it
