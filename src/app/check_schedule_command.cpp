@@ -22,6 +22,7 @@
 #include "app/world_files.hpp"
 #include "fleet/coordination/schedule_check.hpp"
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/core/output_schema.hpp"
 #include "fleet/world/movingai.hpp"
 
 namespace fleet::app {
@@ -221,9 +222,11 @@ class ScheduleReader {
     return "a value";
   }
 
-  // the members of an object with only `allowed` keys, each at most once; every one required
+  // the members of an object with only `keys` keys, each at most once; every one required
+  // but the last `optional` ones (nullptr when absent)
   std::vector<const JsonValue*> members(const JsonValue& v, const std::string& field,
-                                        const std::vector<std::string_view>& keys) const {
+                                        const std::vector<std::string_view>& keys,
+                                        std::size_t optional = 0) const {
     if (v.type != JsonValue::Type::Object)
       fail(v.offset, field, "expected an object, found " + describe(v));
     std::vector<const JsonValue*> out(keys.size(), nullptr);
@@ -241,7 +244,7 @@ class ScheduleReader {
       if (out[k] != nullptr) fail(v.keyOffsets[m], path, "duplicate key \"" + key + "\"");
       out[k] = &v.members[m].second;
     }
-    for (std::size_t k = 0; k < keys.size(); ++k)
+    for (std::size_t k = 0; k + optional < keys.size(); ++k)
       if (out[k] == nullptr)
         fail(v.offset, field, "missing required key \"" + std::string(keys[k]) + "\"");
     return out;
@@ -284,7 +287,22 @@ Schedule readSchedule(const std::string& path) {
   if (!parsed) throw InputError(Diagnostic{{path, 1, 1}, "", "not a JSON document"});
 
   const ScheduleReader r(path, text);
-  const JsonValue& robots = *r.members(sax.root(), "", {"robots"})[0];
+  // schema_version (schedule.json of `fleet run` has it; a hand-written schedule may leave it
+  // out) must be the one this fleet writes
+  const auto top = r.members(sax.root(), "", {"robots", "schema_version"}, 1);
+  if (const JsonValue* version = top[1];
+      version != nullptr && (version->type != JsonValue::Type::Number ||
+                             version->number != static_cast<double>(kOutputSchemaVersion))) {
+    char found[64] = "";
+    if (version->type == JsonValue::Type::Number)
+      std::snprintf(found, sizeof found, "%.17g", version->number);
+    r.fail(version->offset, "schema_version",
+           "expected " + std::to_string(kOutputSchemaVersion) +
+               " (the schema_version of the schedule.json this fleet writes, docs/outputs.md), "
+               "found " +
+               (version->type == JsonValue::Type::Number ? found : r.describe(*version)));
+  }
+  const JsonValue& robots = *top[0];
   if (robots.type != JsonValue::Type::Array)
     r.fail(robots.offset, "robots", "expected a list of robots, found " + r.describe(robots));
   Schedule s;

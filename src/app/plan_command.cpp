@@ -1,4 +1,5 @@
-// `fleet plan`: the planner's stable command-line interface (see README "fleet plan").
+// `fleet plan`: the planner's stable command-line interface (see README "fleet plan"; the
+// --json and --scen outputs field by field: docs/outputs.md).
 
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "app/commands.hpp"
 #include "app/world_files.hpp"
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/core/output_schema.hpp"
 #include "fleet/planning/grid_planner.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/movingai_scenario.hpp"
@@ -52,6 +54,14 @@ nlohmann::json pathJson(const std::vector<Cell>& path, const Frame& frame) {
     out.push_back({u.x, u.y});
   }
   return out;
+}
+
+// the --json line: `schema_version` first, then the keys of `out` (in nlohmann::json's sorted
+// order, as before the version existed)
+std::string jsonLine(const nlohmann::json& out) {
+  nlohmann::ordered_json printed = {{"schema_version", kOutputSchemaVersion}};
+  for (const auto& [key, value] : out.items()) printed[key] = nlohmann::ordered_json(value);
+  return printed.dump();
 }
 
 std::string pathText(const std::vector<Cell>& path, const Frame& frame) {
@@ -170,7 +180,7 @@ int planQuery(const PlanOptions& o) {
         {"scratch_expansions", scratch->expansions}};
   }
   if (o.json) {
-    std::printf("%s\n", out.dump().c_str());
+    std::printf("%s\n", jsonLine(out).c_str());
     return kExitOk;
   }
   std::printf("status: %s\ncost: %s\nexpansions: %llu\npath: %s\n", toString(first.status),
@@ -222,7 +232,7 @@ int planWorld(const PlanOptions& o) {
   }
   if (o.json) {
     const nlohmann::json out = {{"world", world.name}, {"robots", robots}};
-    std::printf("%s\n", out.dump().c_str());
+    std::printf("%s\n", jsonLine(out).c_str());
   }
   return kExitOk;
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fleet/core/content_hash.hpp"
+#include "fleet/core/output_schema.hpp"
 #include "fleet/version.hpp"
 
 namespace fleet::app {
@@ -93,9 +94,13 @@ std::string manifestJson(const std::string& dir, const std::vector<std::string>&
   Json framesJson = Json::array();
   for (const auto& [framesDir, count] : frames)
     framesJson.push_back({{"dir", framesDir}, {"pattern", "frame_%06d.png"}, {"count", count}});
-  const Json out = {{"fleet_version", FLEET_VERSION}, {"command", command},
-                    {"worlds", worldsJson},           {"files", files},
-                    {"frames", framesJson},           {"varying_files", varyingFound}};
+  const Json out = {{"schema_version", kOutputSchemaVersion},
+                    {"fleet_version", FLEET_VERSION},
+                    {"command", command},
+                    {"worlds", worldsJson},
+                    {"files", files},
+                    {"frames", framesJson},
+                    {"varying_files", varyingFound}};
   return dump(out);
 }
 
@@ -108,7 +113,8 @@ std::string timingsJson(double total, const PhaseSeconds& all,
     w.update(phasesJson(perWorld[i]));
     worlds.push_back(w);
   }
-  Json out = {{"note", "wall-clock seconds of this run; they differ from run to run"},
+  Json out = {{"schema_version", kOutputSchemaVersion},
+              {"note", "wall-clock seconds of this run; they differ from run to run"},
               {"total", total}};
   out.update(phasesJson(all));
   out["worlds"] = worlds;

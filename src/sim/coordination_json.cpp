@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "fleet/core/output_schema.hpp"
 #include "fleet/sim/run_outputs.hpp"
 
 namespace fleet {
@@ -110,7 +111,8 @@ std::string coordinationJson(const Simulation& sim) {
   }
   Json rounds = Json::array();
   for (const CoordinationRound& r : sim.rounds()) rounds.push_back(roundJson(r, names));
-  const Json out = {{"world", sim.world().name},
+  const Json out = {{"schema_version", kOutputSchemaVersion},
+                    {"world", sim.world().name},
                     {"coordination_rounds", sim.coordinationRounds()},
                     {"collisions_if_nobody_waits", collisions},
                     {"groups", groups},

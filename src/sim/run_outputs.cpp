@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fleet/core/csv.hpp"
+#include "fleet/core/output_schema.hpp"
 
 namespace fleet {
 namespace {
@@ -141,7 +142,8 @@ std::string summaryJson(const RunSummary& s) {
   }
   Json deadlock = nullptr;
   if (!s.deadlocked.empty()) deadlock = {{"robots", s.deadlocked}, {"reason", s.deadlockReason}};
-  const Json out = {{"world", s.world},
+  const Json out = {{"schema_version", kOutputSchemaVersion},
+                    {"world", s.world},
                     {"status", s.status},
                     {"time", s.time},
                     {"makespan", s.makespan},
@@ -270,7 +272,8 @@ std::string pathsJson(const Simulation& sim) {
     }
     robots.push_back({{"name", sim.world().robots[agent->id()].name}, {"paths", paths}});
   }
-  const Json out = {{"world", sim.world().name}, {"robots", robots}};
+  const Json out = {
+      {"schema_version", kOutputSchemaVersion}, {"world", sim.world().name}, {"robots", robots}};
   return out.dump(2) + "\n";
 }
 
@@ -279,7 +282,8 @@ std::string pathsJson(const Simulation& sim) {
 std::string scheduleJson(const std::vector<TimedPath>& robots,
                          const std::vector<std::string>& names) {
   // one waypoint a line: a long run stays readable and diffable
-  std::string out = "{\n  \"robots\": [";
+  std::string out =
+      "{\n  \"schema_version\": " + std::to_string(kOutputSchemaVersion) + ",\n  \"robots\": [";
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const TimedPath& p = robots[i];
     const std::string name = static_cast<std::size_t>(p.robot) < names.size()

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "fleet/core/output_schema.hpp"
 #include "fleet/sweep/sweep_params.hpp"
 
 namespace fleet {
@@ -82,6 +83,7 @@ std::string bestJson(const SweepBest& best, const std::vector<RunResult>& sorted
                      const std::vector<std::string>& paramNames,
                      const std::vector<std::string>& worldFiles) {
   Json out;
+  out["schema_version"] = kOutputSchemaVersion;
   out["metric"] = best.metric;
   out["rule"] = "lowest " + best.metric + " among runs with status ok and no robot-robot contact";
   std::size_t ok = 0;

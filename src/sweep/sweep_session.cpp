@@ -13,6 +13,7 @@
 
 #include "fleet/core/content_hash.hpp"
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/core/output_schema.hpp"
 #include "fleet/world/world_overrides.hpp"
 
 namespace fleet {
@@ -272,7 +273,8 @@ std::string manifestJson(const SweepSetup& setup, const SweepPlan& plan) {
   }
   Json params = Json::array();
   for (const SweepParam& p : setup.params) params.push_back({{"name", p.name}, {"spec", p.spec}});
-  Json m = {{"fleet_sweep", 1},
+  Json m = {{"schema_version", kOutputSchemaVersion},
+            {"fleet_sweep", 1},
             {"worlds", worlds},
             {"params", params},
             {"samples", setup.samples},

@@ -1,4 +1,5 @@
-fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp run_output_dir_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
+fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp run_output_dir_test.cpp
+                             output_schema_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>"
                                             FLEET_VERSION="${PROJECT_VERSION}")
 add_dependencies(app_test fleet)

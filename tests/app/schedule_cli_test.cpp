@@ -193,6 +193,17 @@ TEST(ScheduleCliErrors, MalformedSchedulesExitTwoWithLineAndColumn) {
                       "\"y\": 1, \"t\": 0}]},\n {\"name\": \"a\", \"size\": 1, \"waypoints\": "
                       "[{\"x\": 3, \"y\": 1, \"t\": 0}]}]}"),
             "2:11: robots[1].name: duplicate robot name \"a\" (also robots[0])\n");
+  // schema_version may be left out (above); given, it must be the one fleet writes
+  EXPECT_EQ(malformed("fleet_bad_version.json", "{\"schema_version\": 2, \"robots\": []}"),
+            "1:20: schema_version: expected 1 (the schema_version of the schedule.json this "
+            "fleet writes, docs/outputs.md), found 2\n");
+  EXPECT_EQ(
+      malformed("fleet_bad_version_type.json", "{\"robots\": [],\n \"schema_version\": \"1\"}"),
+      "2:20: schema_version: expected 1 (the schema_version of the schedule.json this "
+      "fleet writes, docs/outputs.md), found a string\n");
+  EXPECT_EQ(malformed("fleet_bad_version_twice.json",
+                      "{\"schema_version\": 1, \"schema_version\": 1, \"robots\": []}"),
+            "1:23: schema_version: duplicate key \"schema_version\"\n");
   EXPECT_EQ(malformed("fleet_bad_empty.json", ""),
             "1:1: JSON syntax error: syntax error while parsing value - unexpected end of "
             "input; expected '[', '{', or a literal\n");
@@ -213,9 +224,16 @@ TEST(ScheduleCliErrors, BadArgumentsExitTwo) {
     EXPECT_EQ(r.status, 2) << args << "\n" << r.out << r.err;
     EXPECT_NE(r.err, "") << args;
   }
-  // a single robot standing on a free cell is valid
+  // a single robot standing on a free cell is valid, without schema_version or with 1
   const CliRun ok = runFleet("check-schedule --map " + kMap + " " + good);
   EXPECT_EQ(ok.status, 0) << ok.err;
+  const std::string versioned = writeFile(
+      "fleet_good_versioned_schedule.json",
+      "{\"schema_version\": 1, \"robots\": [{\"name\": \"a\", \"size\": 0.8, \"waypoints\": "
+      "[{\"x\": 1, \"y\": 1, \"t\": 0}]}]}");
+  const CliRun okVersioned = runFleet("check-schedule --map " + kMap + " " + versioned);
+  EXPECT_EQ(okVersioned.status, 0) << okVersioned.err;
+  EXPECT_EQ(okVersioned.out, "valid: 1 robot, makespan 0.00 s\n");
 }
 
 TEST(ScheduleCliErrors, RunArgumentsForAMovingAiInstance) {

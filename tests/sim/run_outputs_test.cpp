@@ -1,5 +1,6 @@
 // trace.csv: streamed through a TraceSink as the simulation steps, byte for byte what the
-// in-memory trace gives, with names quoted per RFC 4180 so every row parses back.
+// in-memory trace gives, with names quoted per RFC 4180 so every row parses back. The JSON
+// outputs: each starts with schema_version, and docs/outputs.md names every key they write.
 
 #include "fleet/sim/run_outputs.hpp"
 
@@ -11,13 +12,17 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fleet/core/output_schema.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
 
@@ -227,6 +232,92 @@ TEST(WriteFileAtomically, LeavesNoTemporaryBehind) {
   std::fread(buffer, 1, sizeof buffer - 1, p);
   pclose(p);
   EXPECT_EQ(std::string(buffer), "f.txt\n");
+}
+
+// ---- the JSON outputs: schema_version first, every key documented in docs/outputs.md ----
+
+WorldSpec shippedWorld(const std::string& name) {
+  const std::string path = FLEET_SOURCE_DIR "/worlds/" + name + ".yaml";
+  return parseWorld(readText(path), path);
+}
+
+// a drop traps Ana where she stands (a `trapped` round), Ben arrives
+WorldSpec trappingWorld() {
+  return parseWorld(
+      "name: trap2\ngrid: {width: 11, height: 11}\nevents:\n"
+      "  - {at: 2.0, drop: {rect: [1, 4, 2, 6]}}\n  - {at: 2.0, drop: {rect: [2, 5, 3, 6]}}\n"
+      "robots:\n  - {name: Ana, start: [0, 5], goal: [10, 5]}\n"
+      "  - {name: Ben, start: [0, 0], goal: [10, 0]}\n",
+      "trap2.yaml");
+}
+
+// the JSON documents of one run, by file name
+std::vector<std::pair<std::string, std::string>> jsonOutputs(const WorldSpec& world) {
+  Simulation sim(world, 1);
+  const RunSummary& summary = sim.run();
+  return {{"summary.json", summaryJson(summary)},
+          {"paths.json", pathsJson(sim)},
+          {"coordination.json", coordinationJson(sim)},
+          {"schedule.json", scheduleJson(sim)}};
+}
+
+// every object key anywhere in `j` (the keys of `halted_steps` are robot names, not keys)
+void collectKeys(const nlohmann::ordered_json& j, std::set<std::string>& keys) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      keys.insert(key);
+      if (key != "halted_steps") collectKeys(value, keys);
+    }
+  } else if (j.is_array()) {
+    for (const auto& item : j) collectKeys(item, keys);
+  }
+}
+
+const char* const kWorldsWithEveryKey[] = {"three_robots", "dead_end", "single_dynamic",
+                                           "corner_swap"};
+
+TEST(JsonOutputs, EachStartsWithTheSchemaVersion) {
+  ASSERT_EQ(kOutputSchemaVersion, 1);
+  for (const char* name : kWorldsWithEveryKey) {
+    for (const auto& [file, text] : jsonOutputs(shippedWorld(name))) {
+      SCOPED_TRACE(std::string(name) + "/" + file);
+      EXPECT_EQ(text.rfind("{\n  \"schema_version\": 1,\n", 0), 0u) << text.substr(0, 80);
+      const auto j = nlohmann::ordered_json::parse(text);
+      ASSERT_FALSE(j.empty());
+      EXPECT_EQ(j.begin().key(), "schema_version");
+      EXPECT_EQ(j["schema_version"], kOutputSchemaVersion);
+    }
+  }
+  EXPECT_EQ(scheduleJson({}, {}), "{\n  \"schema_version\": 1,\n  \"robots\": []\n}\n");
+}
+
+TEST(JsonOutputs, DocsOutputsMdNamesEveryKeyTheRunsWrite) {
+  const std::string doc = readText(FLEET_SOURCE_DIR "/docs/outputs.md");
+  ASSERT_FALSE(doc.empty());
+  std::vector<WorldSpec> worlds;
+  for (const char* name : kWorldsWithEveryKey) worlds.push_back(shippedWorld(name));
+  worlds.push_back(trappingWorld());
+  std::map<std::string, std::set<std::string>> keysByFile;
+  for (const WorldSpec& world : worlds)
+    for (const auto& [file, text] : jsonOutputs(world))
+      collectKeys(nlohmann::ordered_json::parse(text), keysByFile[file]);
+  // the shipped worlds write every top-level key of summary.json and coordination.json
+  EXPECT_EQ(keysByFile["summary.json"].count("deadlock"), 1u);
+  EXPECT_EQ(keysByFile["coordination.json"].count("unreachable"), 1u);  // a repair round
+  EXPECT_EQ(keysByFile["coordination.json"].count("trapped"), 1u);      // a trapped round
+  EXPECT_EQ(keysByFile["coordination.json"].count("halted_steps"), 1u);
+  for (const auto& [file, keys] : keysByFile)
+    for (const std::string& key : keys)
+      EXPECT_NE(doc.find("`" + key + "`"), std::string::npos)
+          << file << ": key \"" << key << "\" is not in docs/outputs.md";
+  // and every value of the enumerations a reader switches on
+  for (const char* value :
+       {"`team`",        "`repaired`", "`groups`",    "`start`",     "`repair`",
+        "`trapped`",     "`diagram`",  "`spacetime`", "`fallback`",  "`exact`",
+        "`prioritised`", "`vertex`",   "`swap`",      "`footprint`", "`initial`",
+        "`sensed`",      "`waits`",    "`ok`",        "`deadlock`",  "`unreachable`",
+        "`timeout`",     "`moving`",   "`halted`",    "`arrived`",   "`deadlocked`"})
+    EXPECT_NE(doc.find(value), std::string::npos) << value << " is not in docs/outputs.md";
 }
 
 }  // namespace

@@ -140,6 +140,7 @@ TEST(ScheduleRecorder, ScheduleJsonHasOneWaypointALine) {
   p.points = {{Vec2(3, 7), 0.0}, {Vec2(4.5, 7), 1.5}};
   EXPECT_EQ(scheduleJson({p}, {"a", "r1"}),
             "{\n"
+            "  \"schema_version\": 1,\n"
             "  \"robots\": [\n"
             "    {\"name\": \"r1\", \"size\": 0.8, \"waypoints\": [\n"
             "      {\"x\": 3.0, \"y\": 7.0, \"t\": 0.0},\n"
@@ -147,7 +148,7 @@ TEST(ScheduleRecorder, ScheduleJsonHasOneWaypointALine) {
             "    ]}\n"
             "  ]\n"
             "}\n");
-  EXPECT_EQ(scheduleJson({}, {}), "{\n  \"robots\": []\n}\n");
+  EXPECT_EQ(scheduleJson({}, {}), "{\n  \"schema_version\": 1,\n  \"robots\": []\n}\n");
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #pragma once
 
 // Writing a run's outputs: summary.json, trace.csv, paths.json, coordination.json,
-// schedule.json. Each file is written to a temporary name in the same directory and renamed,
-// so a reader never sees half a file.
+// schedule.json (docs/outputs.md describes each field by field). Each file is written to a
+// temporary name in the same directory and renamed, so a reader never sees half a file.
 
 #include <cstdint>
 #include <cstdio>
@@ -15,7 +15,8 @@
 
 namespace fleet {
 
-/// summary.json text (keys in the documented order, numbers shortest round-trip).
+/// summary.json text (`schema_version` first, then the keys in the order docs/outputs.md
+/// lists them; numbers shortest round-trip).
 std::string summaryJson(const RunSummary& summary);
 /// trace.csv's header line `t,robot,x,y,vx,vy,mode\n`.
 std::string traceCsvHeader();
@@ -73,9 +74,9 @@ std::string pathsJson(const Simulation& sim);
 /// (from the latest coordination round).
 std::string coordinationJson(const Simulation& sim);
 
-/// schedule.json text: each robot's executed motion as timed waypoints,
-/// `{"robots": [{"name", "size", "waypoints": [{"x", "y", "t"}, ...]}]}` (cells, y up;
-/// seconds), one waypoint a line; what `fleet check-schedule` reads.
+/// schedule.json text: each robot's executed motion as timed waypoints, `{"schema_version",
+/// "robots": [{"name", "size", "waypoints": [{"x", "y", "t"}, ...]}]}` (cells, y up; seconds),
+/// one waypoint a line; what `fleet check-schedule` reads.
 std::string scheduleJson(const std::vector<TimedPath>& robots,
                          const std::vector<std::string>& names);
 /// schedule.json text of the simulation's robots (Simulation::schedule()).

@@ -1,6 +1,6 @@
 #pragma once
 
-// What a run produced, as written to summary.json.
+// What a run produced, as written to summary.json (docs/outputs.md).
 
 #include <optional>
 #include <string>
