@@ -94,7 +94,7 @@ fleet_module(control
 fleet_module(sim
   SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
           src/sim/expectations.cpp src/sim/schedule_recorder.cpp
-          src/sim/coordination_round.cpp src/sim/coordination_json.cpp
+          src/sim/coordination_round.cpp src/sim/coordination_json.cpp src/sim/run_world.cpp
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
@@ -108,8 +108,8 @@ fleet_module(render_2d
           src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
           src/render/coordination_image.cpp src/render/terrain.cpp
           src/render/sweep_plot.cpp src/render/plot_canvas.cpp
-          src/render/hud.cpp
-  DEPS fleet::core fleet::sim fleet::coordination Threads::Threads)
+          src/render/hud.cpp src/render/frame_module_loader.cpp
+  DEPS fleet::core fleet::sim fleet::coordination Threads::Threads ${CMAKE_DL_LIBS})
 fleet_module(render
   SOURCES src/render/renderer.cpp src/render/frame_recorder.cpp
   DEPS fleet::render_2d)
@@ -118,10 +118,11 @@ target_link_libraries(fleet_render_2d PRIVATE PNG::PNG Freetype::Freetype)
 target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA)
 set_target_properties(fleet_render_2d fleet_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # libfleet_gl.so, next to `fleet` in the build tree (and in <prefix>/lib/fleet when installed):
-# FrameRecorder behind FrameSink (fleet/render/frame_module.hpp), opened by src/app/
-# render_module.cpp when the first frame is due. It holds render/ itself (its archives'
-# symbols kept local) and takes sim/, physics/, core/... from the executable, which exports
-# them (ENABLE_EXPORTS); only its entry point is exported.
+# FrameRecorder behind FrameSink (fleet/render/frame_module.hpp), opened by the loader in
+# render_2d (fleet/render/frame_module_loader.hpp) when the first frame is due. It holds
+# render/ itself (its archives' symbols kept local) and takes sim/, physics/, core/... from its
+# host: the executable, which exports them (ENABLE_EXPORTS), or the Python module (made
+# RTLD_GLOBAL by the loader first); only its entry point is exported.
 add_library(fleet_gl MODULE src/render/frame_module.cpp)
 target_include_directories(fleet_gl PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fleet_gl PRIVATE $<TARGET_FILE:fleet_render> $<TARGET_FILE:fleet_render_2d>

@@ -15,8 +15,10 @@ endif()
 pybind11_add_module(fleet_python MODULE NO_EXTRAS fleet_module.cpp)
 set_target_properties(fleet_python PROPERTIES OUTPUT_NAME fleet
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_compile_definitions(fleet_python PRIVATE FLEET_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fleet_python PRIVATE fleet::render fleet::sim fleet::planning fleet::world)
+# frames come from the GL module libfleet_gl.so, opened when frames_dir is first given (the
+# module does not link OSMesa: `import fleet` stays cheap); built with it
+target_link_libraries(fleet_python PRIVATE fleet::render_2d fleet::sim fleet::planning fleet::world)
+add_dependencies(fleet_python fleet_gl)
 fleet_warnings(fleet_python)
 set(FLEET_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(FLEET_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
@@ -26,3 +28,9 @@ set(FLEET_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `cmake --install` puts the fleet Python module, relative to the prefix")
 install(TARGETS fleet_python LIBRARY DESTINATION ${FLEET_PYTHON_INSTALL_DIR})
+# where the installed module finds the installed GL module (<prefix>/lib/fleet)
+include(GNUInstallDirs)
+file(RELATIVE_PATH FLEET_GL_MODULE_FROM_PYTHON ${CMAKE_INSTALL_PREFIX}/${FLEET_PYTHON_INSTALL_DIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/fleet)
+target_compile_definitions(fleet_python PRIVATE FLEET_VERSION="${PROJECT_VERSION}"
+                           FLEET_GL_MODULE_FROM_PYTHON="${FLEET_GL_MODULE_FROM_PYTHON}")

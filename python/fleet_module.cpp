@@ -13,10 +13,10 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/planning/grid_planner.hpp"
-#include "fleet/render/frame_recorder.hpp"
+#include "fleet/render/frame_module_loader.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/sim/run_outputs.hpp"
-#include "fleet/sim/simulation.hpp"
+#include "fleet/sim/run_world.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"
@@ -60,6 +60,17 @@ class TraceCollector : public TraceSink {
 };
 
 py::object worldErrorType;  // fleet.WorldError, created at import
+std::string moduleDir;      // this module's directory (absolute), found at import
+
+// where the GL module libfleet_gl.so may be: beside this module, in the build tree's top
+// directory (build/python/..), and where `cmake --install` puts it relative to this module
+FrameModuleSearch glModuleSearch() {
+  FrameModuleSearch search;
+  search.withoutFrames = "call fleet.run without frames_dir";
+  if (!moduleDir.empty())
+    search.dirs = {moduleDir, moduleDir + "/..", moduleDir + "/" + FLEET_GL_MODULE_FROM_PYTHON};
+  return search;
+}
 
 // an override value as YAML scalar text: Python's bool, int, float and str
 std::string scalarText(const py::handle& value) {
@@ -116,10 +127,9 @@ py::object runPy(const World& world, const std::optional<std::string>& framesDir
   std::string summary;
   {
     py::gil_scoped_release unlocked;  // runs in other Python threads overlap this one
-    Simulation sim(*world.spec, threads ? *threads : defaultWorkerThreads());
-    sim.setRecordTrace(false);
-    sim.setTraceSink(&trace);
-    std::unique_ptr<FrameRecorder> frames;
+    RunWorldOptions how;              // the loop of `fleet run` (fleet/sim/run_world.hpp)
+    how.workerThreads = threads ? *threads : defaultWorkerThreads();
+    how.trace = &trace;
     if (framesDir) {
       FrameOptions options;
       options.width = world.spec->render.width;
@@ -128,17 +138,12 @@ py::object runPy(const World& world, const std::optional<std::string>& framesDir
                                                       : SceneCamera::Kind::Perspective;
       options.fps = world.spec->render.fps;
       options.dir = *framesDir;
-      std::filesystem::create_directories(options.dir);
-      frames = std::make_unique<FrameRecorder>(sim, options);
-      frames->capture(false);
+      // the GL module (and OSMesa with it) is opened on first use; it creates the directory
+      how.openFrames = [options](const Simulation& sim) {
+        return openFrameModule(sim, options, glModuleSearch());
+      };
     }
-    while (!sim.finished()) {
-      sim.step();
-      if (frames) frames->capture(sim.finished());
-    }
-    RunSummary s = sim.summary();
-    if (frames) s.framesWritten = frames->finish();
-    summary = summaryJson(s);
+    summary = summaryJson(runWorld(*world.spec, how).summary);
   }
   py::list names;
   for (const RobotSpec& r : world.spec->robots) names.append(r.name);
@@ -207,6 +212,7 @@ PYBIND11_MODULE(fleet, m) {
   using namespace fleet::python;
   m.doc() = "Fleet: plan and simulate teams of cube robots (load_world, run, plan)";
   m.attr("__version__") = FLEET_VERSION;
+  moduleDir = fleet::directoryOfObject(reinterpret_cast<const void*>(&glModuleSearch));
   PYBIND11_NUMPY_DTYPE(TraceRecord, t, robot, x, y, vx, vy, mode);
   py::list modes;
   for (int k = 0; k <= static_cast<int>(fleet::RobotMode::Trapped); ++k)

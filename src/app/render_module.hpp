@@ -1,11 +1,12 @@
 #pragma once
 
-// The GL backend as `fleet` uses it: libfleet_gl.so, opened with dlopen the first time frames
-// are rendered, so commands that draw nothing never load OSMesa (and libLLVM with it).
+// The GL backend as `fleet` uses it: libfleet_gl.so, opened by the loader of
+// fleet/render/frame_module_loader.hpp the first time frames are rendered, so commands that
+// draw nothing never load OSMesa (and libLLVM with it).
 
 #include <memory>
 
-#include "fleet/render/frame_module.hpp"
+#include "fleet/render/frame_module_loader.hpp"
 
 namespace fleet::app {
 

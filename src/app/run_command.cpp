@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -35,6 +36,7 @@
 #include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
+#include "fleet/sim/run_world.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/sweep/sweep_params.hpp"
 #include "fleet/world/limits.hpp"
@@ -213,33 +215,20 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {w[0], h[0]};
 }
 
-// simulates, rendering frames if asked; prints a progress line on a terminal; adds the
-// seconds spent in frame capture to `renderSeconds`
-void simulate(Simulation& sim, FrameSink* frames, double& renderSeconds) {
-  const bool tty = isatty(fileno(stderr)) != 0;
+// a progress line on a terminal (runWorld calls it every 64 steps), at most every 250 ms
+// after the first second
+std::function<void(const Simulation&, int)> progressLine(bool& reported) {
+  if (isatty(fileno(stderr)) == 0) return {};
   const auto began = Clock::now();
-  auto lastReport = began;
-  bool reported = false;
-  const auto capture = [&](bool last) {
-    if (frames == nullptr) return;
-    const auto t = Clock::now();
-    frames->capture(last);
-    renderSeconds += secondsSince(t);
-  };
-  capture(false);
-  while (!sim.finished()) {
-    sim.step();
-    capture(sim.finished());
-    if (!tty || (sim.steps() & 63) != 0) continue;
+  return [began, lastReport = began, &reported](const Simulation& sim, int frames) mutable {
     const auto now = Clock::now();
     if (now - began < std::chrono::seconds(1) || now - lastReport < std::chrono::milliseconds(250))
-      continue;
+      return;
     lastReport = now;
     reported = true;
     std::fprintf(stderr, "\r%s: t = %.1f s simulated, %d frames", sim.world().name.c_str(),
-                 sim.time(), frames != nullptr ? frames->framesRendered() : 0);
-  }
-  if (reported) std::fprintf(stderr, "\n");
+                 sim.time(), frames);
+  };
 }
 
 // frames -> run.mp4 through ffmpeg, if it is installed
@@ -406,18 +395,14 @@ int runWorlds(const RunOptions& o) {
     t.load = loadSeconds[i];
     const auto began = Clock::now();
     fs::create_directories(staged);
-    Simulation sim(world);  // every robot plans and the team coordinates at t = 0
-    const double planned = sim.thinkingSeconds().plan + sim.thinkingSeconds().coordinate;
     std::vector<std::string> names;
     for (const RobotSpec& r : world.robots) names.push_back(r.name);
     // streamed: memory stays bounded
     TraceCsvWriter trace(staged + "/trace.csv", names, traceEvery);
-    sim.setRecordTrace(false);
-    sim.setTraceSink(&trace);
-    std::unique_ptr<FrameSink> frames;
+    RunWorldOptions how;
+    how.trace = &trace;
     FrameOptions frameOptions;
     if (!o.noFrames) {
-      const auto renderBegan = Clock::now();
       frameOptions.width = world.render.width;
       frameOptions.height = world.render.height;
       if (size) std::tie(frameOptions.width, frameOptions.height) = *size;
@@ -428,22 +413,26 @@ int runWorlds(const RunOptions& o) {
       frameOptions.to = window.to;
       frameOptions.single = window.single;
       frameOptions.dir = staged + "/frames";
-      frames = openFrames(sim, frameOptions);  // loads the GL module on first use
-      t.render += secondsSince(renderBegan);
+      how.openFrames = [&frameOptions](const Simulation& sim) {
+        return openFrames(sim, frameOptions);  // loads the GL module on first use
+      };
     }
-    simulate(sim, frames.get(), t.render);
+    bool reported = false;
+    how.progress = progressLine(reported);
+    // every robot plans and the team coordinates at t = 0, then the world runs to its end
+    const WorldRun done = runWorld(world, how);
+    if (reported) std::fprintf(stderr, "\n");
+    const Simulation& sim = *done.sim;
+    const double planned = done.startThinking.plan + done.startThinking.coordinate;
+    t.render += done.renderSeconds;
     trace.close();
-    RunSummary summary = sim.summary();
-    if (frames) {
-      const auto renderBegan = Clock::now();
-      summary.framesWritten = frames->finish();
-      t.render += secondsSince(renderBegan);
-    }
+    const RunSummary& summary = done.summary;
     const auto writeBegan = Clock::now();
     writeRunOutputs(sim, summary, staged, true);
     t.write += secondsSince(writeBegan) + trace.seconds();
     printSummary(summary, planned, shown);
-    if (frames) std::printf("  frames: %d in %s/frames\n", summary.framesWritten, shown.c_str());
+    if (done.framed)
+      std::printf("  frames: %d in %s/frames\n", summary.framesWritten, shown.c_str());
     const auto renderBegan = Clock::now();
     if (!o.noFrames) {
       // coordination.png: the round that planned the first halt; coordination_<k>.png the rest
@@ -455,7 +444,7 @@ int runWorlds(const RunOptions& o) {
         std::printf("\n");
       }
     }
-    if (o.video && frames && writeVideo(staged, frameOptions.fps))
+    if (o.video && done.framed && writeVideo(staged, frameOptions.fps))
       std::printf("  video: %s/run.mp4\n", shown.c_str());
     t.render += secondsSince(renderBegan);
     t.plan = sim.thinkingSeconds().plan;

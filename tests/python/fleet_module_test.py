@@ -5,6 +5,7 @@ import glob
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -175,6 +176,37 @@ class Frames(unittest.TestCase):
             self.assertGreaterEqual(len(frames), 10)  # 5 s at 2 frames/s
             with open(os.path.join(d, frames[0]), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with open("/proc/self/maps") as f:
+            self.assertIn("libfleet_gl.so", f.read())  # drawn by the GL module, opened now
+
+
+TINY = "name: tiny\ngrid: {width: 6, height: 3}\nrobots:\n  - {name: Ana, start: [0, 1], goal: [5, 1]}\n"
+
+
+def python(code, **env):
+    """stdout of `code` run by this Python in a fresh process (the GL module opens once)."""
+    return subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True,
+                          env={**os.environ, **env}).stdout
+
+
+class GlModule(unittest.TestCase):
+    def test_import_and_headless_runs_map_neither_osmesa_nor_llvm(self):
+        maps = python("import fleet\nfleet.run(fleet.load_world(%r))\n"
+                      "print(open('/proc/self/maps').read())" % TINY)
+        self.assertIn("/fleet.", maps)  # the maps are this process's, with the module
+        for lib in ("libOSMesa", "libLLVM", "libfleet_gl"):
+            self.assertNotIn(lib, maps)
+
+    def test_a_missing_gl_module_is_an_error_naming_the_places_tried(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = python("import fleet\nw = fleet.load_world(%r)\ntry:\n"
+                         "    fleet.run(w, frames_dir=%r)\nexcept RuntimeError as e:\n    print(e)\n"
+                         "print(fleet.run(w).summary['status'])" % (TINY, d + "/frames"),
+                         FLEET_GL_MODULE="/nonexistent/libfleet_gl.so")
+            self.assertIn("/nonexistent/libfleet_gl.so: not found", out)
+            self.assertIn("without frames_dir", out)
+            self.assertTrue(out.endswith("ok\n"), out)  # headless runs still work
+            self.assertFalse(os.path.exists(d + "/frames"))
 
 
 if __name__ == "__main__":

@@ -10,3 +10,4 @@ fleet_test(coordination_round_test SOURCES coordination_round_test.cpp DEPS flee
 fleet_test(footprint_planning_test SOURCES footprint_planning_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(shared_answers_test SOURCES shared_answers_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(belief_overlay_test SOURCES belief_overlay_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(run_world_test SOURCES run_world_test.cpp DEPS fleet::sim fleet::world)

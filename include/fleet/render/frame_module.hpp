@@ -8,22 +8,10 @@
 #include <cstddef>
 
 #include "fleet/render/frame_recorder.hpp"
+#include "fleet/sim/frame_sink.hpp"
 #include "fleet/sim/simulation.hpp"
 
 namespace fleet {
-
-/// Frames of one simulation (what FrameRecorder does, seen through the module boundary).
-class FrameSink {
- public:
-  /// Stops the recorder (its PNG workers are joined).
-  virtual ~FrameSink() = default;
-  /// FrameRecorder::capture: renders every frame due by the simulation's current time.
-  virtual void capture(bool last) = 0;
-  /// FrameRecorder::finish: waits for the queued PNGs; returns the number of frames.
-  virtual int finish() = 0;
-  /// Frames rendered so far.
-  virtual int framesRendered() const = 0;
-};
 
 /// What the caller of the module's entry point was built with; the module refuses a
 /// mismatch (a module left over from another build) instead of misreading the objects.
