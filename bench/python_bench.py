@@ -13,6 +13,7 @@
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import tempfile
@@ -61,23 +62,40 @@ def main():
     warehouse = os.path.join(ROOT, "worlds", "warehouse.yaml")
     worlds = [fleet.load_world(warehouse, {"coordination.idle": v}) for v in FOUR_IDLE]
     sequential, threaded = [], []
-    for _ in range(max(3, args.repeat // 2)):
+    cpu = {"sequential": [], "threads": []}      # CPU seconds of the whole process (all threads)
+    faults = {"sequential": [], "threads": []}   # minor page faults
+
+    def measured(kind, work, into):
+        faults_before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+        cpu_before = time.process_time()
         began = time.perf_counter()
+        work()
+        into.append(time.perf_counter() - began)
+        cpu[kind].append(time.process_time() - cpu_before)
+        faults[kind].append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - faults_before)
+
+    def one_after_another():
         for w in worlds:
             fleet.run(w, threads=1)
-        sequential.append(time.perf_counter() - began)
+
+    def in_threads():
         threads = [threading.Thread(target=fleet.run, args=(w,), kwargs={"threads": 1})
                    for w in worlds]
-        began = time.perf_counter()
         for t in threads:
             t.start()
         for t in threads:
             t.join()
-        threaded.append(time.perf_counter() - began)
+
+    for _ in range(max(3, args.repeat // 2)):
+        measured("sequential", one_after_another, sequential)
+        measured("threads", in_threads, threaded)
     s, t = statistics.median(sequential), statistics.median(threaded)
     print(f"four warehouse worlds (coordination.idle {FOUR_IDLE}): one after another {s:.3f} s, four Python threads "
           f"{t:.3f} s (ratio {t / s:.3f}) on {os.cpu_count()} cores")
-
+    cs, ct = statistics.median(cpu["sequential"]), statistics.median(cpu["threads"])
+    print(f"  CPU {cs:.3f} s one after another, {ct:.3f} s in threads (x{ct / cs:.2f}); minor page "
+          f"faults {statistics.median(faults['sequential']):.0f} and {statistics.median(faults['threads']):.0f}; "
+          f"load average {os.getloadavg()[0]:.2f}")
 
 if __name__ == "__main__":
     main()

@@ -5,8 +5,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,9 +44,60 @@ struct TraceRecord {
   std::int8_t mode;
 };
 
-/// Collects the trace in memory while the simulation runs (the CLI streams it to trace.csv).
+using TraceRows = std::vector<TraceRecord>;
+
+/// Trace buffers kept for the next runs. A run's trace is megabytes (the warehouse: 91k rows,
+/// 5 MB) and first-touch pages are slow here; in Python threads glibc's per-thread arenas
+/// return freed memory to the kernel at once, so each run faulted its trace in afresh (3/4 of
+/// a threaded run's page faults). The buffer of a trace array NumPy frees comes back here
+/// (at most kKept buffers, kKeptBytes in all) and the next run fills it.
+class TracePool {
+ public:
+  /// An empty buffer, the largest kept one if any.
+  TraceRows take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_.empty()) return {};
+    auto largest = std::max_element(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) {
+      return a.capacity() < b.capacity();
+    });
+    TraceRows rows = std::move(*largest);
+    kept_.erase(largest);
+    bytes_ -= rows.capacity() * sizeof(TraceRecord);
+    rows.clear();
+    return rows;
+  }
+  /// Keeps `rows`' memory for a later run, or frees it when the pool is full.
+  void give(TraceRows&& rows) {
+    const std::size_t bytes = rows.capacity() * sizeof(TraceRecord);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_.size() >= kKept || bytes_ + bytes > kKeptBytes) return;  // freed by the caller
+    bytes_ += bytes;
+    kept_.push_back(std::move(rows));
+  }
+
+ private:
+  static constexpr std::size_t kKept = 8;                // four threads' runs, twice over
+  static constexpr std::size_t kKeptBytes = 256u << 20;  // bytes
+  std::mutex mutex_;
+  std::vector<TraceRows> kept_;
+  std::size_t bytes_ = 0;
+};
+
+TracePool& tracePool() {
+  static TracePool* pool = new TracePool;  // never destroyed: arrays may outlive the module
+  return *pool;
+}
+
+/// Collects the trace in memory while the simulation runs (the CLI streams it to trace.csv),
+/// in a buffer from the pool.
 class TraceCollector : public TraceSink {
  public:
+  explicit TraceCollector(const WorldSpec& world) : rows(tracePool().take()) {
+    // a first guess of the rows (one per robot per step, up to 4096 steps) saves the copies
+    // of growing from nothing
+    const double steps = std::min(4096.0, world.sim.maxTime / world.sim.dt + 1.0);
+    rows.reserve(std::max(rows.capacity(), world.robots.size() * static_cast<std::size_t>(steps)));
+  }
   void row(const TraceRow& r) override {
     TraceRecord rec{};
     rec.t = r.time;
@@ -56,7 +109,7 @@ class TraceCollector : public TraceSink {
     rec.mode = static_cast<std::int8_t>(r.mode);
     rows.push_back(rec);
   }
-  std::vector<TraceRecord> rows;
+  TraceRows rows;
 };
 
 py::object worldErrorType;  // fleet.WorldError, created at import
@@ -112,9 +165,14 @@ py::object jsonLoads(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
 }
 
-py::array traceArray(std::vector<TraceRecord> rows) {
-  auto* owned = new std::vector<TraceRecord>(std::move(rows));
-  py::capsule free(owned, [](void* p) { delete static_cast<std::vector<TraceRecord>*>(p); });
+// the rows as a NumPy array that owns them; its buffer goes back to the pool when NumPy frees it
+py::array traceArray(TraceRows rows) {
+  auto* owned = new TraceRows(std::move(rows));
+  py::capsule free(owned, [](void* p) {
+    auto* buffer = static_cast<TraceRows*>(p);
+    tracePool().give(std::move(*buffer));
+    delete buffer;
+  });
   return py::array_t<TraceRecord>({static_cast<py::ssize_t>(owned->size())},
                                   {static_cast<py::ssize_t>(sizeof(TraceRecord))}, owned->data(),
                                   free);
@@ -123,7 +181,7 @@ py::array traceArray(std::vector<TraceRecord> rows) {
 py::object runPy(const World& world, const std::optional<std::string>& framesDir,
                  const std::optional<unsigned>& threads) {
   if (threads && *threads == 0) throw py::value_error("threads: must be >= 1");
-  TraceCollector trace;
+  TraceCollector trace(*world.spec);
   std::string summary;
   {
     py::gil_scoped_release unlocked;  // runs in other Python threads overlap this one

@@ -143,6 +143,21 @@ class Threads(unittest.TestCase):
         self.assertEqual(outs[0].trace.tobytes(), outs[2].trace.tobytes())
 
 
+class TraceBuffers(unittest.TestCase):
+    def test_a_kept_trace_is_not_reused_and_a_freed_one_is_refilled_whole(self):
+        crossing = fleet.load_world(os.path.join(SOURCE, "worlds", "crossing.yaml"))
+        three = fleet.load_world(os.path.join(SOURCE, "worlds", "three_robots.yaml"))
+        kept = fleet.run(crossing, threads=1).trace
+        copy = kept.tobytes()  # (ndarray.copy would not keep the padding bytes)
+        for _ in range(3):  # their buffers go back to the pool and come out again
+            fleet.run(three, threads=1)
+            fleet.run(crossing, threads=1)
+        self.assertEqual(kept.tobytes(), copy)
+        again = fleet.run(crossing, threads=1).trace
+        self.assertEqual(again.tobytes(), copy)  # same rows, nothing left over
+        self.assertEqual(len(fleet.run(three, threads=1).trace) % 3, 0)  # one row per robot per step
+
+
 class Plan(unittest.TestCase):
     def test_a_movingai_query_matches_fleet_plan(self):
         out = subprocess.run([BINARY, "plan", "--map", BERLIN, "--start", "10,12", "--goal", "240,230",
