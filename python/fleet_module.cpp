@@ -5,18 +5,20 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/planning/grid_planner.hpp"
-#include "fleet/render/frame_recorder.hpp"
+#include "fleet/render/frame_module_loader.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/sim/run_outputs.hpp"
-#include "fleet/sim/simulation.hpp"
+#include "fleet/sim/run_world.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"
@@ -42,9 +44,60 @@ struct TraceRecord {
   std::int8_t mode;
 };
 
-/// Collects the trace in memory while the simulation runs (the CLI streams it to trace.csv).
+using TraceRows = std::vector<TraceRecord>;
+
+/// Trace buffers kept for the next runs. A run's trace is megabytes (the warehouse: 91k rows,
+/// 5 MB) and first-touch pages are slow here; in Python threads glibc's per-thread arenas
+/// return freed memory to the kernel at once, so each run faulted its trace in afresh (3/4 of
+/// a threaded run's page faults). The buffer of a trace array NumPy frees comes back here
+/// (at most kKept buffers, kKeptBytes in all) and the next run fills it.
+class TracePool {
+ public:
+  /// An empty buffer, the largest kept one if any.
+  TraceRows take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_.empty()) return {};
+    auto largest = std::max_element(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) {
+      return a.capacity() < b.capacity();
+    });
+    TraceRows rows = std::move(*largest);
+    kept_.erase(largest);
+    bytes_ -= rows.capacity() * sizeof(TraceRecord);
+    rows.clear();
+    return rows;
+  }
+  /// Keeps `rows`' memory for a later run, or frees it when the pool is full.
+  void give(TraceRows&& rows) {
+    const std::size_t bytes = rows.capacity() * sizeof(TraceRecord);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_.size() >= kKept || bytes_ + bytes > kKeptBytes) return;  // freed by the caller
+    bytes_ += bytes;
+    kept_.push_back(std::move(rows));
+  }
+
+ private:
+  static constexpr std::size_t kKept = 8;                // four threads' runs, twice over
+  static constexpr std::size_t kKeptBytes = 256u << 20;  // bytes
+  std::mutex mutex_;
+  std::vector<TraceRows> kept_;
+  std::size_t bytes_ = 0;
+};
+
+TracePool& tracePool() {
+  static TracePool* pool = new TracePool;  // never destroyed: arrays may outlive the module
+  return *pool;
+}
+
+/// Collects the trace in memory while the simulation runs (the CLI streams it to trace.csv),
+/// in a buffer from the pool.
 class TraceCollector : public TraceSink {
  public:
+  explicit TraceCollector(const WorldSpec& world) : rows(tracePool().take()) {
+    // a first guess of the rows (one per robot per step, up to 4096 steps) saves the copies
+    // of growing from nothing
+    const double steps = std::min(4096.0, world.sim.maxTime / world.sim.dt + 1.0);
+    rows.reserve(std::max(rows.capacity(), world.robots.size() * static_cast<std::size_t>(steps)));
+  }
   void row(const TraceRow& r) override {
     TraceRecord rec{};
     rec.t = r.time;
@@ -56,10 +109,21 @@ class TraceCollector : public TraceSink {
     rec.mode = static_cast<std::int8_t>(r.mode);
     rows.push_back(rec);
   }
-  std::vector<TraceRecord> rows;
+  TraceRows rows;
 };
 
 py::object worldErrorType;  // fleet.WorldError, created at import
+std::string moduleDir;      // this module's directory (absolute), found at import
+
+// where the GL module libfleet_gl.so may be: beside this module, in the build tree's top
+// directory (build/python/..), and where `cmake --install` puts it relative to this module
+FrameModuleSearch glModuleSearch() {
+  FrameModuleSearch search;
+  search.withoutFrames = "call fleet.run without frames_dir";
+  if (!moduleDir.empty())
+    search.dirs = {moduleDir, moduleDir + "/..", moduleDir + "/" + FLEET_GL_MODULE_FROM_PYTHON};
+  return search;
+}
 
 // an override value as YAML scalar text: Python's bool, int, float and str
 std::string scalarText(const py::handle& value) {
@@ -101,9 +165,14 @@ py::object jsonLoads(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
 }
 
-py::array traceArray(std::vector<TraceRecord> rows) {
-  auto* owned = new std::vector<TraceRecord>(std::move(rows));
-  py::capsule free(owned, [](void* p) { delete static_cast<std::vector<TraceRecord>*>(p); });
+// the rows as a NumPy array that owns them; its buffer goes back to the pool when NumPy frees it
+py::array traceArray(TraceRows rows) {
+  auto* owned = new TraceRows(std::move(rows));
+  py::capsule free(owned, [](void* p) {
+    auto* buffer = static_cast<TraceRows*>(p);
+    tracePool().give(std::move(*buffer));
+    delete buffer;
+  });
   return py::array_t<TraceRecord>({static_cast<py::ssize_t>(owned->size())},
                                   {static_cast<py::ssize_t>(sizeof(TraceRecord))}, owned->data(),
                                   free);
@@ -112,14 +181,13 @@ py::array traceArray(std::vector<TraceRecord> rows) {
 py::object runPy(const World& world, const std::optional<std::string>& framesDir,
                  const std::optional<unsigned>& threads) {
   if (threads && *threads == 0) throw py::value_error("threads: must be >= 1");
-  TraceCollector trace;
+  TraceCollector trace(*world.spec);
   std::string summary;
   {
     py::gil_scoped_release unlocked;  // runs in other Python threads overlap this one
-    Simulation sim(*world.spec, threads ? *threads : defaultWorkerThreads());
-    sim.setRecordTrace(false);
-    sim.setTraceSink(&trace);
-    std::unique_ptr<FrameRecorder> frames;
+    RunWorldOptions how;              // the loop of `fleet run` (fleet/sim/run_world.hpp)
+    how.workerThreads = threads ? *threads : defaultWorkerThreads();
+    how.trace = &trace;
     if (framesDir) {
       FrameOptions options;
       options.width = world.spec->render.width;
@@ -128,17 +196,12 @@ py::object runPy(const World& world, const std::optional<std::string>& framesDir
                                                       : SceneCamera::Kind::Perspective;
       options.fps = world.spec->render.fps;
       options.dir = *framesDir;
-      std::filesystem::create_directories(options.dir);
-      frames = std::make_unique<FrameRecorder>(sim, options);
-      frames->capture(false);
+      // the GL module (and OSMesa with it) is opened on first use; it creates the directory
+      how.openFrames = [options](const Simulation& sim) {
+        return openFrameModule(sim, options, glModuleSearch());
+      };
     }
-    while (!sim.finished()) {
-      sim.step();
-      if (frames) frames->capture(sim.finished());
-    }
-    RunSummary s = sim.summary();
-    if (frames) s.framesWritten = frames->finish();
-    summary = summaryJson(s);
+    summary = summaryJson(runWorld(*world.spec, how).summary);
   }
   py::list names;
   for (const RobotSpec& r : world.spec->robots) names.append(r.name);
@@ -207,6 +270,7 @@ PYBIND11_MODULE(fleet, m) {
   using namespace fleet::python;
   m.doc() = "Fleet: plan and simulate teams of cube robots (load_world, run, plan)";
   m.attr("__version__") = FLEET_VERSION;
+  moduleDir = fleet::directoryOfObject(reinterpret_cast<const void*>(&glModuleSearch));
   PYBIND11_NUMPY_DTYPE(TraceRecord, t, robot, x, y, vx, vy, mode);
   py::list modes;
   for (int k = 0; k <= static_cast<int>(fleet::RobotMode::Trapped); ++k)
