@@ -10,6 +10,9 @@
 #   scripts/scaling_benchmark.sh [--robots "10 30 100 300 1000"] [--strategies "combined none"]
 #                                [--seed 1] [--fleet build/fleet] [--map FILE.map]
 #                                [--csv renders/readme/scaling.csv] [--plot renders/readme/scaling.png]
+#                                [--drops 0]
+#   --drops N              N seeded 3 x 3 blocks dropped at random places between t = 2 and 150 s
+#                          (robots repair and re-coordinate: rounds after repairs are measured)
 #   --plot ''              no plot;  --csv ''  no CSV (and no plot)
 #   SCALING_TIMEOUT=1800   seconds allowed per run (a longer run is reported as a timeout)
 set -euo pipefail
@@ -19,6 +22,7 @@ source scripts/options.sh
 robots="10 30 100 300 1000"
 strategies="combined none"
 seed=1
+drops=0
 fleet=build/fleet
 map=tests/data/movingai/Berlin_1_256.map
 csv=renders/readme/scaling.csv
@@ -26,11 +30,12 @@ plot=renders/readme/scaling.png
 timeout_seconds=${SCALING_TIMEOUT:-1800}
 
 script_options "--robots robots" "--strategies strategies" "--seed seed" "--fleet fleet" \
-  "--map map" "--csv csv" "--plot plot" -- "$@"
+  "--map map" "--csv csv" "--plot plot" "--drops drops" -- "$@"
 require_file "$map"
 require_fleet "$fleet"
 [[ -x /usr/bin/time ]] || script_fail "/usr/bin/time is needed (apt install time)"
 require_command python3
+[[ $drops =~ ^[0-9]+$ ]] || script_fail "--drops needs a whole number, got '$drops'"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -50,6 +55,17 @@ scenario: {random: {agents: $n, seed: $seed, min_distance: 100}}
 coordination: {strategy: $strategy}
 sim: {dt: 0.05, max_time: 600}
 YAML
+    if ((drops > 0)); then
+      python3 - "$drops" "$seed" >>"$world" <<'PY'
+import random, sys
+drops, seed = int(sys.argv[1]), int(sys.argv[2])
+rng = random.Random(seed)
+print("events:")
+for _ in range(drops):
+    x, y = rng.randrange(5, 250), rng.randrange(5, 250)
+    print(f"  - {{at: {rng.uniform(2, 150):.2f}, drop: {{rect: [{x}, {y}, {x + 2}, {y + 2}]}}}}")
+PY
+    fi
     out=$work/out_${strategy}_$n
     rc=0
     timeout "$timeout_seconds" /usr/bin/time -v -o "$work/time_${strategy}_$n.txt" \

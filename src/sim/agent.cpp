@@ -686,46 +686,70 @@ void RobotAgent::adoptWaitsOnly(std::shared_ptr<const ProposalMessage> best) {
   }
 }
 
+std::shared_ptr<const FallbackInputs> RobotAgent::fallbackInputs() {
+  // every agent asks it of the same messages: computed once per round
+  const std::vector<RobotTrack>* const tracksKey = roundTracks_.get();
+  const std::string key(reinterpret_cast<const char*>(&tracksKey), sizeof tracksKey);
+  return memos().fallbackInputs.get(key, [&] {
+    FallbackInputs in;
+    const Grid<std::uint8_t>& prior = belief_.prior();
+    in.others = Grid<std::uint8_t>(prior.width(), prior.height(), 0);
+    const auto put = [&in](const auto& value) {
+      in.key.append(reinterpret_cast<const char*>(&value), sizeof value);
+    };
+    for (const RobotTrack& t : *roundTracks_) {
+      const PathMessage& m = t.robot == id_ ? *ownPath_ : *othersPaths_.at(t.robot);
+      if (!m.movable || m.model == nullptr) {
+        in.others[cellContaining(t.points.front())] = 1;  // halted for good: an obstacle
+        put(t.robot);
+        continue;
+      }
+      for (int y = 0; y < prior.height(); ++y)
+        for (int x = 0; x < prior.width(); ++x)
+          if (m.model->graph.isBlocked({x, y})) in.others.at(x, y) = 1;
+      FallbackRobot r;
+      r.robot = t.robot;
+      r.position = t.points.front();
+      r.start = m.anchor;
+      r.goal = m.model->goal;
+      r.speed = t.speed;
+      r.size = t.size;
+      put(r.robot);
+      put(r.position.x());
+      put(r.position.y());
+      put(r.start);
+      put(r.goal);
+      put(r.speed);
+      put(r.size);
+      in.robots.push_back(r);
+    }
+    in.blocked = prior;
+    for (std::size_t i = 0; i < in.blocked.data().size(); ++i)
+      in.blocked[i] = static_cast<std::uint8_t>(in.blocked[i] | in.others[i]);
+    return in;
+  });
+}
+
 void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
-  // every agent asks the same question of the same messages: the whole team on the grid
-  std::vector<FallbackRobot> robots;
-  Grid<std::uint8_t> blocked = belief_.toGrid();
-  std::string key;
+  // every agent asks the same question of the same messages: the whole team on the grid, on
+  // the robots' maps and its own belief (the shared prior and what it sensed)
+  const std::shared_ptr<const FallbackInputs> inputs = fallbackInputs();
+  const std::vector<FallbackRobot>& robots = inputs->robots;
+  Grid<std::uint8_t> blocked = inputs->blocked;
+  std::string key(reinterpret_cast<const char*>(&inputs), sizeof inputs);
   const auto put = [&key](const auto& value) {
     key.append(reinterpret_cast<const char*>(&value), sizeof value);
   };
-  for (const RobotTrack& t : *roundTracks_) {
-    const PathMessage* m = t.robot == id_ ? nullptr : othersPaths_.at(t.robot).get();
-    const bool movable = m == nullptr ? !stuckForGood() : m->movable;
-    const std::shared_ptr<const CostToGo> model =
-        m == nullptr ? (movable ? planner_->costToGo() : nullptr) : m->model;
-    if (!movable || model == nullptr) {
-      blocked[cellContaining(t.points.front())] = 1;  // halted for good: an obstacle
-      put(t.robot);
-      continue;
-    }
-    for (int y = 0; y < blocked.height(); ++y)
-      for (int x = 0; x < blocked.width(); ++x)
-        if (model->graph.isBlocked({x, y})) blocked.at(x, y) = 1;
-    FallbackRobot r;
-    r.robot = t.robot;
-    r.position = t.points.front();
-    r.start = m == nullptr ? spaceTimeAnchor(r.position).first : m->anchor;
-    r.goal = model->goal;
-    r.speed = t.speed;
-    r.size = t.size;
-    put(r.robot);
-    put(r.position.x());
-    put(r.position.y());
-    put(r.start);
-    put(r.goal);
-    put(r.speed);
-    put(r.size);
-    robots.push_back(r);
+  for (const Cell& c : belief_.differingCells()) {
+    const auto i = static_cast<std::size_t>(blocked.index(c));
+    const auto value = static_cast<std::uint8_t>(belief_[c] | inputs->others[i]);
+    if (value == blocked[i]) continue;
+    blocked[i] = value;
+    put(c);
+    put(value);
   }
   const double start = ownProposal_.startTime;
   put(start);
-  for (std::uint8_t b : blocked.data()) put(b);
   const auto plan = memos().fallbacks.get(key, [&] {
     FallbackLimits limits;
     limits.maxMemoryBytes = std::size_t{256} << 20;  // a hard instance gives up in seconds

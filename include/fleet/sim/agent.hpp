@@ -62,6 +62,15 @@ struct VelocityPlan {
   std::vector<TeamGroup> blocked;           ///< the groups that had no profile
 };
 
+/// What the whole team's fallback is planned from, as the round's messages give it: every
+/// movable robot, and the cells the robots' maps block (or robots halted for good stand in).
+struct FallbackInputs {
+  std::vector<FallbackRobot> robots;  ///< the movable robots, in track order
+  Grid<std::uint8_t> others;          ///< cells some robot's map blocks or a halted robot holds
+  Grid<std::uint8_t> blocked;         ///< those cells or the shared prior's
+  std::string key;                    ///< the robots' bytes (for the plan's memo key)
+};
+
 /// Answers every agent computes from the same messages, computed once per round (a pure
 /// function of its key: sharing it changes no result, only the work). Keys are exact: the
 /// bytes of every input, or the identity of the immutable bus payloads the inputs are (one
@@ -71,6 +80,7 @@ struct TeamMemos {
   SharedMemo<TeamSplit> splits;                ///< the waits-only plan and the space-time group
   SharedMemo<VelocityPlan> velocity;           ///< strategy velocity's team plan
   SharedMemo<FallbackPlan> fallbacks;          ///< the complete fallback for the whole team
+  SharedMemo<FallbackInputs> fallbackInputs;   ///< what the fallback is planned from
   SharedMemo<TeamPlan> parked;    ///< the waits-only plan with a deadlocked group parked
   SharedMemo<LocalRound> locals;  ///< the scope of a round after repairs and its plan
   /// Forgets every answer (at the start of a round).
@@ -79,6 +89,7 @@ struct TeamMemos {
     splits.clear();
     velocity.clear();
     fallbacks.clear();
+    fallbackInputs.clear();
     parked.clear();
     locals.clear();
   }
@@ -239,6 +250,8 @@ class RobotAgent {
                         const std::vector<TimedPath>* keptSchedules = nullptr);
   // the whole team's fallback plan (memo), adopted when no space-time proposal was found
   void adoptFallback(const CoordinationSpec& weights);
+  // the fallback's inputs from every robot's message (its own as it broadcast it): a memo
+  std::shared_ptr<const FallbackInputs> fallbackInputs();
   // follows a schedule: its positions as the path, its halts as holds
   void followSchedule(const TimedPath& schedule, const char* reason);
   // the adopted waits-only profile of its group turned into halt intervals
