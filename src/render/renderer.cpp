@@ -257,6 +257,50 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   return true;
 }
 
+// The pixels (image rows top-down) that the per-frame geometry of `scene` can touch inside
+// the view `port`: the bounding rectangle of the projected corners of every box drawn each
+// frame and of every line's points, widened by the widest line or outline and a margin of
+// two pixels. Beyond it a frame shows the static layer alone. The whole view if a point
+// lies near or behind the near plane (clipping could move a corner anywhere).
+PixelRect dynamicBounds(const Scene& scene, const View& view, const PixelRect& port,
+                        std::size_t staticCount, double outlineWidth, double pixelScale) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  double reach = 2.0;  // pixels beyond the projected points: half the widest line, a margin
+  bool whole = false;
+  auto include = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector4d c = view.clip(p);
+    if (!(c.w() > 1e-6) || c.z() + c.w() < 1e-6 * c.w()) {
+      whole = true;
+      return;
+    }
+    x0 = std::min(x0, port.x + (c.x() / c.w() + 1.0) / 2.0 * port.width);
+    x1 = std::max(x1, port.x + (c.x() / c.w() + 1.0) / 2.0 * port.width);
+    y0 = std::min(y0, port.y + (1.0 - c.y() / c.w()) / 2.0 * port.height);
+    y1 = std::max(y1, port.y + (1.0 - c.y() / c.w()) / 2.0 * port.height);
+  };
+  for (std::size_t i = 0; i < scene.boxes.size() && !whole; ++i) {
+    const SceneBox& box = scene.boxes[i];
+    const bool cached = i < staticCount && box.color.a >= 1.0f && !box.overlay && !box.outlined;
+    if (cached) continue;
+    if (box.outlined) reach = std::max(reach, outlineWidth / 2.0 + 2.0);
+    for (const Eigen::Vector3d& corner : boxCorners(box)) include(corner);
+  }
+  for (const SceneLine& line : scene.lines) {
+    if (whole) break;
+    if (line.points.empty()) continue;
+    reach = std::max(reach, std::max(1.0, line.width * pixelScale) / 2.0 + 2.0);
+    for (const Eigen::Vector3d& p : line.points) include(p);
+  }
+  if (whole) return port;
+  if (x0 > x1) return PixelRect{port.x, port.y, 0, 0};  // nothing drawn per frame
+  const int left = std::max(port.x, static_cast<int>(std::floor(x0 - reach)));
+  const int top = std::max(port.y, static_cast<int>(std::floor(y0 - reach)));
+  const int right = std::min(port.right(), static_cast<int>(std::ceil(x1 + reach)) + 1);
+  const int bottom = std::min(port.bottom(), static_cast<int>(std::ceil(y1 + reach)) + 1);
+  if (left >= right || top >= bottom) return PixelRect{port.x, port.y, 0, 0};
+  return PixelRect{left, top, right - left, bottom - top};
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -275,8 +319,9 @@ struct Renderer::Impl {
   Scene staticKey;  // what the cache shows: everything but boxes past the static ones
   int samples = kSamples;
   bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
-  // A frame read back whole since the static layer was last drawn: outside the view's
-  // rectangle (the HUD panel's place) every frame has these pixels until the layer changes.
+  // The static layer alone, resolved and read back whole when it is drawn: outside the
+  // rectangle that a frame's moving geometry can touch (dynamicBounds; the HUD panel's place
+  // included) every frame has these pixels until the layer changes.
   std::vector<std::uint8_t> backdrop;
   bool backdropValid = false;
   unsigned stencilRef = 0;
@@ -593,20 +638,40 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       staticKey.staticBoxCount = staticCount;
       staticValid = true;
       backdropValid = false;
+      if (packInvert) {  // the backdrop: the static layer resolved, read top-down
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+        backdrop.resize(static_cast<std::size_t>(width) * height * 4);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, backdrop.data());
+        backdropValid = true;
+      }
     }
-    // Only the view is drawn into, so once a whole frame has been read back (the backdrop)
-    // only the view's rectangle is copied, resolved and read: the rest keeps the static
-    // layer's pixels (needs the top-down read-back, to read into the middle of the image).
-    viewOnly = backdropValid && packInvert;
-    if (viewOnly) pass = port;
+    // Per-frame geometry only touches the samples inside dynamicBounds, and outside them the
+    // resolved frame is the resolved static layer: only that rectangle is copied, resolved
+    // and read back, the rest of the image comes from the backdrop (needs the top-down
+    // read-back, to read into the middle of the image).
+    viewOnly = backdropValid;
+    if (viewOnly) {
+      pass = dynamicBounds(scene, view, port, staticCount,
+                           std::max(1.0, 2.0 * (height / kReferenceHeight)),
+                           height / kReferenceHeight);
+    }
     // Same size and sample count: a sample-exact copy of colour, depth and stencil.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msFbo);
     const int passY = height - pass.bottom();  // GL counts rows from the bottom
-    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
-                      passY + pass.height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
-                      GL_NEAREST);
+    if (!pass.empty()) {
+      glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY,
+                        pass.right(), passY + pass.height,
+                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+                        GL_NEAREST);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
     stencilRef = staticStencilRef;
     vertices.clear();
@@ -687,8 +752,10 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
   const int passY = height - pass.bottom();
-  glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
-                    passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (!pass.empty()) {
+    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                      passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -710,18 +777,16 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       std::memcpy(image.rgba.data() + row, backdrop.data() + row, left);
       std::memcpy(image.rgba.data() + row + right, backdrop.data() + row + right, rowBytes - right);
     }
-    glPixelStorei(GL_PACK_ROW_LENGTH, width);
-    glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.at(pass.x, pass.y));
-    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    if (!pass.empty()) {
+      glPixelStorei(GL_PACK_ROW_LENGTH, width);
+      glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                   image.at(pass.x, pass.y));
+      glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    }
   } else {
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   }
   glFinish();
-  if (staticCacheEnabled && packInvert && !viewOnly) {
-    backdrop = image.rgba;
-    backdropValid = true;
-  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
