@@ -138,13 +138,19 @@ void addRibbon(const View& view, const std::vector<Eigen::Vector3d>& points, dou
     return Eigen::Vector4d(c.x() + px * sx * c.w(), c.y() + py * sy * c.w(), c.z(), c.w());
   };
   const int discSegments = std::clamp(static_cast<int>(half * 6.0), 8, 32);
+  // The disc is the regular polygon of discSegments corners, as N - 2 triangles fanned from
+  // its first corner (not N from its centre: fewer triangles for llvmpipe to set up, the
+  // same polygon, and every vertex at the centre's depth: the same samples and values).
+  std::array<Eigen::Vector4d, 32> ring;
   auto disc = [&](const Eigen::Vector4d& c) {
     for (int i = 0; i < discSegments; ++i) {
-      const double t0 = 2.0 * std::numbers::pi * i / discSegments;
-      const double t1 = 2.0 * std::numbers::pi * (i + 1) / discSegments;
-      push(out, c, color);
-      push(out, offset(c, half * std::cos(t0), half * std::sin(t0)), color);
-      push(out, offset(c, half * std::cos(t1), half * std::sin(t1)), color);
+      const double t = 2.0 * std::numbers::pi * i / discSegments;
+      ring[static_cast<std::size_t>(i)] = offset(c, half * std::cos(t), half * std::sin(t));
+    }
+    for (std::size_t i = 1; i + 1 < static_cast<std::size_t>(discSegments); ++i) {
+      push(out, ring[0], color);
+      push(out, ring[i], color);
+      push(out, ring[i + 1], color);
     }
   };
   auto inFront = [](const Eigen::Vector4d& c) { return c.z() + c.w() >= 0.0 && c.w() > 0.0; };
