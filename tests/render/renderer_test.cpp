@@ -390,6 +390,21 @@ TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
   scenes.push_back(scenes.back());
   scenes.back().viewport = {0, 40, 200, 120};  // the view moves: the static layer is redrawn
   scenes.push_back(scenes.back());
+  // only the rectangle the moving geometry can touch is redrawn: a frame with none (the
+  // static layer alone), one robot in a corner, a path reaching behind the camera (the near
+  // plane: the whole view), a static outlined box (its outline is drawn every frame)
+  scenes.push_back(sceneWithStaticBoxes(5.5));
+  scenes.back().boxes.resize(scenes.back().staticBoxCount);
+  scenes.back().lines.clear();
+  scenes.push_back(scenes.back());
+  scenes.back().boxes.push_back(robotAt(0, 0, kRed));
+  scenes.push_back(scenes.back());
+  scenes.back().lines.push_back(
+      {{{10, 10, 0.03}, scenes.back().camera.eye * 2.0 - scenes.back().camera.target},
+       kBlue,
+       3.5f});
+  scenes.push_back(sceneWithStaticBoxes(12.0));
+  scenes.back().boxes[1].outlined = true;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Image a = cached.render(scenes[i]);
     const Image b = uncached.render(scenes[i]);
