@@ -299,10 +299,14 @@ PixelRect dynamicBounds(const Scene& scene, const View& view, const PixelRect& p
   }
   if (whole) return port;
   if (x0 > x1) return PixelRect{port.x, port.y, 0, 0};  // nothing drawn per frame
-  const int left = std::max(port.x, static_cast<int>(std::floor(x0 - reach)));
-  const int top = std::max(port.y, static_cast<int>(std::floor(y0 - reach)));
-  const int right = std::min(port.right(), static_cast<int>(std::ceil(x1 + reach)) + 1);
-  const int bottom = std::min(port.bottom(), static_cast<int>(std::ceil(y1 + reach)) + 1);
+  // clamped to the view before converting (points far outside it project anywhere)
+  auto within = [](double v, int lo, int hi) {
+    return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
+  };
+  const int left = within(std::floor(x0 - reach), port.x, port.right());
+  const int top = within(std::floor(y0 - reach), port.y, port.bottom());
+  const int right = within(std::ceil(x1 + reach) + 1.0, port.x, port.right());
+  const int bottom = within(std::ceil(y1 + reach) + 1.0, port.y, port.bottom());
   if (left >= right || top >= bottom) return PixelRect{port.x, port.y, 0, 0};
   return PixelRect{left, top, right - left, bottom - top};
 }
