@@ -138,13 +138,19 @@ void addRibbon(const View& view, const std::vector<Eigen::Vector3d>& points, dou
     return Eigen::Vector4d(c.x() + px * sx * c.w(), c.y() + py * sy * c.w(), c.z(), c.w());
   };
   const int discSegments = std::clamp(static_cast<int>(half * 6.0), 8, 32);
+  // The disc is the regular polygon of discSegments corners, as N - 2 triangles fanned from
+  // its first corner (not N from its centre: fewer triangles for llvmpipe to set up, the
+  // same polygon, and every vertex at the centre's depth: the same samples and values).
+  std::array<Eigen::Vector4d, 32> ring;
   auto disc = [&](const Eigen::Vector4d& c) {
     for (int i = 0; i < discSegments; ++i) {
-      const double t0 = 2.0 * std::numbers::pi * i / discSegments;
-      const double t1 = 2.0 * std::numbers::pi * (i + 1) / discSegments;
-      push(out, c, color);
-      push(out, offset(c, half * std::cos(t0), half * std::sin(t0)), color);
-      push(out, offset(c, half * std::cos(t1), half * std::sin(t1)), color);
+      const double t = 2.0 * std::numbers::pi * i / discSegments;
+      ring[static_cast<std::size_t>(i)] = offset(c, half * std::cos(t), half * std::sin(t));
+    }
+    for (std::size_t i = 1; i + 1 < static_cast<std::size_t>(discSegments); ++i) {
+      push(out, ring[0], color);
+      push(out, ring[i], color);
+      push(out, ring[i + 1], color);
     }
   };
   auto inFront = [](const Eigen::Vector4d& c) { return c.z() + c.w() >= 0.0 && c.w() > 0.0; };
@@ -257,6 +263,54 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   return true;
 }
 
+// The pixels (image rows top-down) that the per-frame geometry of `scene` can touch inside
+// the view `port`: the bounding rectangle of the projected corners of every box drawn each
+// frame and of every line's points, widened by the widest line or outline and a margin of
+// two pixels. Beyond it a frame shows the static layer alone. The whole view if a point
+// lies near or behind the near plane (clipping could move a corner anywhere).
+PixelRect dynamicBounds(const Scene& scene, const View& view, const PixelRect& port,
+                        std::size_t staticCount, double outlineWidth, double pixelScale) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  double reach = 2.0;  // pixels beyond the projected points: half the widest line, a margin
+  bool whole = false;
+  auto include = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector4d c = view.clip(p);
+    if (!(c.w() > 1e-6) || c.z() + c.w() < 1e-6 * c.w()) {
+      whole = true;
+      return;
+    }
+    x0 = std::min(x0, port.x + (c.x() / c.w() + 1.0) / 2.0 * port.width);
+    x1 = std::max(x1, port.x + (c.x() / c.w() + 1.0) / 2.0 * port.width);
+    y0 = std::min(y0, port.y + (1.0 - c.y() / c.w()) / 2.0 * port.height);
+    y1 = std::max(y1, port.y + (1.0 - c.y() / c.w()) / 2.0 * port.height);
+  };
+  for (std::size_t i = 0; i < scene.boxes.size() && !whole; ++i) {
+    const SceneBox& box = scene.boxes[i];
+    const bool cached = i < staticCount && box.color.a >= 1.0f && !box.overlay && !box.outlined;
+    if (cached) continue;
+    if (box.outlined) reach = std::max(reach, outlineWidth / 2.0 + 2.0);
+    for (const Eigen::Vector3d& corner : boxCorners(box)) include(corner);
+  }
+  for (const SceneLine& line : scene.lines) {
+    if (whole) break;
+    if (line.points.empty()) continue;
+    reach = std::max(reach, std::max(1.0, line.width * pixelScale) / 2.0 + 2.0);
+    for (const Eigen::Vector3d& p : line.points) include(p);
+  }
+  if (whole) return port;
+  if (x0 > x1) return PixelRect{port.x, port.y, 0, 0};  // nothing drawn per frame
+  // clamped to the view before converting (points far outside it project anywhere)
+  auto within = [](double v, int lo, int hi) {
+    return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
+  };
+  const int left = within(std::floor(x0 - reach), port.x, port.right());
+  const int top = within(std::floor(y0 - reach), port.y, port.bottom());
+  const int right = within(std::ceil(x1 + reach) + 1.0, port.x, port.right());
+  const int bottom = within(std::ceil(y1 + reach) + 1.0, port.y, port.bottom());
+  if (left >= right || top >= bottom) return PixelRect{port.x, port.y, 0, 0};
+  return PixelRect{left, top, right - left, bottom - top};
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -275,8 +329,9 @@ struct Renderer::Impl {
   Scene staticKey;  // what the cache shows: everything but boxes past the static ones
   int samples = kSamples;
   bool packInvert = false;  // GL_MESA_pack_invert: glReadPixels writes rows top-down
-  // A frame read back whole since the static layer was last drawn: outside the view's
-  // rectangle (the HUD panel's place) every frame has these pixels until the layer changes.
+  // The static layer alone, resolved and read back whole when it is drawn: outside the
+  // rectangle that a frame's moving geometry can touch (dynamicBounds; the HUD panel's place
+  // included) every frame has these pixels until the layer changes.
   std::vector<std::uint8_t> backdrop;
   bool backdropValid = false;
   unsigned stencilRef = 0;
@@ -593,20 +648,40 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       staticKey.staticBoxCount = staticCount;
       staticValid = true;
       backdropValid = false;
+      if (packInvert) {  // the backdrop: the static layer resolved, read top-down
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+        backdrop.resize(static_cast<std::size_t>(width) * height * 4);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, backdrop.data());
+        backdropValid = true;
+      }
     }
-    // Only the view is drawn into, so once a whole frame has been read back (the backdrop)
-    // only the view's rectangle is copied, resolved and read: the rest keeps the static
-    // layer's pixels (needs the top-down read-back, to read into the middle of the image).
-    viewOnly = backdropValid && packInvert;
-    if (viewOnly) pass = port;
+    // Per-frame geometry only touches the samples inside dynamicBounds, and outside them the
+    // resolved frame is the resolved static layer: only that rectangle is copied, resolved
+    // and read back, the rest of the image comes from the backdrop (needs the top-down
+    // read-back, to read into the middle of the image).
+    viewOnly = backdropValid;
+    if (viewOnly) {
+      pass = dynamicBounds(scene, view, port, staticCount,
+                           std::max(1.0, 2.0 * (height / kReferenceHeight)),
+                           height / kReferenceHeight);
+    }
     // Same size and sample count: a sample-exact copy of colour, depth and stencil.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, staticFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msFbo);
     const int passY = height - pass.bottom();  // GL counts rows from the bottom
-    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
-                      passY + pass.height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
-                      GL_NEAREST);
+    if (!pass.empty()) {
+      glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY,
+                        pass.right(), passY + pass.height,
+                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+                        GL_NEAREST);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
     stencilRef = staticStencilRef;
     vertices.clear();
@@ -687,8 +762,10 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
   const int passY = height - pass.bottom();
-  glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
-                    passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (!pass.empty()) {
+    glBlitFramebuffer(pass.x, passY, pass.right(), passY + pass.height, pass.x, passY, pass.right(),
+                      passY + pass.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -710,18 +787,16 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       std::memcpy(image.rgba.data() + row, backdrop.data() + row, left);
       std::memcpy(image.rgba.data() + row + right, backdrop.data() + row + right, rowBytes - right);
     }
-    glPixelStorei(GL_PACK_ROW_LENGTH, width);
-    glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.at(pass.x, pass.y));
-    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    if (!pass.empty()) {
+      glPixelStorei(GL_PACK_ROW_LENGTH, width);
+      glReadPixels(pass.x, passY, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                   image.at(pass.x, pass.y));
+      glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    }
   } else {
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   }
   glFinish();
-  if (staticCacheEnabled && packInvert && !viewOnly) {
-    backdrop = image.rgba;
-    backdropValid = true;
-  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
