@@ -1,5 +1,5 @@
 // Renderer and PNG encoder benchmarks (issue 4): one 800x800 frame of a two-robot 21x21
-// scene, drawn by OSMesa (llvmpipe, 4x MSAA) and encoded by libpng (level 1, no filter).
+// scene, drawn by OSMesa (llvmpipe, 4x MSAA) and encoded by libpng (level 1, up filter).
 //   ./build/bench/render_bench
 
 #include <benchmark/benchmark.h>

@@ -59,7 +59,7 @@ bool encodeRows(png_structp png, png_infop info, const Image& image,
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
-  png_set_filter(png, 0, PNG_FILTER_NONE);
+  png_set_filter(png, 0, PNG_FILTER_UP);
   png_write_info(png, info);
   png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA: libpng drops the 4th byte
   for (int y = 0; y < image.height; ++y) {
@@ -248,7 +248,7 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
     throw std::runtime_error("encodePng: png_create_info_struct failed");
   }
   std::vector<std::uint8_t> out;
-  // Level 1 without a filter: roughly a tenth of an 800x800 frame's RGB size.
+  // Level 1 with the up filter: roughly a third of an 800x800 frame's RGB size.
   out.reserve(static_cast<std::size_t>(image.width) * image.height);
   const bool ok = encodeRows(png, info, image, &out);
   png_destroy_write_struct(&png, &info);

@@ -28,9 +28,8 @@ struct Image {
   }
 };
 
-/// Encodes an image as an RGB PNG (alpha dropped) with zlib level 1 and no row filter
-/// (fastest for frames like ours, and smaller than the "up" filter on busy frames; the
-/// default filter search costs ~3x more).
+/// Encodes an image as an RGB PNG (alpha dropped) with zlib level 1 and the "up" filter
+/// (fast; the default filter search costs ~3x more for frames like ours).
 std::vector<std::uint8_t> encodePng(const Image& image);
 /// Writes encodePng(image) to `path` through a temporary file and a rename; throws
 /// std::runtime_error naming the path and the OS error.
