@@ -1,6 +1,7 @@
 #include "fleet/control/path_follower.hpp"
 
 #include "fleet/core/polyline.hpp"
+#include "fleet/core/tolerances.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -12,7 +13,7 @@ namespace {
 // When a step would stop this close (cells) short of the end, it goes to the end instead:
 // summing speed * dt step by step drifts by ~1e-13, which would otherwise leave a spurious
 // extra micro-step (e.g. 301 steps instead of 300 for 5 cells at 1 cell/s and dt = 1/60).
-constexpr double kEndSnap = 1e-9;
+constexpr double kEndSnap = kLengthEpsilon;
 
 // Drift up to this far (cells) off the path point is corrected within one step; beyond it the
 // robot was pushed and returns at its fixed speed instead of jumping back.
@@ -87,7 +88,7 @@ Vec2 PathFollower::command(const Vec2& position, double dt, bool halted, double 
 }
 
 std::size_t PathFollower::nextWaypoint() const {
-  return firstPointBeyond(cumulative_, progress_ + 1e-9);
+  return firstPointBeyond(cumulative_, progress_ + kLengthEpsilon);
 }
 
 std::vector<Vec2> PathFollower::remainingFrom(const Vec2& position) const {

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "fleet/core/tolerances.hpp"
+
 // Exact collision check between timed paths.
 //
 // Motion: robot a walks s_a(t) = clamp(speed_a * t, 0, L_a); robot b walks
@@ -39,9 +41,9 @@ namespace fleet {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kMergeGap = 1e-9;       // piece intervals closer than this are one interval
-constexpr double kHeadOnCosine = -0.9;   // "nearly opposite" velocities
-constexpr double kHeadOnDistance = 0.5;  // closest approach for a head-on meeting (cells)
+constexpr double kMergeGap = kTimeEpsilon;  // piece intervals closer than this are one interval
+constexpr double kHeadOnCosine = -0.9;      // "nearly opposite" velocities
+constexpr double kHeadOnDistance = 0.5;     // closest approach for a head-on meeting (cells)
 
 // Distance walked at time t by a robot that starts at `delay`.
 double walked(const RobotTrack& r, double t, double delay) {
@@ -318,7 +320,8 @@ std::vector<std::pair<std::size_t, std::size_t>> collisionCandidates(
     const double grow = 0.5 * t.size + 0.5 * safetyMargin + 1e-6;
     const Vec2 g(grow, grow);
     const auto add = [&](const Vec2& a, const Vec2& b, double t0, double t1) {
-      boxes[i].push_back({a.cwiseMin(b) - g, a.cwiseMax(b) + g, t0 - 1e-9, t1 + 1e-9});
+      boxes[i].push_back(
+          {a.cwiseMin(b) - g, a.cwiseMax(b) + g, t0 - kTimeEpsilon, t1 + kTimeEpsilon});
     };
     for (std::size_t k = 0; k + 1 < t.points.size(); ++k) {
       const double t0 = t.cumulative[k] / t.speed;

@@ -11,6 +11,8 @@
 
 #include "coordination/grid_fallback_search.hpp"
 
+#include "fleet/core/tolerances.hpp"
+
 namespace fleet {
 namespace {
 
@@ -21,7 +23,6 @@ using fallback::StepModel;
 
 constexpr int kDx[kMoves] = {1, 0, -1, 0};
 constexpr int kDy[kMoves] = {0, 1, 0, -1};
-constexpr double kEps = 1e-9;
 
 std::string cellText(Cell c) {
   return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
@@ -49,7 +50,7 @@ class IntervalChecker {
       : paths_(paths), margin_(margin), cursor_(paths.size(), 0), pieces_(paths.size()) {
     double maxSize = 0.0;
     for (const TimedPath& p : paths) maxSize = std::max(maxSize, p.size);
-    reach_ = maxSize + margin + kEps;
+    reach_ = maxSize + margin + kLengthEpsilon;
     for (std::size_t i = 0; i < paths.size(); ++i) pieces_[i].size = paths[i].size;
   }
 
@@ -217,16 +218,17 @@ std::string validateFallbackPlan(const Grid<std::uint8_t>& blocked,
     if (path.points.empty()) return who + ": empty path";
     if (path.points.front().time != startTime || path.points.front().position != r.position)
       return who + ": path does not start at its position at the start time";
-    if ((path.points.back().position - centreOf(r.goal)).lpNorm<Eigen::Infinity>() > kEps)
+    if ((path.points.back().position - centreOf(r.goal)).lpNorm<Eigen::Infinity>() > kLengthEpsilon)
       return who + ": path does not end on its goal";
-    if (path.endTime() > tEnd + kEps) return who + ": path ends after the last step";
+    if (path.endTime() > tEnd + kTimeEpsilon) return who + ": path ends after the last step";
     for (std::size_t k = 1; k < path.points.size(); ++k) {
       const TimedPoint& p = path.points[k - 1];
       const TimedPoint& q = path.points[k];
       const double span = q.time - p.time;
       const double length = (q.position - p.position).norm();
       if (span < 0.0) return who + ": time goes backwards";
-      if (length > kEps && std::abs(length - r.speed * span) > 1e-6 * std::max(1.0, length))
+      if (length > kLengthEpsilon &&
+          std::abs(length - r.speed * span) > 1e-6 * std::max(1.0, length))
         return who + ": moves at other than its speed";
       if (!segmentClear(blocked, p, q, r.size, t0)) return who + ": touches a blocked cell";
     }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fleet/core/tolerances.hpp"
+
 namespace fleet {
 namespace {
 
@@ -107,7 +109,7 @@ void ReservationTable::addPiece(const Reservation& r) {
   if (r.robot >= 0 && static_cast<std::size_t>(r.robot) >= isBlocker_.size())
     isBlocker_.resize(static_cast<std::size_t>(r.robot) + 1, 0);
   // every cell whose centre lies within (largest h) + 1/2 of the piece, Chebyshev
-  const double reach = maxSize_ + margin_ + 0.5 + 1e-9;
+  const double reach = maxSize_ + margin_ + 0.5 + kLengthEpsilon;
   const int x0 = std::max(0, static_cast<int>(std::ceil(std::min(r.from.x(), r.to.x()) - reach)));
   const int x1 =
       std::min(width_ - 1, static_cast<int>(std::floor(std::max(r.from.x(), r.to.x()) + reach)));

@@ -7,11 +7,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "fleet/core/tolerances.hpp"
+
 namespace fleet {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kSame = 1e-9;  // seconds / cells treated as equal
+constexpr double kSameCost = 1e-9;  // path costs treated as equal
 
 // A search node: a graph state inside one safe interval of its cell, reached at time t.
 struct Node {
@@ -43,7 +45,7 @@ std::vector<TimeInterval> safeIntervals(const std::vector<TimeInterval>& unsafe,
   double cur = from;
   for (const TimeInterval& u : unsafe) {
     if (u.hi <= cur) continue;
-    if (u.lo > cur + kSame) safe.push_back({cur, u.lo});
+    if (u.lo > cur + kTimeEpsilon) safe.push_back({cur, u.lo});
     cur = std::max(cur, u.hi);
     if (cur == kInfinity) break;
   }
@@ -117,7 +119,7 @@ class Search {
     const std::uint64_t key = keyOf(n.state, n.interval);
     if (closed_.count(key) != 0) return;
     const auto best = bestG_.find(key);
-    if (best != bestG_.end() && best->second <= n.g + kSame) return;
+    if (best != bestG_.end() && best->second <= n.g + kSameCost) return;
     bestG_[key] = n.g;
     const double h = q_.model->at(n.state);
     if (h == kInfinity) return;
@@ -131,9 +133,9 @@ class Search {
     const GridGraph::State s = graph_.stateOf(q_.anchor, q_.heading);
     const auto& safe = intervals(q_.anchor);
     const double distance = (anchor - q_.position).norm();
-    if (distance < kSame) {
+    if (distance < kLengthEpsilon) {
       for (std::size_t j = 0; j < safe.size(); ++j)
-        if (safe[j].lo <= q_.startTime + kSame && q_.startTime < safe[j].hi)
+        if (safe[j].lo <= q_.startTime + kTimeEpsilon && q_.startTime < safe[j].hi)
           push({s, static_cast<int>(j), q_.startTime, 0.0, q_.startTime, -1});
       return;
     }
@@ -188,7 +190,8 @@ class Search {
     std::vector<TimedPoint> points{{q_.position, q_.startTime}};
     const auto add = [&points](const Vec2& p, double t) {
       const TimedPoint& last = points.back();
-      if ((last.position - p).norm() < kSame && std::abs(last.time - t) < kSame) return;
+      if ((last.position - p).norm() < kLengthEpsilon && std::abs(last.time - t) < kTimeEpsilon)
+        return;
       points.push_back({p, t});
     };
     for (const int i : chain) {

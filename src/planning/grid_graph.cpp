@@ -69,11 +69,11 @@ GridGraph::State GridGraph::stateOf(Cell c, int heading) const {
   const std::uint32_t p = paddedIndex(c);
   if (!hasHeadings_) return p;
   assert(heading >= 0 && heading <= kNoHeading);
-  return p * 9 + static_cast<std::uint32_t>(heading);
+  return p * kHeadingsPerCell + static_cast<std::uint32_t>(heading);
 }
 
 Cell GridGraph::cellOf(State s) const {
-  return cellOfPadded(hasHeadings_ ? s / 9 : s);
+  return cellOfPadded(hasHeadings_ ? s / kHeadingsPerCell : s);
 }
 
 std::vector<GridGraph::State> GridGraph::goalStates(Cell goal) const {

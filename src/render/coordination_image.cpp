@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "fleet/core/tolerances.hpp"
+
 namespace fleet {
 namespace {
 
@@ -123,7 +125,7 @@ int explainingRound(const Simulation& sim) {
       if (!robot.replanned || !inGroupWithDiagram(rounds[k], robot.robot)) continue;
       const double until = supersededAt(rounds, k, robot.robot);
       for (const RoundHalt& h : robot.halts)
-        if (h.from < until - 1e-9 && (best < 0 || h.from < earliest - 1e-9)) {
+        if (h.from < until - kTimeEpsilon && (best < 0 || h.from < earliest - kTimeEpsilon)) {
           best = static_cast<int>(k);
           earliest = h.from;
         }

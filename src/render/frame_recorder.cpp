@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "fleet/core/tolerances.hpp"
+
 namespace fleet {
 namespace {
 
@@ -42,10 +44,11 @@ void FrameRecorder::capture(bool last) {
   // frame i is due at from + i / fps (with a little slack for the fixed step's rounding)
   while ((!options_.single || nextFrame_ == 0) &&
          static_cast<double>(nextFrame_) <= (now - from) * options_.fps + 1e-6 &&
-         from + static_cast<double>(nextFrame_) / options_.fps <= options_.to + 1e-9)
+         from + static_cast<double>(nextFrame_) / options_.fps <= options_.to + kTimeEpsilon)
     renderFrame();
   if (!last || lastFrameTime_ >= now) return;
-  if (options_.single ? nextFrame_ == 0 : now >= from - 1e-9 && now <= options_.to + 1e-9)
+  if (options_.single ? nextFrame_ == 0
+                      : now >= from - kTimeEpsilon && now <= options_.to + kTimeEpsilon)
     renderFrame();
 }
 

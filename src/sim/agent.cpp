@@ -8,6 +8,7 @@
 
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/team_coordination.hpp"
+#include "fleet/core/tolerances.hpp"
 #include "fleet/world/footprint.hpp"
 
 namespace fleet {
@@ -252,7 +253,7 @@ TimedPath RobotAgent::scheduleFrom(const Vec2& position, double time) const {
     while (h < halts.size()) {
       // the next halt on this segment, by place (holds) or by time (intervals)
       double offset = halts[h].s >= 0.0 ? halts[h].s - s : (halts[h].from - t) * spec_.speed + done;
-      if (offset > length + 1e-9) break;
+      if (offset > length + kLengthEpsilon) break;
       offset = std::max(offset, done);
       t += (offset - done) / spec_.speed;
       done = offset;
@@ -678,7 +679,7 @@ void RobotAgent::adoptWaitsOnly(std::shared_ptr<const ProposalMessage> best) {
     for (int m : steps) {
       const double from = adopted_->startTime + m * adopted_->stepSeconds;
       const double to = from + adopted_->stepSeconds;
-      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < 1e-9)
+      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < kTimeEpsilon)
         plannedHalts_.back().second = to;  // consecutive halted moves form one halt
       else
         plannedHalts_.push_back({from, to});
@@ -831,7 +832,7 @@ void RobotAgent::followSchedule(const TimedPath& schedule, const char* reason) {
       // a halt here until p.time
       holds_.push_back({s, p.time});
       const double from = schedule.points[i - 1].time;
-      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < 1e-9)
+      if (!plannedHalts_.empty() && std::abs(plannedHalts_.back().second - from) < kTimeEpsilon)
         plannedHalts_.back().second = p.time;
       else
         plannedHalts_.push_back({from, p.time});
@@ -857,10 +858,10 @@ Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
   if (onSchedule_) {
     // halts of a schedule are tied to where they happen: it walks to the halt point, waits
     // there until the halt ends (a late robot does not wait)
-    while (nextHold_ < holds_.size() && time + 1e-9 >= holds_[nextHold_].until) ++nextHold_;
+    while (nextHold_ < holds_.size() && time + kTimeEpsilon >= holds_[nextHold_].until) ++nextHold_;
     const double stopAt =
         nextHold_ < holds_.size() ? holds_[nextHold_].s : std::numeric_limits<double>::infinity();
-    if (follower_.progress() >= stopAt - 1e-9) {
+    if (follower_.progress() >= stopAt - kLengthEpsilon) {
       mode_ = RobotMode::Halted;
       return Vec2::Zero();
     }
@@ -868,7 +869,7 @@ Vec2 RobotAgent::command(const Vec2& position, double time, double dt) {
     return follower_.command(position, dt, false, stopAt);
   }
   for (const auto& [from, to] : plannedHalts_)
-    if (time + 1e-9 >= from && time + 1e-9 < to) {
+    if (time + kTimeEpsilon >= from && time + kTimeEpsilon < to) {
       mode_ = RobotMode::Halted;
       return Vec2::Zero();
     }

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <limits>
 
+#include "fleet/core/tolerances.hpp"
 #include "fleet/sim/simulation.hpp"
 
 // The record of each coordination round and what the summary derives from the rounds:
@@ -29,9 +30,9 @@ std::vector<RoundHalt> haltsOf(const TimedPath& plan) {
   for (std::size_t k = 1; k < plan.points.size(); ++k) {
     const TimedPoint& a = plan.points[k - 1];
     const TimedPoint& b = plan.points[k];
-    if ((b.position - a.position).norm() > 1e-9 || b.time - a.time < kMinHalt) continue;
-    if (!out.empty() && std::abs(out.back().to - a.time) < 1e-9 &&
-        (out.back().place - a.position).norm() < 1e-9)
+    if ((b.position - a.position).norm() > kLengthEpsilon || b.time - a.time < kMinHalt) continue;
+    if (!out.empty() && std::abs(out.back().to - a.time) < kTimeEpsilon &&
+        (out.back().place - a.position).norm() < kLengthEpsilon)
       out.back().to = b.time;
     else
       out.push_back({a.time, b.time, a.position, {}});
@@ -325,7 +326,7 @@ void Simulation::updateWaitsFor() {
       if (!robot.replanned) continue;
       const double until = supersededAt(rounds_, k, robot.robot);
       for (const RoundHalt& h : robot.halts) {
-        if (h.from >= until - 1e-9) continue;
+        if (h.from >= until - kTimeEpsilon) continue;
         for (int other : h.yieldsTo)
           if (!inList(yields[robot.robot], other)) yields[robot.robot].push_back(other);
       }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fleet/core/tolerances.hpp"
 #include "fleet/physics/physics_probe.hpp"
 #include "fleet/world/physics_substeps.hpp"
 
@@ -195,7 +196,7 @@ void Simulation::step() {
   // drops due by now appear before anyone senses
   bool dropped = false;
   bool trapped = false;
-  while (nextEvent_ < world_.events.size() && world_.events[nextEvent_].at <= now + 1e-9) {
+  while (nextEvent_ < world_.events.size() && world_.events[nextEvent_].at <= now + kTimeEpsilon) {
     physics_->dropObstacle(static_cast<int>(nextEvent_));
     dropsDone_.push_back(static_cast<int>(nextEvent_));
     trapped = trapUnder(world_.events[nextEvent_].obstacle.cells) || trapped;

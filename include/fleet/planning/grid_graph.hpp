@@ -24,6 +24,8 @@ class GridGraph {
   using State = std::uint32_t;
   /// Heading value of a state nobody has entered yet (the robot's start): turning is free.
   static constexpr int kNoHeading = 8;
+  /// States per cell when headings are on: the eight compass headings plus kNoHeading.
+  static constexpr State kHeadingsPerCell = kNoHeading + 1;
   /// Cost of an arc that cannot be taken.
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -55,7 +57,9 @@ class GridGraph {
   /// The cell of a state.
   Cell cellOf(State s) const;
   /// The heading of a state (kNoHeading without headings).
-  int headingOf(State s) const { return hasHeadings_ ? static_cast<int>(s % 9) : kNoHeading; }
+  int headingOf(State s) const {
+    return hasHeadings_ ? static_cast<int>(s % kHeadingsPerCell) : kNoHeading;
+  }
   /// Every state of the goal cell (D*'s sources, h = 0).
   std::vector<State> goalStates(Cell goal) const;
 
@@ -84,7 +88,7 @@ class GridGraph {
   static constexpr std::uint8_t kBlockedCell = 1;
   static constexpr std::uint8_t kOutside = 2;
 
-  std::size_t statesPerCell() const { return hasHeadings_ ? 9 : 1; }
+  std::size_t statesPerCell() const { return hasHeadings_ ? kHeadingsPerCell : 1; }
   std::uint32_t paddedIndex(Cell c) const {
     return static_cast<std::uint32_t>((c.y + 1) * stride_ + c.x + 1);
   }
@@ -149,11 +153,12 @@ void GridGraph::forEachSuccessor(State x, F&& f) const {
     }
     return;
   }
-  const std::uint32_t a = x / 9;
-  const int heading = static_cast<int>(x % 9);
+  const std::uint32_t a = x / kHeadingsPerCell;
+  const int heading = static_cast<int>(x % kHeadingsPerCell);
   for (int d = 0; d < 8; ++d) {
     const std::uint32_t b = a + offset_[d];
-    if (flags_[b] != kOutside) f(State{b * 9 + d}, moveCost(a, d) + turnCost(heading, d));
+    if (flags_[b] != kOutside)
+      f(State{b * kHeadingsPerCell + d}, moveCost(a, d) + turnCost(heading, d));
   }
 }
 
@@ -166,13 +171,13 @@ void GridGraph::forEachPredecessor(State x, F&& f) const {
     }
     return;
   }
-  const int heading = static_cast<int>(x % 9);
+  const int heading = static_cast<int>(x % kHeadingsPerCell);
   if (heading == kNoHeading) return;  // nothing enters a state without a heading
-  const std::uint32_t a = x / 9 - offset_[heading];
+  const std::uint32_t a = x / kHeadingsPerCell - offset_[heading];
   if (flags_[a] == kOutside) return;
   const double move = moveCost(a, heading);
   for (int from = 0; from <= kNoHeading; ++from)
-    f(State{a * 9 + from}, move + turnCost(from, heading));
+    f(State{a * kHeadingsPerCell + from}, move + turnCost(from, heading));
 }
 
 }  // namespace fleet
