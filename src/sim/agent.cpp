@@ -122,10 +122,24 @@ std::pair<Cell, int> RobotAgent::anchor(const Vec2& position) const {
   const auto& wps = follower_.waypoints();
   const std::size_t next = follower_.nextWaypoint();
   if (next > 0 && next < wps.size()) {
-    const Cell ahead = cellContaining(wps[next]);
-    const Cell behind = cellContaining(wps[next - 1]);
-    const int dx = ahead.x - behind.x;
-    const int dy = ahead.y - behind.y;
+    Cell ahead = cellContaining(wps[next]);
+    Cell behind = cellContaining(wps[next - 1]);
+    int dx = ahead.x - behind.x;
+    int dy = ahead.y - behind.y;
+    const int run = std::max(std::abs(dx), std::abs(dy));
+    if (run > 1 && (dx == 0 || dy == 0 || std::abs(dx) == std::abs(dy))) {
+      // a straight run of several cells (a fallback schedule keeps only its turns): the cells
+      // along it, the one it left and the one it is heading for
+      const int sx = (dx > 0) - (dx < 0);
+      const int sy = (dy > 0) - (dy < 0);
+      const Vec2 along = position - centreOf(behind);
+      const double steps = (along.x() * sx + along.y() * sy) / (sx * sx + sy * sy);
+      const int k = std::clamp(static_cast<int>(std::floor(steps)), 0, run - 1);
+      behind = Cell{behind.x + k * sx, behind.y + k * sy};
+      ahead = Cell{behind.x + sx, behind.y + sy};
+      dx = sx;
+      dy = sy;
+    }
     const bool clear =
         !belief_[ahead] &&
         (dx == 0 || dy == 0 ||

@@ -197,7 +197,9 @@ TEST(TraceCsv, EveryNthStepAndTheLastAreWritten) {
     streamed.run();
     writer.close();
     EXPECT_EQ(readText(path), expected) << "every " << every;
-    if (every == 1) EXPECT_EQ(expected, traceCsv(kept));
+    if (every == 1) {
+      EXPECT_EQ(expected, traceCsv(kept));
+    }
   }
   EXPECT_THROW(TraceCsvWriter(::testing::TempDir() + "trace_every_0.csv", names, 0),
                std::invalid_argument);

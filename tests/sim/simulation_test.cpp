@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "fleet/sim/run_outputs.hpp"
@@ -311,6 +313,49 @@ TEST(Simulation, AgentsHearEachOthersPaths) {
   const PathMessage& stella = *heard.at(1);
   EXPECT_DOUBLE_EQ(stella.path.front().time, 0.0);
   EXPECT_NEAR(stella.path.back().time, 20.0, 1e-9);  // 20 diagonal steps at sqrt(2) cells/s
+}
+
+TEST(Simulation, ARepairOnALongStraightRunPlansFromTheCellAheadNotTheRunsEnd) {
+  // pocket's fallback keeps only its schedules' turns (Ben: 8 -> 0, Ana: 7 -> 14 in one
+  // waypoint); a block dropped into a second pocket makes them repair mid-run: each repaired
+  // path starts at the cell the robot is heading for, next to where it stands
+  const WorldSpec world = parseWorld(R"(
+name: pocket_drop
+grid: {width: 15, height: 3}
+obstacles:
+  - {rect: [0, 0, 14, 0]}
+  - {rect: [0, 2, 6, 2]}
+  - {rect: [8, 2, 10, 2]}
+  - {rect: [12, 2, 14, 2]}
+events:
+  - {at: 1.5, drop: {rect: [11, 2, 11, 2]}}
+robots:
+  - {name: Ana, color: red, start: [0, 1], goal: [14, 1]}
+  - {name: Ben, color: blue, start: [14, 1], goal: [0, 1]}
+)",
+                                     "pocket_drop.yaml");
+  Simulation sim(world);
+  std::vector<std::size_t> seen(2, 0);
+  int checked = 0;
+  while (!sim.finished()) {
+    sim.step();
+    for (int r = 0; r < 2; ++r) {
+      const auto& paths = sim.agents()[static_cast<std::size_t>(r)]->paths();
+      for (; seen[static_cast<std::size_t>(r)] < paths.size();
+           ++seen[static_cast<std::size_t>(r)]) {
+        const PathRecord& p = paths[seen[static_cast<std::size_t>(r)]];
+        if (p.reason != "sensed" || p.cells.empty()) continue;
+        const Vec2 at = sim.physics().position(r);
+        const Vec2 gap = centreOf(p.cells.front()) - at;
+        EXPECT_LE(std::max(std::abs(gap.x()), std::abs(gap.y())), 1.0 + 1e-6)
+            << world.robots[static_cast<std::size_t>(r)].name << " at t = " << p.time;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 2);
+  EXPECT_EQ(sim.summary().status, "ok");
+  EXPECT_EQ(sim.summary().robotRobotContacts, 0);
 }
 
 }  // namespace
