@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fleet/core/output_schema.hpp"
+#include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
 
 namespace fleet {
@@ -25,12 +26,7 @@ using testing::runFleet;
 
 const std::string kWorlds = FLEET_SOURCE_DIR "/worlds/";
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readText;
 
 // a fresh scratch directory of this process
 std::string scratch(const std::string& name) {

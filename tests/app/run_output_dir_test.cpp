@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
 
 #include <chrono>
@@ -29,12 +30,7 @@ using testing::runFleet;
 
 const std::string kWorlds = FLEET_SOURCE_DIR "/worlds/";
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readText;
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

@@ -26,6 +26,8 @@
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
 
+#include "support/read_text.hpp"
+
 namespace fleet {
 namespace {
 
@@ -59,12 +61,7 @@ std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
   return rows;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readText;
 
 const std::string kNasty = "A,B\"x";
 
