@@ -95,6 +95,7 @@ fleet_module(sim
   SOURCES src/sim/simulation.cpp src/sim/agent.cpp src/sim/run_outputs.cpp
           src/sim/expectations.cpp src/sim/schedule_recorder.cpp
           src/sim/coordination_round.cpp src/sim/coordination_json.cpp src/sim/run_world.cpp
+          src/sim/own_robot.cpp src/sim/team_view.cpp
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
