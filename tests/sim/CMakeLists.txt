@@ -11,3 +11,6 @@ fleet_test(footprint_planning_test SOURCES footprint_planning_test.cpp DEPS flee
 fleet_test(shared_answers_test SOURCES shared_answers_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(belief_overlay_test SOURCES belief_overlay_test.cpp DEPS fleet::sim fleet::world)
 fleet_test(run_world_test SOURCES run_world_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(agent_test SOURCES agent_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(own_robot_test SOURCES own_robot_test.cpp DEPS fleet::sim fleet::world)
+fleet_test(team_view_test SOURCES team_view_test.cpp DEPS fleet::sim)
