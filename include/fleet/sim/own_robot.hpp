@@ -105,7 +105,8 @@ class OwnRobot {
   /// The cell a space-time plan starts it from (the one whose centre it stands on, else the
   /// one it is heading for) and the heading it enters it with.
   std::pair<Cell, int> spaceTimeAnchor(const Vec2& position) const;
-  /// Its plan from `position` at `time` on as a schedule (path at its speed, halts included).
+  /// Its plan from `position` at `time` on as a schedule (path at its speed, halts included;
+  /// times add up segment by segment, not as timedWaypoints' cumulative distance / speed).
   TimedPath scheduleFrom(const Vec2& position, double time) const;
   /// Remembers the plan it follows from `position` at `time`, to tell at the next round
   /// whether it fell behind it by more than the safety margin.
