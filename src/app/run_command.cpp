@@ -145,8 +145,7 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
   if (!o.instance) {
     if (o.worlds.empty()) argumentError("run", "give WORLD.yaml... or --map, --scen and --agents");
     const std::vector<WorldOverride> overrides = runOverrides(o.params);
-    WorldLoadOptions options;
-    options.readHeightmap = readGrayPng;
+    const WorldLoadOptions options = worldLoadOptions();
     std::vector<WorldSpec> worlds;
     for (const std::string& path : o.worlds) {
       const auto began = Clock::now();

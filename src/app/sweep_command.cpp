@@ -18,6 +18,7 @@
 
 #include "app/arguments.hpp"
 #include "app/commands.hpp"
+#include "app/world_files.hpp"
 #include "fleet/core/content_hash.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/render/sweep_plot.hpp"
@@ -47,12 +48,6 @@ struct MergeOptions {
   std::string metric;
   bool noPlots = false;
 };
-
-WorldLoadOptions loadOptions() {
-  WorldLoadOptions options;
-  options.readHeightmap = readGrayPng;
-  return options;
-}
 
 // "[#####-----] 37/100 runs  12.3 runs/s  5 s left" on a terminal's stderr, at most 10 a second
 class ProgressBar {
@@ -211,7 +206,7 @@ int runSweep(const SweepOptions& o) {
   setup.metric = o.metric;
   setup.shard = parseShard(o.shard);
   for (const std::string& p : o.params) setup.params.push_back(parseSweepParam(p));
-  const WorldLoadOptions options = loadOptions();
+  const WorldLoadOptions options = worldLoadOptions();
   for (const std::string& path : o.worlds) setup.worlds.push_back(loadSweepWorld(path, options));
   const SweepPlan plan = planSweep(setup);
   checkSweep(setup, plan, options);  // a bad NAME or value stops here, before any run

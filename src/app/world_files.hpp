@@ -1,6 +1,9 @@
 #pragma once
 
 // World files as the `fleet` binary loads them: with the PNG heightmap reader of render/.
+// The one place the command line binds render/'s decoder to world/'s HeightmapReader (the
+// Python module does the same in its load_world): world/ and render/ know nothing of each
+// other; both see only core/'s GrayImage.
 
 #include <string>
 
@@ -9,11 +12,17 @@
 
 namespace fleet::app {
 
-/// loadWorld with terrain heightmaps decoded by readGrayPng.
-inline WorldSpec loadWorldFile(const std::string& path) {
+/// The options every `fleet` command loads worlds with: terrain heightmaps decoded by
+/// readGrayPng.
+inline WorldLoadOptions worldLoadOptions() {
   WorldLoadOptions options;
   options.readHeightmap = readGrayPng;
-  return loadWorld(path, options);
+  return options;
+}
+
+/// loadWorld with worldLoadOptions().
+inline WorldSpec loadWorldFile(const std::string& path) {
+  return loadWorld(path, worldLoadOptions());
 }
 
 }  // namespace fleet::app

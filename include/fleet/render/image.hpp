@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fleet/world/heightmap.hpp"
+#include "fleet/core/gray_image.hpp"
 
 namespace fleet {
 

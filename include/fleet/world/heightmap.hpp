@@ -1,22 +1,14 @@
 #pragma once
 
-// The world module's view of a heightmap image: plain samples, decoded elsewhere (only
-// render/ sees libpng), handed to the loader through WorldLoadOptions.
+// How the world module reads a heightmap image: plain samples (GrayImage, from core/), decoded
+// elsewhere (only render/ sees libpng) by a reader handed to the loader in WorldLoadOptions.
 
-#include <cstdint>
 #include <functional>
 #include <string>
-#include <vector>
+
+#include "fleet/core/gray_image.hpp"
 
 namespace fleet {
-
-/// A decoded grayscale image: `width` x `height` samples, row 0 at the TOP of the picture.
-struct GrayImage {
-  int width = 0;                       ///< pixels
-  int height = 0;                      ///< pixels
-  int bitDepth = 16;                   ///< 8 or 16: samples are 0..255 or 0..65535
-  std::vector<std::uint16_t> samples;  ///< width * height, row-major, top row first
-};
 
 /// Decodes the grayscale image at a path; throws std::runtime_error naming the path and why.
 using HeightmapReader = std::function<GrayImage(const std::string& path)>;
