@@ -98,38 +98,50 @@ fleet_module(sim
   DEPS fleet::planning fleet::coordination fleet::comms fleet::sensing fleet::physics
        fleet::control)
 target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
-# render/ in two parts. fleet::render_2d: images, PNG, FreeType text, plots, scenes (cheap to
-# link: `fleet` links it). fleet::render: the GL part (Renderer, FrameRecorder) on top of it;
-# tests and benchmarks link it, `fleet` reaches it only through the module libfleet_gl.so
-# (below), since linking OSMesa costs every process 90-190 ms before main. Both are compiled
-# position-independent: the module is built from them.
-fleet_module(render_2d
-  SOURCES src/render/image.cpp src/render/scene.cpp
-          src/render/text.cpp src/render/diagram_plot.cpp src/render/scene_builder.cpp
-          src/render/coordination_image.cpp src/render/terrain.cpp
-          src/render/sweep_plot.cpp src/render/plot_canvas.cpp src/render/scaling_plot.cpp
-          src/render/hud.cpp src/render/frame_module_loader.cpp
-  DEPS fleet::core fleet::sim fleet::coordination Threads::Threads ${CMAKE_DL_LIBS})
+# render/: the drawing backend, which knows nothing of robots or runs (depends on core only;
+# the only code that sees GL, OSMesa, libpng and FreeType). views/: pictures of Fleet's data
+# drawn with it (scenes built from a simulation, frame recording, coordination diagrams, sweep
+# and scaling plots; depends on sim and render, includes none of those libraries' headers).
+# Each is two libraries, so that `fleet` links no OSMesa (linking it costs every process
+# 90-190 ms before main): fleet::render (images, PNG, FreeType text, scenes, terrain, HUD,
+# plot drawing) and fleet::render_gl (Renderer, OSMesa) on top of it; fleet::views and
+# fleet::views_gl (FrameRecorder, which renders with render_gl). `fleet` links render and views
+# and reaches the GL parts only through the module libfleet_gl.so (below); tests and
+# benchmarks link them directly. All are compiled position-independent: the module is built
+# from them.
 fleet_module(render
-  SOURCES src/render/renderer.cpp src/render/frame_recorder.cpp
-  DEPS fleet::render_2d)
-# only render/ sees GL, OSMesa, libpng and FreeType
-target_link_libraries(fleet_render_2d PRIVATE PNG::PNG Freetype::Freetype)
-target_link_libraries(fleet_render PRIVATE PkgConfig::OSMESA)
-set_target_properties(fleet_render_2d fleet_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  SOURCES src/render/image.cpp src/render/scene.cpp src/render/text.cpp src/render/terrain.cpp
+          src/render/plot_canvas.cpp src/render/hud.cpp
+  DEPS fleet::core Threads::Threads)
+fleet_module(render_gl
+  SOURCES src/render/renderer.cpp
+  DEPS fleet::render)
+target_link_libraries(fleet_render PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(fleet_render_gl PRIVATE PkgConfig::OSMESA)
+fleet_module(views
+  SOURCES src/views/scene_builder.cpp src/views/coordination_image.cpp
+          src/views/diagram_plot.cpp src/views/sweep_plot.cpp src/views/scaling_plot.cpp
+          src/views/frame_module_loader.cpp
+  DEPS fleet::sim fleet::render Threads::Threads ${CMAKE_DL_LIBS})
+fleet_module(views_gl
+  SOURCES src/views/frame_recorder.cpp
+  DEPS fleet::views fleet::render_gl)
+set_target_properties(fleet_render fleet_render_gl fleet_views fleet_views_gl PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON)
 # libfleet_gl.so, next to `fleet` in the build tree (and in <prefix>/lib/fleet when installed):
-# FrameRecorder behind FrameSink (fleet/render/frame_module.hpp), opened by the loader in
-# render_2d (fleet/render/frame_module_loader.hpp) when the first frame is due. It holds
-# render/ itself (its archives' symbols kept local) and takes sim/, physics/, core/... from its
-# host: the executable, which exports them (ENABLE_EXPORTS), or the Python module (made
-# RTLD_GLOBAL by the loader first); only its entry point is exported.
-add_library(fleet_gl MODULE src/render/frame_module.cpp)
+# FrameRecorder behind FrameSink (fleet/views/frame_module.hpp), opened by the loader in
+# views (fleet/views/frame_module_loader.hpp) when the first frame is due. It holds render/
+# and views/ itself (their archives' symbols kept local) and takes sim/, physics/, core/...
+# from its host: the executable, which exports them (ENABLE_EXPORTS), or the Python module
+# (made RTLD_GLOBAL by the loader first); only its entry point is exported.
+add_library(fleet_gl MODULE src/views/frame_module.cpp)
 target_include_directories(fleet_gl PRIVATE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(fleet_gl PRIVATE $<TARGET_FILE:fleet_render> $<TARGET_FILE:fleet_render_2d>
+target_link_libraries(fleet_gl PRIVATE $<TARGET_FILE:fleet_views_gl> $<TARGET_FILE:fleet_views>
+                                       $<TARGET_FILE:fleet_render_gl> $<TARGET_FILE:fleet_render>
                                        PkgConfig::OSMESA PNG::PNG Freetype::Freetype
                                        Threads::Threads Eigen3::Eigen)
 target_link_options(fleet_gl PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,now)
-add_dependencies(fleet_gl fleet_render fleet_render_2d)
+add_dependencies(fleet_gl fleet_views_gl fleet_views fleet_render_gl fleet_render)
 set_target_properties(fleet_gl PROPERTIES PREFIX "lib" OUTPUT_NAME fleet_gl
                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 fleet_warnings(fleet_gl)
@@ -145,7 +157,8 @@ add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command
                      src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp
                      src/app/plot_scaling_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fleet PRIVATE fleet::render_2d fleet::sweep fleet::sim fleet::planning fleet::world CLI11::CLI11
+target_link_libraries(fleet PRIVATE fleet::views fleet::render fleet::sweep fleet::sim
+                                    fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
 # the GL module resolves sim/, physics/, core/... against the executable; building `fleet`

@@ -13,12 +13,12 @@ target_compile_definitions(sim_bench PRIVATE
 fleet_warnings(sim_bench)
 
 add_executable(frames_bench frames_bench.cpp)
-target_link_libraries(frames_bench PRIVATE fleet::render fleet::world benchmark::benchmark)
+target_link_libraries(frames_bench PRIVATE fleet::views_gl fleet::world benchmark::benchmark)
 target_compile_definitions(frames_bench PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fleet_warnings(frames_bench)
 
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE fleet::render benchmark::benchmark)
+target_link_libraries(render_bench PRIVATE fleet::render_gl benchmark::benchmark)
 fleet_warnings(render_bench)
 
 add_executable(coordination_bench coordination_bench.cpp)

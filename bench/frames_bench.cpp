@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "fleet/render/frame_recorder.hpp"
+#include "fleet/views/frame_recorder.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet {

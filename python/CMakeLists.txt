@@ -17,7 +17,8 @@ set_target_properties(fleet_python PROPERTIES OUTPUT_NAME fleet
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 # frames come from the GL module libfleet_gl.so, opened when frames_dir is first given (the
 # module does not link OSMesa: `import fleet` stays cheap); built with it
-target_link_libraries(fleet_python PRIVATE fleet::render_2d fleet::sim fleet::planning fleet::world)
+target_link_libraries(fleet_python PRIVATE fleet::views fleet::render fleet::sim fleet::planning
+                                           fleet::world)
 add_dependencies(fleet_python fleet_gl)
 fleet_warnings(fleet_python)
 set(FLEET_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)

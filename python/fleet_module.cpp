@@ -15,10 +15,10 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/planning/grid_planner.hpp"
-#include "fleet/render/frame_module_loader.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/run_world.hpp"
+#include "fleet/views/frame_module_loader.hpp"
 #include "fleet/world/movingai.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"

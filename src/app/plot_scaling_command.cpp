@@ -14,8 +14,8 @@
 #include "app/commands.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/render/image.hpp"
-#include "fleet/render/scaling_plot.hpp"
 #include "fleet/render/text.hpp"
+#include "fleet/views/scaling_plot.hpp"
 #include "fleet/world/input_file.hpp"
 
 namespace fleet::app {

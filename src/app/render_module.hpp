@@ -1,12 +1,12 @@
 #pragma once
 
 // The GL backend as `fleet` uses it: libfleet_gl.so, opened by the loader of
-// fleet/render/frame_module_loader.hpp the first time frames are rendered, so commands that
+// fleet/views/frame_module_loader.hpp the first time frames are rendered, so commands that
 // draw nothing never load OSMesa (and libLLVM with it).
 
 #include <memory>
 
-#include "fleet/render/frame_module_loader.hpp"
+#include "fleet/views/frame_module_loader.hpp"
 
 namespace fleet::app {
 

@@ -21,11 +21,11 @@
 #include "app/world_files.hpp"
 #include "fleet/core/content_hash.hpp"
 #include "fleet/render/image.hpp"
-#include "fleet/render/sweep_plot.hpp"
 #include "fleet/render/text.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/sweep/sweep_session.hpp"
+#include "fleet/views/sweep_plot.hpp"
 
 namespace fleet::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "plot_canvas.hpp"
+#include "fleet/render/plot_canvas.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 // readGrayPng / encodeGrayPng: 8- and 16-bit round trips, and every file the heightmap
-// reader must refuse with a message (never a crash), also through loadWorld.
+// reader must refuse with a message (never a crash); the same refusals through loadWorld are
+// tests/world/heightmap_test.cpp's.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,6 @@
 
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/render/image.hpp"
-#include "fleet/world/world_loader.hpp"
 #include "support/thrown_error.hpp"
 
 namespace fleet {
@@ -39,17 +39,6 @@ class GrayPng : public ::testing::Test {
   // the message readGrayPng throws for `file`, or a marker
   static std::string errorOf(const std::string& file) {
     return testing::thrownError<std::runtime_error>([&] { readGrayPng(file); });
-  }
-  // the error of loading a 3x2 world whose heightmap is `png`
-  std::string worldErrorOf(const std::string& png) const {
-    std::ofstream(path("w.yaml")) << "grid: {width: 3, height: 2}\n"
-                                     "terrain:\n  heightmap: {png: "
-                                  << png
-                                  << ", scale: 1}\n"
-                                     "robots:\n  - {name: a, start: [0, 0], goal: [2, 1]}\n";
-    WorldLoadOptions options;
-    options.readHeightmap = readGrayPng;
-    return testing::thrownError([&] { loadWorld(path("w.yaml"), options); });
   }
 
   const GrayImage sixteen{3, 2, 16, {0, 1, 256, 40000, 65534, 65535}};
@@ -111,26 +100,6 @@ TEST_F(GrayPng, TruncatedAndCorruptFilesGiveMessages) {
   std::vector<std::uint8_t> crc = good;
   crc[good.size() - 20] ^= 0xff;  // inside IDAT's data or CRC
   EXPECT_NE(errorOf(write("crc.png", crc)), "no error");
-}
-
-TEST_F(GrayPng, WorldErrorsNameFileLineColumnAndField) {
-  write("h.png", encodeGrayPng(sixteen));
-  EXPECT_EQ(worldErrorOf("h.png"), "no error");
-  const std::string at = path("w.yaml") + ":3:20: terrain.heightmap.png: ";
-  writePng(Image::filled(3, 2, 1, 2, 3), path("rgb.png"));
-  EXPECT_EQ(worldErrorOf("rgb.png"), at + "cannot read heightmap: PNG " + path("rgb.png") +
-                                         ": it is an RGB image, expected grayscale without alpha");
-  write("big.png", encodeGrayPng(GrayImage{4, 2, 8, {0, 0, 0, 0, 0, 0, 0, 0}}));
-  EXPECT_EQ(worldErrorOf("big.png"),
-            at + "heightmap \"" + path("big.png") + "\" is 4x2 pixels; expected the grid's 3x2");
-  const std::vector<std::uint8_t> good = encodeGrayPng(sixteen);
-  write("cut.png", std::vector<std::uint8_t>(good.begin(), good.begin() + 45));
-  const std::string cut = worldErrorOf("cut.png");
-  EXPECT_EQ(cut.rfind(at + "cannot read heightmap: cannot read PNG " + path("cut.png") + ": ", 0),
-            0u)
-      << cut;
-  EXPECT_EQ(worldErrorOf("none.png"),
-            at + "cannot open heightmap file \"" + path("none.png") + "\"");
 }
 
 }  // namespace

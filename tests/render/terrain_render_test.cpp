@@ -3,16 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "fleet/render/image.hpp"
 #include "fleet/render/renderer.hpp"
 #include "fleet/render/scene.hpp"
-#include "fleet/render/scene_builder.hpp"
 #include "fleet/render/terrain.hpp"
-#include "fleet/sim/simulation.hpp"
-#include "fleet/world/world_loader.hpp"
 
 namespace fleet {
 namespace {
@@ -123,34 +121,6 @@ TEST(TerrainRender, TerrainFramesAreByteIdenticalWithAndWithoutTheCache) {
   // a different terrain is not served from the cache
   scene.terrain = ramp();
   EXPECT_NE(a.render(scene).rgba, first.rgba);
-}
-
-TEST(TerrainRender, HillsWorldStandsRobotAndPathOnTheGround) {
-  WorldLoadOptions options;
-  options.readHeightmap = readGrayPng;
-  WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/hills.yaml", options);
-  world.weights.slope = 0.0;  // straight over the hill
-  world.robots[0].start = {14, 15};
-  Simulation sim(world);
-  const SceneBuilder perspective(sim, Kind::Perspective);
-  const SceneBuilder top(sim, Kind::Top);
-  const Scene p = perspective.build();
-  const Scene t = top.build();
-  ASSERT_NE(p.terrain, nullptr);
-  ASSERT_NE(t.terrain, nullptr);
-  EXPECT_EQ(p.terrain->heights, t.terrain->heights);
-  const double ground = perspective.groundAt(14, 15);
-  EXPECT_GT(ground, 0.5);
-  EXPECT_EQ(top.groundAt(14, 15), 0.0);
-  // the robot box (the last opaque one) sits on the ground; the path rises over the hill
-  double robotZ = 0;
-  for (const SceneBox& b : p.boxes)
-    if (b.color.a == 1.0f) robotZ = b.centre.z();
-  EXPECT_NEAR(robotZ, ground + world.robots[0].size / 2, 1e-9);
-  ASSERT_FALSE(p.lines.empty());
-  double highest = 0;
-  for (const auto& q : p.lines.back().points) highest = std::max(highest, q.z());
-  EXPECT_GT(highest, 4.0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // terrain.heightmap and terrain.max_slope: orientation, scale and offset, 8 and 16 bits, and
-// every rejection, with an in-memory reader (the PNG decoder itself is tested in render/).
+// every rejection, with an in-memory reader (the PNG decoder itself is tested in render/),
+// and the decoder's refusals as located world errors.
 
 #include <gtest/gtest.h>
 
@@ -8,8 +9,10 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/render/image.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "support/thrown_error.hpp"
 
@@ -147,6 +150,34 @@ TEST_F(HeightmapWorld, KeyRejections) {
             f + ":4:14: terrain.max_slope: must be a finite number > 0 and <= 1000000, found 0");
   EXPECT_EQ(errorOf("terrain:\n  heightmap: {png: h.png, scale: 1}\n  max_slpe: 1\n"),
             f + ":4:3: terrain: unknown key \"max_slpe\" (did you mean \"max_slope\"?)");
+}
+
+// render/'s PNG decoder, as `fleet` loads worlds: its refusals inside the world's located
+// errors (file, line, column, field)
+TEST_F(HeightmapWorld, PngDecoderErrorsNameFileLineColumnAndField) {
+  options.readHeightmap = readGrayPng;
+  auto write = [&](const std::vector<std::uint8_t>& bytes) {
+    std::ofstream out(pngPath(), std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+  };
+  const std::string terrain = "terrain:\n  heightmap: {png: h.png, scale: 1}\n";
+  const std::string at = worldPath() + ":3:20: terrain.heightmap.png: ";
+  const std::vector<std::uint8_t> good = encodeGrayPng(image);
+  write(good);
+  EXPECT_EQ(errorOf(terrain), "no error");
+  writePng(Image::filled(3, 2, 1, 2, 3), pngPath());
+  EXPECT_EQ(errorOf(terrain), at + "cannot read heightmap: PNG " + pngPath() +
+                                  ": it is an RGB image, expected grayscale without alpha");
+  write(encodeGrayPng(GrayImage{4, 2, 8, {0, 0, 0, 0, 0, 0, 0, 0}}));
+  EXPECT_EQ(errorOf(terrain),
+            at + "heightmap \"" + pngPath() + "\" is 4x2 pixels; expected the grid's 3x2");
+  write(std::vector<std::uint8_t>(good.begin(), good.begin() + 45));
+  const std::string cut = errorOf(terrain);
+  EXPECT_EQ(cut.rfind(at + "cannot read heightmap: cannot read PNG " + pngPath() + ": ", 0), 0u)
+      << cut;
+  std::filesystem::remove(pngPath());
+  EXPECT_EQ(errorOf(terrain), at + "cannot open heightmap file \"" + pngPath() + "\"");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 // The frames of a run as the run loop sees them (runWorld, fleet/sim/run_world.hpp): a virtual
 // interface, so that neither sim/ nor `fleet` links the renderer. The GL module libfleet_gl.so
-// implements it with FrameRecorder (fleet/render/frame_module.hpp).
+// implements it with FrameRecorder (fleet/views/frame_module.hpp).
 
 namespace fleet {
 

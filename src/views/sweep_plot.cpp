@@ -1,6 +1,4 @@
-#include "fleet/render/sweep_plot.hpp"
-
-#include "plot_canvas.hpp"
+#include "fleet/views/sweep_plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+
+#include "fleet/render/plot_canvas.hpp"
 
 namespace fleet {
 namespace {

@@ -1,4 +1,4 @@
-#include "fleet/render/coordination_image.hpp"
+#include "fleet/views/coordination_image.hpp"
 
 #include <gtest/gtest.h>
 

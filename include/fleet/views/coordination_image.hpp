@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "fleet/render/diagram_plot.hpp"
 #include "fleet/sim/simulation.hpp"
+#include "fleet/views/diagram_plot.hpp"
 
 namespace fleet {
 

@@ -1,4 +1,4 @@
-#include "fleet/render/frame_module_loader.hpp"
+#include "fleet/views/frame_module_loader.hpp"
 
 #include <dlfcn.h>
 

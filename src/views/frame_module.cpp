@@ -1,6 +1,6 @@
 // The entry point of libfleet_gl.so: FrameRecorder (and with it OSMesa) behind FrameSink.
 
-#include "fleet/render/frame_module.hpp"
+#include "fleet/views/frame_module.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "fleet/render/diagram_plot.hpp"
+#include "fleet/views/diagram_plot.hpp"
 
 #include <gtest/gtest.h>
 

@@ -16,8 +16,8 @@
 #include "fleet/render/hud.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/render/renderer.hpp"
-#include "fleet/render/scene_builder.hpp"
 #include "fleet/render/text.hpp"
+#include "fleet/views/scene_builder.hpp"
 
 namespace fleet {
 

@@ -1,4 +1,4 @@
-#include "fleet/render/frame_recorder.hpp"
+#include "fleet/views/frame_recorder.hpp"
 
 #include <cmath>
 #include <cstdio>

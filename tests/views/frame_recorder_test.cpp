@@ -1,6 +1,6 @@
 // Frames of real runs, checked by pixels that need no golden file.
 
-#include "fleet/render/frame_recorder.hpp"
+#include "fleet/views/frame_recorder.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "fleet/render/scaling_plot.hpp"
+#include "fleet/views/scaling_plot.hpp"
 
 #include <gtest/gtest.h>
 

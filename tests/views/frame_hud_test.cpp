@@ -9,7 +9,7 @@
 
 #include "fleet/render/hud.hpp"
 #include "fleet/render/renderer.hpp"
-#include "fleet/render/scene_builder.hpp"
+#include "fleet/views/scene_builder.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fleet/render/renderer.hpp"
-#include "fleet/render/scene_builder.hpp"
+#include "fleet/views/scene_builder.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet {

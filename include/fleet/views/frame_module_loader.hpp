@@ -1,6 +1,6 @@
 #pragma once
 
-// Opening the GL module libfleet_gl.so (fleet/render/frame_module.hpp) with dlopen the first
+// Opening the GL module libfleet_gl.so (fleet/views/frame_module.hpp) with dlopen the first
 // time frames are due, so that programs and libraries that draw nothing never load OSMesa
 // (and libLLVM with it): what `fleet` and the Python module both call. Needs no GL itself.
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fleet/render/frame_module.hpp"
+#include "fleet/views/frame_module.hpp"
 
 namespace fleet {
 

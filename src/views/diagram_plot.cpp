@@ -1,12 +1,12 @@
-#include "fleet/render/diagram_plot.hpp"
-
-#include "plot_canvas.hpp"
+#include "fleet/views/diagram_plot.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "fleet/render/plot_canvas.hpp"
 
 namespace fleet {
 

@@ -3,13 +3,14 @@
 // The frames of a run behind a virtual interface, so that `fleet` can draw them through the
 // module libfleet_gl.so (opened with dlopen when the first frame is due) and never links
 // OSMesa itself: linking it costs every process 90-190 ms before main (libLLVM's static
-// initialisers). The module wraps FrameRecorder; tests link fleet::render and use it directly.
+// initialisers). The module wraps FrameRecorder; tests link fleet::views_gl and use it
+// directly.
 
 #include <cstddef>
 
-#include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/frame_sink.hpp"
 #include "fleet/sim/simulation.hpp"
+#include "fleet/views/frame_recorder.hpp"
 
 namespace fleet {
 

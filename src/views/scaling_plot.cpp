@@ -1,6 +1,4 @@
-#include "fleet/render/scaling_plot.hpp"
-
-#include "plot_canvas.hpp"
+#include "fleet/views/scaling_plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,6 +7,8 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+
+#include "fleet/render/plot_canvas.hpp"
 
 namespace fleet {
 namespace {

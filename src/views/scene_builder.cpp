@@ -1,4 +1,4 @@
-#include "fleet/render/scene_builder.hpp"
+#include "fleet/views/scene_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
