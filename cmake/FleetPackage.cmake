@@ -1,7 +1,9 @@
 # The installed Fleet (`cmake --install build --prefix P`): the `fleet` executable and its GL
 # module (rules in the top CMakeLists.txt), the man page, the static libraries of every
 # fleet_module() with the headers, and a CMake package: another project calls
-# find_package(fleet) and links fleet::planning, fleet::sim, ... (tests/package/ does).
+# find_package(fleet) and links fleet::planning, fleet::sim, ... (tests/package/ does), the
+# drawing backend fleet::render (on fleet::core alone) or the pictures of runs fleet::views;
+# the GL parts fleet::render_gl and fleet::views_gl link OSMesa.
 # Included by the top CMakeLists.txt after the last fleet_module().
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

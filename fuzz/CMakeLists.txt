@@ -11,9 +11,10 @@ function(fleet_fuzzer name)
   fleet_warnings(${name})
 endfunction()
 
-# The PNG decoder of fleet_render, built on its own: the fuzzers need nothing else of render/,
-# and the rest of it does not compile with clang 14 (src/render/sweep_plot.cpp captures a
-# structured binding in a lambda, which clang accepts from version 16).
+# The PNG decoder of fleet_render, built on its own: the fuzzers need nothing else of render/
+# (and views/, which was part of the same library once, does not compile with clang 14:
+# src/views/sweep_plot.cpp captures a structured binding in a lambda, which clang accepts from
+# version 16).
 add_library(fleet_fuzz_png STATIC ${PROJECT_SOURCE_DIR}/src/render/image.cpp)
 target_include_directories(fleet_fuzz_png PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fleet_fuzz_png PRIVATE PNG::PNG)
