@@ -32,13 +32,13 @@
 #include "app/world_files.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/core/safe_file_name.hpp"
-#include "fleet/render/coordination_image.hpp"
-#include "fleet/render/frame_recorder.hpp"
 #include "fleet/sim/expectations.hpp"
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/run_world.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/sweep/sweep_params.hpp"
+#include "fleet/views/coordination_image.hpp"
+#include "fleet/views/frame_recorder.hpp"
 #include "fleet/world/limits.hpp"
 #include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
@@ -145,8 +145,7 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
   if (!o.instance) {
     if (o.worlds.empty()) argumentError("run", "give WORLD.yaml... or --map, --scen and --agents");
     const std::vector<WorldOverride> overrides = runOverrides(o.params);
-    WorldLoadOptions options;
-    options.readHeightmap = readGrayPng;
+    const WorldLoadOptions options = worldLoadOptions();
     std::vector<WorldSpec> worlds;
     for (const std::string& path : o.worlds) {
       const auto began = Clock::now();
