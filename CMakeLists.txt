@@ -55,7 +55,11 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 fleet_module(core
   SOURCES src/core/diagnostic.cpp src/core/polyline.cpp src/core/vec2.cpp
           src/core/content_hash.cpp src/core/safe_file_name.cpp src/core/csv.cpp
+          src/core/thread_pool.cpp
+          src/core/atomic_file.cpp
+          src/core/shortest_number.cpp
   DEPS Eigen3::Eigen)
+target_link_libraries(fleet_core PUBLIC Threads::Threads)  # thread_pool
 fleet_module(world
   SOURCES src/world/movingai.cpp src/world/color.cpp src/world/world_loader.cpp
           src/world/yaml_reader.cpp src/world/world_overrides.cpp

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "fleet/core/shortest_number.hpp"
+
 namespace fleet {
 namespace {
 
@@ -287,15 +289,6 @@ std::string formatFailures(const std::vector<ExpectationFailure>& failures) {
 }
 
 std::string junitXml(const std::vector<CheckedRun>& runs) {
-  // simulated seconds as the shortest text that reads back exactly
-  const auto exact = [](double v) {
-    char buffer[32];
-    for (int precision = 6; precision <= 17; ++precision) {
-      std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-      if (std::strtod(buffer, nullptr) == v) break;
-    }
-    return std::string(buffer);
-  };
   int failed = 0;
   int skipped = 0;
   double total = 0.0;
@@ -317,8 +310,9 @@ std::string junitXml(const std::vector<CheckedRun>& runs) {
     xml += "    <testcase" + attr("name", run.world) + attr("classname", "fleet") +
            (run.worldPath.empty() ? "" : attr("file", run.worldPath)) +
            attr("time", junitTime(run.wallSeconds)) + ">\n";
+    // simulated seconds as the shortest text that reads back exactly
     xml += "      <properties><property" + attr("name", "simulated_time") +
-           attr("value", exact(run.summary.time)) + "/></properties>\n";
+           attr("value", formatShortest(run.summary.time)) + "/></properties>\n";
     if (!run.failures.empty()) {
       std::string message;
       for (const ExpectationFailure& f : run.failures)

@@ -1,18 +1,10 @@
 #include "fleet/sim/run_outputs.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -20,6 +12,7 @@
 
 #include "fleet/core/csv.hpp"
 #include "fleet/core/output_schema.hpp"
+#include "fleet/core/shortest_number.hpp"
 
 namespace fleet {
 namespace {
@@ -27,78 +20,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr std::size_t kTraceBuffer = 1 << 16;  // bytes gathered before each write
-
-// Appends the text `%.{p}g` gives for the smallest p in 6..17 that reads back as the same
-// double (the trace's number format), with one std::to_chars call: the shortest round-trip
-// digits d1..dn and exponent X, laid out as %g lays them out. %.{p}g with p = max(n, 6) prints
-// exactly those digits (padded with zeros it then strips): with p = n the correctly rounded
-// n digits are the shortest ones, and with p > n the value lies within half an ulp of the
-// n-digit number, far from any rounding boundary at p <= 17 digits (for normal numbers;
-// subnormals take %.{p}g itself). %g chooses fixed notation
-// when -4 <= X < p, else d1.d2..dn e±XX (at least two exponent digits); no trailing zeros.
-void appendNumber(std::string& out, double v) {
-  char buffer[64];
-  if (!std::isfinite(v)) {
-    const int n = std::snprintf(buffer, sizeof buffer, "%g", v);
-    out.append(buffer, static_cast<std::size_t>(n));
-    return;
-  }
-  char* end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
-  // buffer: [-]d[.ddd]e(+|-)XX[X]
-  const char* c = buffer;
-  const bool negative = *c == '-';
-  if (negative) ++c;
-  char digits[20];
-  int n = 0;
-  for (; *c != 'e'; ++c)
-    if (*c != '.') digits[n++] = *c;
-  ++c;  // 'e'
-  const bool negativeExponent = *c == '-';
-  ++c;
-  int exponent = 0;
-  for (; c != end; ++c) exponent = exponent * 10 + (*c - '0');
-  if (negativeExponent) exponent = -exponent;
-  const int precision = std::max(n, 6);
-  if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min()) {
-    // subnormal: an ulp is no longer tiny against 6 digits (5e-324 is %.6g 4.94066e-324),
-    // so print at that precision
-    end =
-        std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision).ptr;
-    out.append(buffer, end);
-    return;
-  }
-
-  char text[64];
-  char* t = text;
-  if (negative) *t++ = '-';
-  if (exponent >= -4 && exponent < precision) {
-    if (exponent >= 0) {
-      for (int i = 0; i <= exponent; ++i) *t++ = i < n ? digits[i] : '0';
-      if (n > exponent + 1) {
-        *t++ = '.';
-        for (int i = exponent + 1; i < n; ++i) *t++ = digits[i];
-      }
-    } else {
-      *t++ = '0';
-      *t++ = '.';
-      for (int i = -1; i > exponent; --i) *t++ = '0';
-      for (int i = 0; i < n; ++i) *t++ = digits[i];
-    }
-  } else {
-    *t++ = digits[0];
-    if (n > 1) {
-      *t++ = '.';
-      for (int i = 1; i < n; ++i) *t++ = digits[i];
-    }
-    *t++ = 'e';
-    *t++ = exponent < 0 ? '-' : '+';
-    const int magnitude = exponent < 0 ? -exponent : exponent;
-    if (magnitude >= 100) *t++ = static_cast<char>('0' + magnitude / 100);
-    *t++ = static_cast<char>('0' + magnitude / 10 % 10);
-    *t++ = static_cast<char>('0' + magnitude % 10);
-  }
-  out.append(text, static_cast<std::size_t>(t - text));
-}
 
 }  // namespace
 
@@ -163,17 +84,17 @@ std::string traceCsvHeader() {
 }
 
 void appendTraceCsvLine(std::string& out, const TraceRow& row, std::string_view quotedName) {
-  appendNumber(out, row.time);
+  appendShortest(out, row.time);
   out += ',';
   out += quotedName;
   out += ',';
-  appendNumber(out, row.position.x());
+  appendShortest(out, row.position.x());
   out += ',';
-  appendNumber(out, row.position.y());
+  appendShortest(out, row.position.y());
   out += ',';
-  appendNumber(out, row.velocity.x());
+  appendShortest(out, row.velocity.x());
   out += ',';
-  appendNumber(out, row.velocity.y());
+  appendShortest(out, row.velocity.y());
   out += ',';
   out += toString(row.mode);
   out += '\n';
@@ -308,40 +229,6 @@ std::string scheduleJson(const Simulation& sim) {
   std::vector<std::string> names;
   for (const RobotSpec& r : sim.world().robots) names.push_back(r.name);
   return scheduleJson(sim.schedule(), names);
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  // a name no other writer uses: two processes writing one path never share a temporary
-  std::string temporary = path + ".tmp.XXXXXX";
-  const int fd = mkstemp(temporary.data());
-  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  // mkstemp makes it 0600; give it the mode fopen would (0666 less the umask), read once
-  static const mode_t mode = [] {
-    const mode_t mask = umask(0);
-    umask(mask);
-    return static_cast<mode_t>(0666 & ~mask);
-  }();
-  fchmod(fd, mode);
-  std::FILE* f = fdopen(fd, "wb");
-  if (f == nullptr) {
-    const int e = errno;
-    ::close(fd);
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(e));
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int savedErrno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path +
-                             ": cannot write: " + std::strerror(written ? errno : savedErrno));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(e));
-  }
 }
 
 void writeRunOutputs(const Simulation& sim, const RunSummary& summary, const std::string& dir,

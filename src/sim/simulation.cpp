@@ -1,14 +1,13 @@
 #include "fleet/sim/simulation.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <thread>
 
+#include "fleet/core/thread_pool.hpp"
 #include "fleet/core/tolerances.hpp"
 #include "fleet/physics/physics_probe.hpp"
 #include "fleet/world/physics_substeps.hpp"
@@ -166,27 +165,7 @@ std::string Simulation::withNames(const std::string& text, const std::vector<int
 }
 
 void Simulation::forEachAgent(const std::function<void(std::size_t)>& f) const {
-  const std::size_t n = agents_.size();
-  const std::size_t workers = std::min<std::size_t>(workerThreads_, n);
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(workers);
-  const auto work = [&](std::size_t w) {
-    try {
-      for (std::size_t i = next++; i < n; i = next++) f(i);
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  runInParallel(agents_.size(), workerThreads_, f);
 }
 
 void Simulation::step() {

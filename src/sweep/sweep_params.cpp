@@ -6,6 +6,7 @@
 #include <random>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/core/shortest_number.hpp"
 
 namespace fleet {
 namespace {
@@ -76,12 +77,7 @@ bool parseFullNumber(const std::string& text, double& value) {
 }
 
 std::string shortestNumber(double v) {
-  char buffer[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    if (std::strtod(buffer, nullptr) == v) break;
-  }
-  std::string s = buffer;
+  std::string s = formatShortest(v);
   return s == "-0" ? "0" : s;
 }
 

@@ -1,10 +1,6 @@
 #include "fleet/sweep/sweep_runner.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <utility>
 
 #include "fleet/core/content_hash.hpp"
@@ -72,32 +68,6 @@ RunResult runSweepConfiguration(const SweepWorld& world, const std::vector<std::
     for (const PathRecord& p : agent->paths()) r.expansions += p.expansions;
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return r;
-}
-
-void runInParallel(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& task) {
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto work = [&] {
-    while (!stop) {
-      const std::size_t i = next++;
-      if (i >= count) return;
-      try {
-        task(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  const unsigned threads = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(count)));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace fleet

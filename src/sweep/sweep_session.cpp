@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "fleet/core/atomic_file.hpp"
 #include "fleet/core/content_hash.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/core/output_schema.hpp"
@@ -23,19 +24,6 @@ using Json = nlohmann::ordered_json;
 
 [[noreturn]] void optionError(const std::string& option, const std::string& message) {
   throw InputError(Diagnostic{{"fleet", 0, 0}, option, message});
-}
-
-void writeAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot write: " + ec.message());
 }
 
 std::string worldFileName(const std::string& world) {
@@ -196,9 +184,9 @@ std::vector<RunResult> resumeSweep(const std::string& dir, const SweepSetup& set
     results += resultsLine(r);
     timings += timingsLine(r);
   }
-  writeAtomically(resultsPath, results);
-  writeAtomically(dir + "/timings.csv", timings);
-  writeAtomically(manifestPath, manifestJson(setup, plan));
+  writeFileAtomically(resultsPath, results);
+  writeFileAtomically(dir + "/timings.csv", timings);
+  writeFileAtomically(manifestPath, manifestJson(setup, plan));
   return kept;
 }
 
@@ -241,8 +229,8 @@ SweepOutcome finishSweep(const std::string& dir, const SweepSetup& setup,
     results += resultsLine(r);
     timings += timingsLine(r);
   }
-  writeAtomically(dir + "/results.csv", results);
-  writeAtomically(dir + "/timings.csv", timings);
+  writeFileAtomically(dir + "/results.csv", results);
+  writeFileAtomically(dir + "/timings.csv", timings);
   out.best = selectBest(rows, setup.metric);
   for (const auto& [world, index] : out.best.perWorld) {
     std::string file;
@@ -250,7 +238,7 @@ SweepOutcome finishSweep(const std::string& dir, const SweepSetup& setup,
       for (const SweepWorld& w : setup.worlds) {
         if (w.name != world) continue;
         file = worldFileName(world);
-        writeAtomically(
+        writeFileAtomically(
             dir + "/" + file,
             applyWorldOverrides(w.text, w.path, sweepOverrides(paramNames, rows[*index].run.values),
                                 dir));
@@ -258,7 +246,7 @@ SweepOutcome finishSweep(const std::string& dir, const SweepSetup& setup,
     }
     out.worldFiles.push_back(file);
   }
-  writeAtomically(dir + "/best.json", bestJson(out.best, rows, paramNames, out.worldFiles));
+  writeFileAtomically(dir + "/best.json", bestJson(out.best, rows, paramNames, out.worldFiles));
   out.sorted = std::move(rows);
   return out;
 }

@@ -955,8 +955,12 @@ WorldSpec parseWorld(const std::string& yamlText, const std::string& path,
   }
 }
 
+std::string readWorldText(const std::string& path) {
+  return readInputFile(path);
+}
+
 WorldSpec loadWorld(const std::string& path, const WorldLoadOptions& options) {
-  return parseWorld(readInputFile(path), path, options);
+  return parseWorld(readWorldText(path), path, options);
 }
 
 }  // namespace fleet

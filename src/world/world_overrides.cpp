@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "fleet/core/diagnostic.hpp"
-#include "fleet/world/input_file.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "world/yaml_reader.hpp"
 
@@ -158,10 +157,6 @@ WorldSpec parseWorldWithOverrides(const std::string& yamlText, const std::string
     std::string message = fileName + ": " + (d.field.empty() ? "" : d.field + ": ") + d.message;
     throw InputError(Diagnostic{{"fleet", 0, 0}, field, message});
   }
-}
-
-std::string readWorldText(const std::string& path) {
-  return readInputFile(path);
 }
 
 }  // namespace fleet

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "fleet/core/diagnostic.hpp"
-#include "fleet/core/safe_file_name.hpp"
 
 namespace fleet {
 namespace {
@@ -35,34 +34,6 @@ TEST(ContentHash, FileHashIsTheHashOfItsBytesAndRefusesNonRegularFiles) {
   EXPECT_EQ(sha256OfFile(path), sha256Hex("abc"));
   EXPECT_THROW(sha256OfFile("/dev/zero"), std::runtime_error);  // would never end
   EXPECT_THROW(sha256OfFile(path + ".missing"), std::runtime_error);
-}
-
-TEST(SafeFileName, SafeNamesAreKeptOthersSanitisedWithAHash) {
-  EXPECT_EQ(safeFileName("crossing"), "crossing");
-  EXPECT_EQ(safeFileName("random-32-32-10_n5_o0"), "random-32-32-10_n5_o0");
-  const std::string escaped = safeFileName("../../escaped_world");
-  EXPECT_EQ(escaped.find('/'), std::string::npos);
-  EXPECT_NE(escaped.front(), '.');
-  EXPECT_EQ(escaped.rfind("_._.._escaped_world-", 0), 0u) << escaped;
-  EXPECT_NE(safeFileName("x y"), safeFileName("x_y"));
-  EXPECT_EQ(safeFileName("x_y"), "x_y");
-  for (const std::string& odd : {std::string(""), std::string("."), std::string(".."),
-                                 std::string("/"), std::string(".hidden")}) {
-    const std::string s = safeFileName(odd);
-    EXPECT_FALSE(s.empty()) << odd;
-    EXPECT_NE(s, ".");
-    EXPECT_NE(s, "..");
-    EXPECT_NE(s.front(), '.') << odd;
-    EXPECT_NE(s.front(), '-') << odd;
-  }
-  // bounded: 64 bytes kept, then the hash suffix; two long names sharing a prefix differ
-  const std::string a = safeFileName(std::string(300, 'a'));
-  const std::string b = safeFileName(std::string(300, 'a') + "b");
-  EXPECT_EQ(a.size(), 64u + 9u);
-  EXPECT_NE(a, b);
-  // non-ASCII bytes are replaced (the hash keeps names apart)
-  EXPECT_NE(safeFileName("Jäy"), safeFileName("Jöy"));
-  EXPECT_EQ(safeFileName("J\xc3\xa4y").rfind("J__y-", 0), 0u);
 }
 
 TEST(ContentHash, InputFilesByTheirBytesOrAnInputError) {

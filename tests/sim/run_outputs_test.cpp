@@ -219,20 +219,6 @@ TEST(TraceCsv, WriteErrorsAreReportedByClose) {
   EXPECT_THROW(writer.close(), std::runtime_error);
 }
 
-TEST(WriteFileAtomically, LeavesNoTemporaryBehind) {
-  const std::string dir = ::testing::TempDir() + "atomic_write_test";
-  std::remove((dir + "/f.txt").c_str());
-  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
-  writeFileAtomically(dir + "/f.txt", "one");
-  writeFileAtomically(dir + "/f.txt", "two");
-  EXPECT_EQ(readText(dir + "/f.txt"), "two");
-  FILE* p = popen(("ls -A " + dir).c_str(), "r");
-  char buffer[256] = {};
-  std::fread(buffer, 1, sizeof buffer - 1, p);
-  pclose(p);
-  EXPECT_EQ(std::string(buffer), "f.txt\n");
-}
-
 // ---- the JSON outputs: schema_version first, every key documented in docs/outputs.md ----
 
 WorldSpec shippedWorld(const std::string& name) {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fleet/core/atomic_file.hpp"  // writeFileAtomically, how each file is written
 #include "fleet/sim/run_summary.hpp"
 #include "fleet/sim/simulation.hpp"
 
@@ -81,10 +82,6 @@ std::string scheduleJson(const std::vector<TimedPath>& robots,
                          const std::vector<std::string>& names);
 /// schedule.json text of the simulation's robots (Simulation::schedule()).
 std::string scheduleJson(const Simulation& sim);
-
-/// Writes `text` to `path` atomically (a uniquely named temporary file beside it, mkstemp,
-/// then rename); throws std::runtime_error naming the path and the OS error on failure.
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 /// Creates `dir` (and parents) and writes `summary` as summary.json, and sim's paths.json,
 /// coordination.json, schedule.json and (unless `traceStreamed`: a TraceCsvWriter wrote it)

@@ -3,10 +3,10 @@
 // Running the configurations of a sweep: one isolated headless Simulation per run, many runs
 // on worker threads.
 
-#include <functional>
 #include <string>
 #include <vector>
 
+#include "fleet/core/thread_pool.hpp"  // runInParallel, for the runs of a sweep
 #include "fleet/sweep/sweep_params.hpp"
 #include "fleet/sweep/sweep_results.hpp"
 #include "fleet/world/heightmap.hpp"
@@ -50,9 +50,5 @@ std::vector<WorldOverride> sweepOverrides(const std::vector<std::string>& paramN
 RunResult runSweepConfiguration(const SweepWorld& world, const std::vector<std::string>& paramNames,
                                 const std::vector<std::string>& values,
                                 const WorldLoadOptions& options);
-
-/// Calls task(i) for i in [0, count) on `jobs` threads (each index once, in any order). The
-/// first exception a task throws stops the others taking new work and is rethrown here.
-void runInParallel(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& task);
 
 }  // namespace fleet

@@ -35,7 +35,4 @@ WorldSpec parseWorldWithOverrides(const std::string& yamlText, const std::string
                                   const std::vector<WorldOverride>& overrides,
                                   const WorldLoadOptions& options = {});
 
-/// Reads a world file's text; throws InputError `file: cannot open file`.
-std::string readWorldText(const std::string& path);
-
 }  // namespace fleet
