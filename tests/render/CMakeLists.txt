@@ -6,3 +6,4 @@ fleet_test(frame_recorder_test SOURCES frame_recorder_test.cpp DEPS fleet::rende
 fleet_test(coordination_image_test SOURCES coordination_image_test.cpp DEPS fleet::render fleet::world)
 fleet_test(hud_test SOURCES hud_test.cpp frame_hud_test.cpp DEPS fleet::render fleet::world)
 fleet_test(collision_marker_test SOURCES collision_marker_test.cpp DEPS fleet::render fleet::world)
+fleet_test(sweep_plot_test SOURCES sweep_plot_test.cpp DEPS fleet::render_2d)

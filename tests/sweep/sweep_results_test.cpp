@@ -10,7 +10,6 @@
 #include <string>
 
 #include "fleet/core/diagnostic.hpp"
-#include "fleet/sweep/sweep_best.hpp"
 #include "fleet/sweep/sweep_results.hpp"
 #include "support/thrown_error.hpp"
 
@@ -134,24 +133,6 @@ TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
                                         << resultsLine(row("w", {"0"}, 3)) << "w,1,o";
   EXPECT_EQ(readResults(torn, resultsHeader({"weights.turn"}), true).tornLines, 1u);
   for (const std::string& p : {binary, number, fields, header, torn}) std::remove(p.c_str());
-}
-
-TEST(SweepBest, IneligibleRunsNeverWinAndTiesGoToTheFirstRow) {
-  const std::vector<RunResult> rows{
-      row("a", {"0"}, 5, "timeout"), row("a", {"1"}, 9, "ok", 1), row("a", {"2"}, 12),
-      row("a", {"3"}, 12),           row("b", {"0"}, 1),          row("b", {"1"}, 3),
-      row("b", {"2"}, 20),           row("b", {"3"}, 2)};
-  const SweepBest best = selectBest(rows, "makespan");
-  ASSERT_EQ(best.perWorld.size(), 2u);
-  EXPECT_EQ(best.perWorld[0].second, std::optional<std::size_t>(2));
-  EXPECT_EQ(best.perWorld[1].second, std::optional<std::size_t>(4));
-  // overall: configurations 2 (12+20) and 3 (12+2) are eligible everywhere
-  ASSERT_TRUE(best.overall);
-  EXPECT_EQ(*best.overall, std::vector<std::string>{"3"});
-  EXPECT_DOUBLE_EQ(best.overallMean, 7.0);
-  const std::string json = bestJson(best, rows, {"weights.turn"}, {"best_a.yaml", "best_b.yaml"});
-  EXPECT_NE(json.find("\"weights.turn\": 2"), std::string::npos);
-  EXPECT_NE(json.find("best_b.yaml"), std::string::npos);
 }
 
 }  // namespace

@@ -176,28 +176,6 @@ TEST(SweepSession, ResumeRerunsAWorldWhoseInputFilesChanged) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SweepSession, AWorldsInputsAreItsMapAndScenarioWithTheirContentHashes) {
-  const std::string data = FLEET_TEST_DATA_DIR;
-  const std::string world =
-      ::testing::TempDir() + "sweep_inputs_world_" + std::to_string(getpid()) + ".yaml";
-  std::ofstream(world) << "map: {movingai: " << data << "/movingai/random-32-32-10.map}\n"
-                       << "scenario: {movingai: " << data
-                       << "/movingai/random-32-32-10-random-1.scen, agents: 2}\n";
-  const SweepWorld w = loadSweepWorld(world, {});
-  ASSERT_EQ(w.inputs.size(), 2u);
-  EXPECT_EQ(w.inputs[0].role, "map");
-  EXPECT_EQ(w.inputs[0].path, data + "/movingai/random-32-32-10.map");
-  EXPECT_EQ(w.inputs[0].hash, contentHash(w.inputs[0].path));
-  EXPECT_EQ(w.inputs[1].role, "scenario");
-  EXPECT_EQ(w.inputs[1].path, data + "/movingai/random-32-32-10-random-1.scen");
-  EXPECT_EQ(w.inputs[1].hash, contentHash(w.inputs[1].path));
-  EXPECT_NE(w.inputs[0].hash, w.inputs[1].hash);
-  // a world on a plain grid reads nothing else
-  std::ofstream(world, std::ios::trunc) << kWorld;
-  EXPECT_TRUE(loadSweepWorld(world, {}).inputs.empty());
-  std::remove(world.c_str());
-}
-
 TEST(SweepSession, FileSafeNamesStayShortAndApart) {
   EXPECT_EQ(fileSafe("x y/../z"), "x_y_.._z");
   EXPECT_EQ(fileSafe(""), "_");

@@ -10,3 +10,4 @@ fleet_test(world_limits_test
   SOURCES world_limits_test.cpp input_file_test.cpp text_rules_test.cpp footprint_test.cpp
   DEPS fleet::world)
 fleet_test(render_keys_test SOURCES render_keys_test.cpp DEPS fleet::world)
+fleet_test(world_overrides_test SOURCES world_overrides_test.cpp DEPS fleet::world)
