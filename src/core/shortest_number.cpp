@@ -51,7 +51,11 @@ void appendShortest(std::string& out, double v) {
     out.append(buffer, static_cast<std::size_t>(n));
     return;
   }
-  if (v != 0.0 && (powerOfTwo(v) || std::abs(v) < std::numeric_limits<double>::min())) {
+  const double magnitude = std::abs(v);
+  // a power of two from 1 to 2^53 is an integer of at most 16 digits, printed exactly either way
+  const bool exactInteger = magnitude >= 1.0 && magnitude <= 0x1p53;
+  if (v != 0.0 &&
+      ((powerOfTwo(v) && !exactInteger) || magnitude < std::numeric_limits<double>::min())) {
     appendByDefinition(out, v);
     return;
   }
@@ -97,10 +101,10 @@ void appendShortest(std::string& out, double v) {
     }
     *t++ = 'e';
     *t++ = exponent < 0 ? '-' : '+';
-    const int magnitude = exponent < 0 ? -exponent : exponent;
-    if (magnitude >= 100) *t++ = static_cast<char>('0' + magnitude / 100);
-    *t++ = static_cast<char>('0' + magnitude / 10 % 10);
-    *t++ = static_cast<char>('0' + magnitude % 10);
+    const int e = exponent < 0 ? -exponent : exponent;
+    if (e >= 100) *t++ = static_cast<char>('0' + e / 100);
+    *t++ = static_cast<char>('0' + e / 10 % 10);
+    *t++ = static_cast<char>('0' + e % 10);
   }
   out.append(text, static_cast<std::size_t>(t - text));
 }
