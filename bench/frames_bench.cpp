@@ -2,11 +2,14 @@
 // threads; and (issues 13, 15) 100- and 1000-robot worlds with their HUD panel.
 //   ./build/bench/frames_bench --benchmark_counters_tabular=true
 // `frames_per_second` counts frames written (rendered, HUD drawn, encoded and on disk) per
-// wall second, simulation steps included.
+// wall second, simulation steps included; `cpu_ms_per_frame` is the process's CPU time (all
+// threads: rendering, llvmpipe's, the PNG worker) per frame over the same span, which other
+// load on the machine disturbs far less than the wall-clock rate.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -16,11 +19,19 @@
 namespace fleet {
 namespace {
 
+// CPU seconds used so far by the whole process (every thread)
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 void BM_CrossingFrames800(benchmark::State& state) {
   static const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/crossing.yaml");
   const std::string dir = (std::filesystem::temp_directory_path() / "fleet_frames_bench").string();
   int frames = 0;
   const auto began = std::chrono::steady_clock::now();
+  const double cpuBegan = processCpuSeconds();
   for (auto _ : state) {
     Simulation sim(world);
     sim.setRecordTrace(false);
@@ -39,6 +50,7 @@ void BM_CrossingFrames800(benchmark::State& state) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   state.counters["frames_per_second"] = frames / wall;
+  state.counters["cpu_ms_per_frame"] = (processCpuSeconds() - cpuBegan) * 1000.0 / frames;
   std::filesystem::remove_all(dir);
 }
 
@@ -66,6 +78,7 @@ void BM_HundredRobotFrames800(benchmark::State& state) {
   const std::string dir = (std::filesystem::temp_directory_path() / "fleet_frames_bench").string();
   int frames = 0;
   double wall = 0;
+  double cpu = 0;
   for (auto _ : state) {
     Simulation sim(world);
     sim.setRecordTrace(false);
@@ -75,6 +88,7 @@ void BM_HundredRobotFrames800(benchmark::State& state) {
     options.fps = 10;
     options.view = state.range(0) == 0 ? SceneCamera::Kind::Perspective : SceneCamera::Kind::Top;
     const auto began = std::chrono::steady_clock::now();
+    const double cpuBegan = processCpuSeconds();
     FrameRecorder recorder(sim, options);
     recorder.capture();
     while (sim.time() < 20.0 - 1e-9 && !sim.finished()) {
@@ -83,8 +97,10 @@ void BM_HundredRobotFrames800(benchmark::State& state) {
     }
     frames += recorder.finish();
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    cpu += processCpuSeconds() - cpuBegan;
   }
   state.counters["frames_per_second"] = frames / wall;
+  state.counters["cpu_ms_per_frame"] = cpu * 1000.0 / frames;
   std::filesystem::remove_all(dir);
 }
 
@@ -111,6 +127,7 @@ void BM_ThousandRobotFrames800(benchmark::State& state) {
   const std::string dir = (std::filesystem::temp_directory_path() / "fleet_frames_bench").string();
   int frames = 0;
   double wall = 0;
+  double cpu = 0;
   for (auto _ : state) {
     Simulation sim(world);
     sim.setRecordTrace(false);
@@ -120,6 +137,7 @@ void BM_ThousandRobotFrames800(benchmark::State& state) {
     options.fps = 10;
     options.view = state.range(0) == 0 ? SceneCamera::Kind::Perspective : SceneCamera::Kind::Top;
     const auto began = std::chrono::steady_clock::now();
+    const double cpuBegan = processCpuSeconds();
     FrameRecorder recorder(sim, options);
     recorder.capture();
     while (sim.time() < 7.0 - 1e-9 && !sim.finished()) {
@@ -130,8 +148,10 @@ void BM_ThousandRobotFrames800(benchmark::State& state) {
     wall += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began)
                 .count() /
             1000.0;
+    cpu += processCpuSeconds() - cpuBegan;
   }
   state.counters["frames_per_second"] = frames / wall;
+  state.counters["cpu_ms_per_frame"] = cpu * 1000.0 / frames;
   std::filesystem::remove_all(dir);
 }
 
