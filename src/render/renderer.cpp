@@ -7,12 +7,17 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -52,6 +57,25 @@ struct View {
     return (camera.eye - p).norm();
   }
 };
+
+// llvmpipe records the draw calls of a frame in 64 kB blocks that it frees once the frame is
+// drawn, and every change of blending, stencil reference or depth state stores a 33 kB state
+// record, a block of its own: a 100-robot frame (an old and a current path per robot, each a
+// draw call) takes ~10 MB. glibc gives the top of its heap back to the kernel once more than
+// 128 kB there are free, and maps allocations above 128 kB (the PNG buffer) on their own, so
+// every frame faulted those pages in again (frames_bench, 100 robots, top view: 263,000 page
+// faults and 37.8 ms of CPU per frame; with these thresholds 31,000 and 27.5 ms). Freed
+// memory now stays in the heap for the next frame. Process-wide (glibc only), set once by the
+// first Renderer; outputs are unaffected.
+void keepFreedMemoryMapped() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);  // keep up to 64 MB free at the top of the heap
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: below it, allocate from the heap
+  });
+#endif
+}
 
 Rgba scaled(const Rgba& c, double factor) {
   const auto f = static_cast<float>(factor);
@@ -438,6 +462,7 @@ struct Renderer::Impl {
 
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
   if (width <= 0 || height <= 0) throw std::runtime_error("Renderer: size must be positive");
+  keepFreedMemoryMapped();
   impl_->width = width;
   impl_->height = height;
   impl_->defaultBuffer.assign(4, 0);

@@ -13,6 +13,8 @@ namespace fleet {
 /// An offscreen OpenGL renderer: one OSMesa context, a 4x multisample framebuffer blitted to
 /// a single-sample one, read back after glFinish; the static part of the scene is cached
 /// in a second multisample framebuffer (see setStaticCache). Not thread-safe; one per thread.
+/// The first Renderer raises glibc's heap trim and mmap thresholds for the whole process, so
+/// the memory llvmpipe frees after each frame stays mapped for the next (renderer.cpp).
 class Renderer {
  public:
   /// A renderer for width x height images; throws std::runtime_error if OSMesa fails.
