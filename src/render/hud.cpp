@@ -1,5 +1,7 @@
 #include "fleet/render/hud.hpp"
 
+#include "fleet/render/pixel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,10 +19,6 @@ int ascent(int size) {
 }
 int descent(int size) {
   return static_cast<int>(std::ceil(0.24 * size));
-}
-
-std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
 }
 
 // Source-over fill of `r` (clipped to the image) with `color`.

@@ -6,20 +6,9 @@
 
 namespace fleet::plot {
 
-std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
 void blend(Image& image, int x, int y, const Rgba& color, float coverage) {
   if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-  const float a = std::clamp(color.a * coverage, 0.0f, 1.0f);
-  if (a <= 0.0f) return;
-  const float keep = 1.0f - a;
-  std::uint8_t* p = image.at(x, y);
-  p[0] = toByte(p[0] / 255.0f * keep + color.r * a);
-  p[1] = toByte(p[1] / 255.0f * keep + color.g * a);
-  p[2] = toByte(p[2] / 255.0f * keep + color.b * a);
-  p[3] = toByte(a + p[3] / 255.0f * keep);
+  blendPixel(image.at(x, y), color, coverage);
 }
 
 double overlap(int i, double a, double b) {

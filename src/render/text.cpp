@@ -1,5 +1,7 @@
 #include "fleet/render/text.hpp"
 
+#include "fleet/render/pixel.hpp"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
@@ -73,21 +75,6 @@ std::vector<char32_t> decodeUtf8(const std::string& text) {
     i += static_cast<std::size_t>(extra) + 1;
   }
   return out;
-}
-
-std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
-// Source-over blend of `color` with opacity color.a * coverage onto one pixel.
-void blendPixel(std::uint8_t* p, const Rgba& color, float coverage) {
-  const float a = std::clamp(color.a * coverage, 0.0f, 1.0f);
-  if (a <= 0.0f) return;
-  const float keep = 1.0f - a;
-  p[0] = toByte(p[0] / 255.0f * keep + color.r * a);
-  p[1] = toByte(p[1] / 255.0f * keep + color.g * a);
-  p[2] = toByte(p[2] / 255.0f * keep + color.b * a);
-  p[3] = toByte(a + p[3] / 255.0f * keep);
 }
 
 // A hollow box standing in for a character the font lacks (`size` pixels high text).

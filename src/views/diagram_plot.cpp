@@ -19,16 +19,15 @@ using plot::overlap;
 using plot::textAscent;
 using plot::textLineHeight;
 using plot::tickLabel;
-using plot::toByte;
 
-const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};            // text, ticks
-const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};          // plot frame
-const Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};           // grid lines
+using plot::kFrame;
+using plot::kGrid;
+using plot::kInk;
+using plot::kLegendBox;
+using plot::kLegendEdge;
 const Rgba kCollision{0.851f, 0.325f, 0.310f, 0.55f};  // #d9534f
 const Rgba kCollisionEdge{0.72f, 0.20f, 0.19f, 0.85f};
 const Rgba kSchedule{0.10f, 0.36f, 0.78f, 1.0f};
-const Rgba kLegendBox{1.0f, 1.0f, 1.0f, 0.92f};
-const Rgba kLegendEdge{0.75f, 0.75f, 0.77f, 1.0f};
 
 // A float coverage layer, blended once so overlapping shapes don't darken each other.
 struct Mask {
@@ -76,8 +75,8 @@ std::vector<double> ticks(double maxValue, double step) {
 
 // Writes text rotated 90 degrees counter-clockwise (reading upwards); (x, y) is the top-left
 // of the rotated box, which is ascent+descent wide and the text's width high.
-void drawVertical(Image& image, const std::string& s, int x, int y, int size,
-                  const TextPainter& text, const Rgba& color) {
+void drawVerticalPremultiplied(Image& image, const std::string& s, int x, int y, int size,
+                               const TextPainter& text, const Rgba& color) {
   const int w = text.measure(s, size) + 2;
   const int ascent = static_cast<int>(std::ceil(0.93 * size));
   const int h = ascent + static_cast<int>(std::ceil(0.24 * size)) + 1;
@@ -100,9 +99,9 @@ void drawVertical(Image& image, const std::string& s, int x, int y, int size,
 }
 
 // Font sizes and spacings of a diagram drawn in an image whose smaller side is `s` pixels.
-struct Metrics {
+struct DiagramMetrics {
   int titleSize, labelSize, tickSize, pad, gap, tickLen, frame;
-  explicit Metrics(int s)
+  explicit DiagramMetrics(int s)
       : titleSize(std::max(11, s / 30)),
         labelSize(std::max(11, s / 42)),
         tickSize(std::max(10, s / 50)),
@@ -118,7 +117,7 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
                             const TextPainter& text) {
   width = std::max(1, width);
   height = std::max(1, height);
-  const Metrics m(std::min(width, height));
+  const DiagramMetrics m(std::min(width, height));
   const double xMax = plot.xMax > 0 ? plot.xMax : 1.0;
   const double yMax = plot.yMax > 0 ? plot.yMax : 1.0;
   const bool xSecondary = plot.xSecondaryScale > 0.0;
@@ -182,7 +181,7 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   width = image.width;
   height = image.height;
   const int s = std::min(width, height);
-  const Metrics metrics(s);
+  const DiagramMetrics metrics(s);
   const int titleSize = metrics.titleSize;
   const int labelSize = metrics.labelSize;
   const int tickSize = metrics.tickSize;
@@ -366,7 +365,8 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   }
   if (!plot.yLabel.empty()) {
     const int tw = text.measure(plot.yLabel, labelSize) + 2;
-    drawVertical(image, plot.yLabel, pad, top + (plotH - tw) / 2, labelSize, text, kInk);
+    drawVerticalPremultiplied(image, plot.yLabel, pad, top + (plotH - tw) / 2, labelSize, text,
+                              kInk);
   }
   if (!layout.xSecondary.empty() && !plot.xSecondaryLabel.empty()) {
     const int tw = text.measure(plot.xSecondaryLabel, labelSize);
@@ -376,8 +376,9 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
   }
   if (!layout.ySecondary.empty() && !plot.ySecondaryLabel.empty()) {
     const int tw = text.measure(plot.ySecondaryLabel, labelSize) + 2;
-    drawVertical(image, plot.ySecondaryLabel, left + plotW + frame + tickLen + gap + y2Width + gap,
-                 top + (plotH - tw) / 2, labelSize, text, kInk);
+    drawVerticalPremultiplied(image, plot.ySecondaryLabel,
+                              left + plotW + frame + tickLen + gap + y2Width + gap,
+                              top + (plotH - tw) / 2, labelSize, text, kInk);
   }
   return image;
 }

@@ -20,13 +20,13 @@ using plot::strokeSegment;
 using plot::textAscent;
 using plot::textLineHeight;
 
-const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};
-const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};
-const Rgba kGrid{0.92f, 0.92f, 0.93f, 1.0f};
+using plot::kFrame;
+using plot::kInk;
+using plot::kLegendBox;
+using plot::kLegendEdge;
+const Rgba kLogGrid{0.92f, 0.92f, 0.93f, 1.0f};  // lighter than the linear plots' grid
 const Rgba kDecadeGrid{0.80f, 0.80f, 0.82f, 1.0f};
 const Rgba kReference{0.45f, 0.45f, 0.48f, 1.0f};
-const Rgba kLegendBox{1.0f, 1.0f, 1.0f, 0.92f};
-const Rgba kLegendEdge{0.75f, 0.75f, 0.77f, 1.0f};
 const Rgba kWhite{1.0f, 1.0f, 1.0f, 1.0f};
 const std::array<Rgba, 6> kPalette{{{0.12f, 0.47f, 0.71f, 1.0f},
                                     {0.90f, 0.43f, 0.05f, 1.0f},
@@ -45,11 +45,11 @@ const Rgba& colourOf(std::size_t series) {
 }
 
 // sizes relative to the image, as the sweep plots have them
-struct Metrics {
+struct ScalingMetrics {
   int s, titleSize, labelSize, tickSize, pad, gap, tickLen, frame;
 };
 
-Metrics metricsFor(int width, int height) {
+ScalingMetrics metricsFor(int width, int height) {
   const int s = std::min(width, height);
   return {s,
           std::max(12, s / 28),
@@ -186,13 +186,13 @@ std::vector<std::pair<double, double>> pixelsOf(const LogLogSeries& s, const Log
   return out;
 }
 
-struct Box {
+struct PixelBox {
   double x0, y0, x1, y1;
   bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
 };
 
 // how much of the data (points and samples along the lines) lies in `box`
-int inkIn(const Box& box, const LogLogPlot& plot, const LogLogLayout& l) {
+int inkIn(const PixelBox& box, const LogLogPlot& plot, const LogLogLayout& l) {
   int n = 0;
   for (const LogLogSeries& s : plot.series) {
     const auto points = pixelsOf(s, l);
@@ -242,7 +242,7 @@ LogLogLayout logLogLayout(const LogLogPlot& plot, int width, int height, const T
     checkPositive(r.y, "reference \"" + r.label + "\": y");
     yr.add(r.y);
   }
-  const Metrics m = metricsFor(std::max(64, width), std::max(64, height));
+  const ScalingMetrics m = metricsFor(std::max(64, width), std::max(64, height));
   LogLogLayout l;
   l.top = m.pad + textLineHeight(m.titleSize) + m.gap * 2;
   l.plotHeight = std::max(1, std::max(64, height) - l.top -
@@ -276,12 +276,12 @@ LogLogLayout logLogLayout(const LogLogPlot& plot, int width, int height, const T
 Image plotLogLog(const LogLogPlot& plot, int width, int height, const TextPainter& text) {
   const LogLogLayout l = logLogLayout(plot, width, height, text);
   Image image = Image::filled(std::max(64, width), std::max(64, height), 255, 255, 255);
-  const Metrics m = metricsFor(image.width, image.height);
+  const ScalingMetrics m = metricsFor(image.width, image.height);
   const int right = l.left + l.plotWidth, bottom = l.top + l.plotHeight;
   // grid and ticks
   for (const LogTick& t : l.yTicks) {
     const double r = std::floor(t.pixel);
-    fillRect(image, l.left, r, right, r + 1, t.decade ? kDecadeGrid : kGrid);
+    fillRect(image, l.left, r, right, r + 1, t.decade ? kDecadeGrid : kLogGrid);
     const int len = t.decade || !t.label.empty() ? m.tickLen : (m.tickLen + 1) / 2;
     fillRect(image, l.left - m.frame - len, r, l.left - m.frame, r + m.frame, kFrame);
     if (t.label.empty()) continue;
@@ -292,7 +292,7 @@ Image plotLogLog(const LogLogPlot& plot, int width, int height, const TextPainte
   const int tickBaseline = bottom + m.frame + m.tickLen + m.gap + textAscent(m.tickSize);
   for (const LogTick& t : l.xTicks) {
     const double c = std::floor(t.pixel);
-    fillRect(image, c, l.top, c + 1, bottom, t.decade ? kDecadeGrid : kGrid);
+    fillRect(image, c, l.top, c + 1, bottom, t.decade ? kDecadeGrid : kLogGrid);
     const int len = t.decade || !t.label.empty() ? m.tickLen : (m.tickLen + 1) / 2;
     fillRect(image, c, bottom + m.frame, c + m.frame, bottom + m.frame + len, kFrame);
     if (t.label.empty()) continue;
@@ -341,15 +341,15 @@ Image plotLogLog(const LogLogPlot& plot, int width, int height, const TextPainte
     const double bh = m.gap * 2 + rowH * static_cast<double>(rows.size());
     const double inset = m.gap * 3;
     // top right, top left, bottom right, bottom left: the first with the least data in it
-    const std::array<Box, 4> corners{
+    const std::array<PixelBox, 4> corners{
         {{right - inset - bw, l.top + inset, right - inset, l.top + inset + bh},
          {l.left + inset, l.top + inset, l.left + inset + bw, l.top + inset + bh},
          {right - inset - bw, bottom - inset - bh, right - inset, bottom - inset},
          {l.left + inset, bottom - inset - bh, l.left + inset + bw, bottom - inset}}};
-    Box best = corners[0];
+    PixelBox best = corners[0];
     int bestInk = std::numeric_limits<int>::max();
-    for (const Box& b : corners) {
-      const Box grown{b.x0 - dot, b.y0 - dot, b.x1 + dot, b.y1 + dot};
+    for (const PixelBox& b : corners) {
+      const PixelBox grown{b.x0 - dot, b.y0 - dot, b.x1 + dot, b.y1 + dot};
       const int ink = inkIn(grown, plot, l);
       if (ink < bestInk) best = b, bestInk = ink;
     }

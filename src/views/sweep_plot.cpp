@@ -22,9 +22,9 @@ using plot::textAscent;
 using plot::textLineHeight;
 using plot::tickLabel;
 
-const Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};
-const Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};
-const Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};
+using plot::kFrame;
+using plot::kGrid;
+using plot::kInk;
 const Rgba kLine{0.10f, 0.36f, 0.78f, 1.0f};
 const Rgba kIneligible{0.55f, 0.55f, 0.58f, 1.0f};
 const Rgba kBest{0.85f, 0.33f, 0.10f, 1.0f};

@@ -8,12 +8,21 @@
 #include <string>
 
 #include "fleet/render/image.hpp"
+#include "fleet/render/pixel.hpp"
 #include "fleet/render/text.hpp"
 
 namespace fleet::plot {
 
-/// A colour channel in [0, 1] as a byte (rounded, clamped).
-std::uint8_t toByte(float v);
+/// Text and tick colour of every plot.
+inline constexpr Rgba kInk{0.13f, 0.13f, 0.15f, 1.0f};
+/// The plot area's frame.
+inline constexpr Rgba kFrame{0.25f, 0.25f, 0.25f, 1.0f};
+/// Grid lines of the linear plots (diagrams, sweeps).
+inline constexpr Rgba kGrid{0.89f, 0.89f, 0.90f, 1.0f};
+/// A legend's background and edge.
+inline constexpr Rgba kLegendBox{1.0f, 1.0f, 1.0f, 0.92f};
+inline constexpr Rgba kLegendEdge{0.75f, 0.75f, 0.77f, 1.0f};  ///< a legend's edge
+
 /// Source-over blend of `color` with opacity color.a * coverage onto pixel (x, y), if inside.
 void blend(Image& image, int x, int y, const Rgba& color, float coverage);
 /// Overlap of the pixel span [i, i+1) with [a, b) (0 when they do not meet).
