@@ -21,10 +21,16 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(FLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(FLEET_SANITIZE)
   # any report fails the test that caused it (no recovery from undefined behaviour)
+  # -O1 -g1 whatever the build type: half the compile time of -O2 -g (the sanitizer tree is
+  # built on every ./test.sh), with line numbers still in every report
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# each module's sources compiled a few at a time as one unit (CMake unity build): the headers
+# are parsed once per batch; ./test.sh's sanitizer tree uses it (file-local names must be
+# unique within a module for it to compile)
+option(FLEET_UNITY_BUILD "Compile the fleet_module libraries as unity batches" OFF)
 option(FLEET_FUZZ "Build the libFuzzer targets in fuzz/ (clang only, see README Robustness)" OFF)
 if(FLEET_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -11,6 +11,9 @@ function(fleet_test name)
     FLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fleet_warnings(${name})
+  # the test's own code is glue around the libraries (compiled as the build type says):
+  # -O1 compiles it in two thirds of -O3's time
+  target_compile_options(${name} PRIVATE -O1)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
