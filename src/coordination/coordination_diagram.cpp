@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "fleet/coordination/move_cost.hpp"
+
 namespace fleet {
 
 namespace {
@@ -176,34 +178,26 @@ double CoordinationDiagram::moveCost(State x, State y, unsigned moved) const {
       }
     }
   }
-  double squared = 0.0;  // ||Δs||² over the advancing robots
-  double halted = 0.0;   // unfinished robots that wait this step
-  double givewayWeight = 0.0;
+  MoveTerms move;
   for (int i = 0; i < n; ++i) {
     const int k = index[i];
     if (moved & (1u << i)) {
       const double ds = walked_[i][k + 1] - walked_[i][k];
-      squared += ds * ds;
+      move.squaredWalk += ds * ds;  // ||Δs||² over the advancing robots
     } else if (k < ends_[i]) {
-      halted += 1.0;
-      givewayWeight += tracks_[i].priority;
+      move.halted += 1.0;  // an unfinished robot that waits this step
+      move.givewayWeight += tracks_[i].priority;
     }
   }
-  double cost = 0.0;
   if (weights_.obstacle > 0.0) {
     // proximity penalty: some axis-neighbour of y is a collision state
-    bool near = false;
-    for (int i = 0; i < n && !near; ++i) {
+    for (int i = 0; i < n && !move.nearCollision; ++i) {
       const int k = indexOf(y, i);
-      if (k < ends_[i]) near = isCollision(y + radix_[i]);
-      if (!near && k > 0) near = isCollision(y - radix_[i]);
+      if (k < ends_[i]) move.nearCollision = isCollision(y + radix_[i]);
+      if (!move.nearCollision && k > 0) move.nearCollision = isCollision(y - radix_[i]);
     }
-    if (near) cost += weights_.obstacle;
   }
-  cost += weights_.distance * std::sqrt(squared);
-  cost += weights_.idle * halted * dt_;
-  cost += weights_.giveway * givewayWeight * dt_;
-  return cost;
+  return fleet::moveCost(weights_, dt_, move);
 }
 
 }  // namespace fleet

@@ -9,6 +9,7 @@
 #include <set>
 #include <utility>
 
+#include "fleet/coordination/move_cost.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {
@@ -62,7 +63,10 @@ class TimeDiagram {
     int parked = 0;
     for (const auto* s : schedules_) parked = std::max(parked, static_cast<int>(s->size()) - 1);
     horizon_ = parked + end_;
-    haltCost_ = (weights_.idle + weights_.giveway * track_.priority) * dt_;
+    MoveTerms halt;  // what one halt costs away from collisions
+    halt.halted = 1.0;
+    halt.givewayWeight = track_.priority;
+    haltCost_ = fleet::moveCost(weights_, dt_, halt);
     indexNearOthers();
   }
 
@@ -149,14 +153,17 @@ class TimeDiagram {
                                  weights_.safetyMargin))
         return CoordinationDiagram::kInfinity;
     }
-    double cost = 0.0;
-    if (weights_.obstacle > 0.0 &&
-        ((a2 < end_ && collides(t2, a2 + 1, lo, hi)) || (a2 > 0 && collides(t2, a2 - 1, lo, hi)))) {
-      cost += weights_.obstacle;
+    MoveTerms move;
+    move.nearCollision = weights_.obstacle > 0.0 && ((a2 < end_ && collides(t2, a2 + 1, lo, hi)) ||
+                                                     (a2 > 0 && collides(t2, a2 - 1, lo, hi)));
+    if (a2 != a) {
+      const double ds = samples_.walked[a2] - samples_.walked[a];
+      move.squaredWalk = ds * ds;
+    } else if (a < end_) {
+      move.halted = 1.0;
+      move.givewayWeight = track_.priority;
     }
-    cost += weights_.distance * (samples_.walked[a2] - samples_.walked[a]);
-    if (a2 == a && a < end_) cost += haltCost_;
-    return cost;
+    return fleet::moveCost(weights_, dt_, move);
   }
 
   const RobotTrack& track_;

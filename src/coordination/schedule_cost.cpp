@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "fleet/coordination/move_cost.hpp"
 #include "fleet/coordination/prioritised.hpp"
 
 namespace fleet {
@@ -73,36 +74,29 @@ double scheduleCost(const std::vector<RobotTrack>& tracks, const CoordinationSpe
     const std::vector<int> x = at(m);
     const std::vector<int> y = at(m + 1);
     if (joint.collides(y) || joint.meetDuringMove(x, y)) return CoordinationDiagram::kInfinity;
-    double squared = 0.0;
-    double halted = 0.0;
-    double givewayWeight = 0.0;
+    MoveTerms move;
     for (std::size_t i = 0; i < n; ++i) {
       if (y[i] != x[i]) {
         const double ds = samples[i].walked[y[i]] - samples[i].walked[x[i]];
-        squared += ds * ds;
+        move.squaredWalk += ds * ds;
       } else if (x[i] < samples[i].end()) {
-        halted += 1.0;
-        givewayWeight += tracks[i].priority;
+        move.halted += 1.0;
+        move.givewayWeight += tracks[i].priority;
       }
     }
-    double cost = 0.0;
     if (weights.obstacle > 0.0) {
       // proximity penalty: some axis-neighbour of y is a collision state
-      bool near = false;
       std::vector<int> neighbour = y;
-      for (std::size_t i = 0; i < n && !near; ++i) {
+      for (std::size_t i = 0; i < n && !move.nearCollision; ++i) {
         for (const int d : {1, -1}) {
           neighbour[i] = y[i] + d;
           if (neighbour[i] >= 0 && neighbour[i] <= samples[i].end() && joint.collides(neighbour))
-            near = true;
+            move.nearCollision = true;
         }
         neighbour[i] = y[i];
       }
-      if (near) cost += weights.obstacle;
     }
-    cost += weights.distance * std::sqrt(squared);
-    cost += weights.idle * halted * dt;
-    cost += weights.giveway * givewayWeight * dt;
+    const double cost = moveCost(weights, dt, move);
     total = total + cost;
   }
   return total;

@@ -7,3 +7,4 @@ fleet_test(spacetime_planner_test SOURCES spacetime_planner_test.cpp DEPS fleet:
 fleet_test(grid_fallback_test SOURCES grid_fallback_test.cpp DEPS fleet::coordination)
 fleet_test(schedule_check_test SOURCES schedule_check_test.cpp DEPS fleet::coordination)
 fleet_test(local_round_test SOURCES local_round_test.cpp DEPS fleet::coordination)
+fleet_test(move_cost_test SOURCES move_cost_test.cpp DEPS fleet::coordination)

@@ -20,7 +20,7 @@ namespace fleet {
 std::vector<int> scheduleOf(int end, const std::vector<int>& haltedSteps);
 
 /// J of a joint schedule given as each robot's halted steps (axis order = tracks order), move
-/// by move with the terms of CoordinationDiagram::moveCost; +infinity when two robots meet.
+/// by move with the terms of moveCost (move_cost.hpp); +infinity when two robots meet.
 double scheduleCost(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
                     double dt, const std::vector<std::vector<int>>& haltedSteps);
 
