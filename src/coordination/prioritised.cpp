@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "fleet/coordination/move_cost.hpp"
+#include "fleet/coordination/optimal_walk.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {
@@ -263,21 +264,12 @@ std::optional<std::vector<int>> planOne(const TimeDiagram& diagram) {
   if (dstar.computePath(start) != PlanStatus::Found) return std::nullopt;
   // close every state on an optimal path, then walk them advancing whenever that is as cheap
   // as halting: the robot halts as late as possible, as in the exact search
-  const double best = dstar.h(start);
-  const double plateau = best + 1e-9 * std::max(1.0, std::abs(best));
-  for (double f = dstar.minKey(); f >= 0 && f <= plateau; f = dstar.minKey()) dstar.processState();
+  closeOptimalPlateau(dstar, start);
   std::vector<int> halted;
   TimeDiagram::State x = start;
   for (int step = 0; x != diagram.goal(); ++step) {
-    const double hx = dstar.h(x);
-    const double tolerance = 1e-9 * std::max(1.0, std::abs(hx));
-    TimeDiagram::State next = dstar.back(x);
-    bool advanceTaken = false;
-    diagram.forEachSuccessor(x, [&](TimeDiagram::State y, double c) {
-      if (advanceTaken || dstar.tag(y) != DStarTag::Closed || !(dstar.h(y) + c <= hx + tolerance))
-        return;
-      next = y;
-      advanceTaken = diagram.indexOf(y) != diagram.indexOf(x);
+    const TimeDiagram::State next = optimalSuccessor(diagram, dstar, x, [&](TimeDiagram::State y) {
+      return diagram.indexOf(y) != diagram.indexOf(x);  // an advance ranks above a halt
     });
     if (next == decltype(dstar)::kNone) return std::nullopt;
     if (diagram.indexOf(next) == diagram.indexOf(x) && diagram.indexOf(x) < diagram.end()) {

@@ -2,9 +2,11 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "fleet/coordination/coordination_diagram.hpp"
+#include "fleet/coordination/optimal_walk.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {
@@ -38,37 +40,21 @@ VelocityProfile planVelocityProfile(const CoordinationDiagram& diagram, State fr
   profile.expansions = dstar.expansions();
   profile.limitReached = status == PlanStatus::LimitReached;
   if (status != PlanStatus::Found) return profile;
-  // The focussed search stops as soon as h(from) is optimal. Equally cheap profiles are
-  // common (halting at the start or just before the conflict costs the same), so the states
-  // on every optimal path (f = J) are closed too, for the tie-break below to choose among.
-  const double best = dstar.h(from);
-  const double plateau = best + 1e-9 * std::max(1.0, std::abs(best));
-  for (double f = dstar.minKey(); f >= 0 && f <= plateau; f = dstar.minKey()) dstar.processState();
+  // every optimal path's states closed, for the tie-break below to choose among
+  closeOptimalPlateau(dstar, from);
   profile.expansions = dstar.expansions();
   std::size_t maxSteps = 1;
   for (int i = 0; i < n; ++i) maxSteps += static_cast<std::size_t>(diagram.axisEnd(i));
   if (dstar.extractPath(from, maxSteps).empty()) return profile;
-  // Among equally cheap moves (ties are common: halting at the start or just before the
-  // conflict costs the same) prefer the one that keeps the most robots moving, then the one
-  // that halts the highest ids: robots halt as late as possible, as in the report. Only
-  // CLOSED successors are trusted (their h is final); otherwise the backpointer is taken.
+  // Among equally cheap moves prefer the one that keeps the most robots moving, then the one
+  // that halts the highest ids (the smaller mask of movers): robots halt as late as possible,
+  // as in the report.
   State x = from;
   profile.states.push_back(x);
   while (x != diagram.goal() && profile.states.size() <= maxSteps) {
-    const double hx = dstar.h(x);
-    const double tolerance = 1e-9 * std::max(1.0, std::abs(hx));
-    State next = dstar.back(x);
-    int bestMoved = -1;
-    unsigned bestMask = 0;
-    diagram.forEachSuccessor(x, [&](State y, double c) {
-      if (dstar.tag(y) != DStarTag::Closed || !(dstar.h(y) + c <= hx + tolerance)) return;
+    const State next = optimalSuccessor(diagram, dstar, x, [&](State y) {
       const unsigned mask = movedMask(diagram, x, y);
-      const int count = std::popcount(mask);
-      if (count > bestMoved || (count == bestMoved && mask < bestMask)) {
-        bestMoved = count;
-        bestMask = mask;
-        next = y;
-      }
+      return std::pair<int, unsigned>(std::popcount(mask), ~mask);
     });
     if (next == decltype(dstar)::kNone) return profile;
     x = next;
