@@ -1,3 +1,5 @@
+#include "fleet/coordination/group_coordination.hpp"
+
 #include <stdexcept>
 #include <string>
 

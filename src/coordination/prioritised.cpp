@@ -11,6 +11,7 @@
 
 #include "fleet/coordination/move_cost.hpp"
 #include "fleet/coordination/optimal_walk.hpp"
+#include "fleet/coordination/schedule_cost.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {

@@ -1,10 +1,12 @@
+#include "fleet/coordination/schedule_cost.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
+#include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/coordination/move_cost.hpp"
-#include "fleet/coordination/prioritised.hpp"
 
 namespace fleet {
 

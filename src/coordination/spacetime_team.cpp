@@ -5,8 +5,9 @@
 #include <random>
 #include <set>
 
-#include "fleet/coordination/prioritised.hpp"
+#include "fleet/coordination/group_coordination.hpp"
 #include "fleet/coordination/reservation_table.hpp"
+#include "fleet/coordination/schedule_cost.hpp"
 
 namespace fleet {
 

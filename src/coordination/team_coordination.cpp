@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "fleet/coordination/schedule_cost.hpp"
+
 namespace fleet {
 namespace {
 

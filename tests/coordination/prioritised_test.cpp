@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "fleet/coordination/coordination_diagram.hpp"
+#include "fleet/coordination/group_coordination.hpp"
+#include "fleet/coordination/schedule_cost.hpp"
 #include "support/random_tracks.hpp"
 
 namespace fleet {

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "fleet/coordination/schedule_cost.hpp"
 #include "support/random_tracks.hpp"
 
 namespace fleet {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fleet/coordination/plan_method.hpp"
-#include "fleet/coordination/prioritised.hpp"
+#include "fleet/coordination/group_coordination.hpp"
 #include "fleet/coordination/timed_path.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/prioritised.hpp"
+#include "fleet/coordination/group_coordination.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/world/world_spec.hpp"
 
