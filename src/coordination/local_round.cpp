@@ -7,26 +7,6 @@
 namespace fleet {
 namespace {
 
-// an axis-aligned box around everywhere a schedule goes from `from` on, grown by `grow`
-struct Box {
-  Vec2 lo, hi;
-  bool meets(const Box& b) const {
-    return lo.x() < b.hi.x() && b.lo.x() < hi.x() && lo.y() < b.hi.y() && b.lo.y() < hi.y();
-  }
-};
-
-Box boxOf(const TimedPath& path, double from, double grow) {
-  const Vec2 start = path.at(from);
-  Box b{start, start};
-  for (const TimedPoint& p : path.points)
-    if (p.time > from) {
-      b.lo = b.lo.cwiseMin(p.position);
-      b.hi = b.hi.cwiseMax(p.position);
-    }
-  const Vec2 g(grow, grow);
-  return {b.lo - g, b.hi + g};
-}
-
 TimedPath standing(const RobotTrack& track, double now) {
   TimedPath out;
   out.robot = track.robot;
@@ -85,7 +65,7 @@ LocalRound planLocalRound(const std::vector<RobotTrack>& tracks,
     if (robots[i].touched) take(i);
   if (std::find(in.begin(), in.end(), 1) == in.end()) return round;  // nothing changed
   // where every kept schedule goes (footprint and half the margin around it)
-  std::vector<Box> keptBoxes(n);
+  std::vector<PathBox> keptBoxes(n);
   for (std::size_t i = 0; i < n; ++i)
     keptBoxes[i] =
         boxOf(robots[i].schedule, now, 0.5 * robots[i].schedule.size + 0.5 * weights.safetyMargin);
@@ -116,7 +96,7 @@ LocalRound planLocalRound(const std::vector<RobotTrack>& tracks,
     // every kept robot the plan now meets joins with its group
     bool grew = false;
     for (const TimedPath& planned : plannedSchedules(*scope, round, now)) {
-      const Box reach = boxOf(planned, now, 0.5 * planned.size + 0.5 * weights.safetyMargin);
+      const PathBox reach = boxOf(planned, now, 0.5 * planned.size + 0.5 * weights.safetyMargin);
       for (std::size_t j = 0; j < n; ++j) {
         if (in[j] != 0 || !reach.meets(keptBoxes[j])) continue;
         if (firstOverlap(planned, robots[j].schedule, weights.safetyMargin, now) < 0.0) continue;

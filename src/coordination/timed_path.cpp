@@ -6,6 +6,18 @@
 
 namespace fleet {
 
+PathBox boxOf(const TimedPath& path, double from, double grow) {
+  const Vec2 start = path.at(from);
+  PathBox b{start, start};
+  for (const TimedPoint& p : path.points)
+    if (p.time > from) {
+      b.lo = b.lo.cwiseMin(p.position);
+      b.hi = b.hi.cwiseMax(p.position);
+    }
+  const Vec2 g(grow, grow);
+  return {b.lo - g, b.hi + g};
+}
+
 bool linearWindow(double d0, double d1, double h, double& lo, double& hi) {
   const double w = d1 - d0;
   if (w == 0.0) {

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <limits>
 
+#include "fleet/coordination/timed_path.hpp"
 #include "fleet/core/tolerances.hpp"
 #include "fleet/sim/simulation.hpp"
 
@@ -59,34 +60,6 @@ TimedPath withoutHalt(const TimedPath& plan, const RoundHalt& halt) {
   std::stable_sort(out.points.begin(), out.points.end(),
                    [](const TimedPoint& a, const TimedPoint& b) { return a.time < b.time; });
   return out;
-}
-
-// an axis-aligned box around where a schedule is from `from` on, grown by `grow`
-struct Box {
-  double x0 = 0.0, y0 = 0.0, x1 = -1.0, y1 = -1.0;
-  bool meets(const Box& b) const { return x0 < b.x1 && b.x0 < x1 && y0 < b.y1 && b.y0 < y1; }
-};
-Box boxOf(const TimedPath& plan, double from, double grow) {
-  Box b;
-  bool any = false;
-  const auto add = [&](const Vec2& p) {
-    if (!any) {
-      b = {p.x(), p.y(), p.x(), p.y()};
-      any = true;
-    }
-    b.x0 = std::min(b.x0, p.x());
-    b.y0 = std::min(b.y0, p.y());
-    b.x1 = std::max(b.x1, p.x());
-    b.y1 = std::max(b.y1, p.y());
-  };
-  add(plan.at(from));
-  for (const TimedPoint& q : plan.points)
-    if (q.time > from) add(q.position);
-  b.x0 -= grow;
-  b.y0 -= grow;
-  b.x1 += grow;
-  b.y1 += grow;
-  return b;
 }
 
 // the cells of a path's waypoints at cell centres, consecutive repeats merged
@@ -243,7 +216,7 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
       plans.push_back(agents_[i]->plannedSchedule(positions[i], now));
     }
   }
-  std::vector<Box> boxes;  // where each plan goes (footprint included)
+  std::vector<PathBox> boxes;  // where each plan goes (footprint included)
   for (const TimedPath& p : plans) boxes.push_back(boxOf(p, now, 0.5 * p.size));
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const RobotAgent& agent = *agents_[i];
@@ -255,7 +228,7 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
       robot.halts = haltsOf(plans[i]);
       for (RoundHalt& h : robot.halts) {
         const TimedPath without = withoutHalt(plans[i], h);
-        const Box reach = boxOf(without, h.from, without.size + margin);
+        const PathBox reach = boxOf(without, h.from, without.size + margin);
         for (std::size_t j = 0; j < plans.size(); ++j)
           if (j != i && reach.meets(boxes[j]) &&
               firstOverlap(without, plans[j], margin, h.from) >= 0.0)

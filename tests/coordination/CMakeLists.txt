@@ -8,3 +8,4 @@ fleet_test(grid_fallback_test SOURCES grid_fallback_test.cpp DEPS fleet::coordin
 fleet_test(schedule_check_test SOURCES schedule_check_test.cpp DEPS fleet::coordination)
 fleet_test(local_round_test SOURCES local_round_test.cpp DEPS fleet::coordination)
 fleet_test(move_cost_test SOURCES move_cost_test.cpp DEPS fleet::coordination)
+fleet_test(timed_path_test SOURCES timed_path_test.cpp DEPS fleet::coordination)

@@ -32,6 +32,20 @@ struct TimedPath {
   double length() const;
 };
 
+/// An axis-aligned box of the floor (cells).
+struct PathBox {
+  Vec2 lo;  ///< lower-left corner
+  Vec2 hi;  ///< upper-right corner
+  /// True when the two boxes' interiors overlap.
+  bool meets(const PathBox& b) const {
+    return lo.x() < b.hi.x() && b.lo.x() < hi.x() && lo.y() < b.hi.y() && b.lo.y() < hi.y();
+  }
+};
+
+/// The box around everywhere a schedule goes from time `from` on (its position then and every
+/// later waypoint), grown by `grow` on every side.
+PathBox boxOf(const TimedPath& path, double from, double grow);
+
 /// The open part of tau in [0, 1] where |d0 + (d1 - d0) tau| < h, clipped to [0, 1], as
 /// (lo, hi); false when it is empty. One axis of the footprint test on a linear piece.
 bool linearWindow(double d0, double d1, double h, double& lo, double& hi);
