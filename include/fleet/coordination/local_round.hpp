@@ -12,7 +12,7 @@
 #include "fleet/coordination/team_coordination.hpp"
 #include "fleet/coordination/timed_path.hpp"
 #include "fleet/coordination/track.hpp"
-#include "fleet/world/world_spec.hpp"
+#include "fleet/world/coordination_spec.hpp"
 
 namespace fleet {
 

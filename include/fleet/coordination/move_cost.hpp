@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "fleet/world/world_spec.hpp"
+#include "fleet/world/coordination_spec.hpp"
 
 namespace fleet {
 

@@ -9,7 +9,7 @@
 
 #include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/coordination/track.hpp"
-#include "fleet/world/world_spec.hpp"
+#include "fleet/world/coordination_spec.hpp"
 
 namespace fleet {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fleet/coordination/track.hpp"
-#include "fleet/world/world_spec.hpp"
+#include "fleet/world/coordination_spec.hpp"
 
 namespace fleet {
 

@@ -8,7 +8,7 @@
 #include "fleet/core/cell.hpp"
 #include "fleet/core/grid.hpp"
 #include "fleet/planning/shared_array.hpp"
-#include "fleet/world/world_spec.hpp"
+#include "fleet/world/grid_cost_spec.hpp"
 
 namespace fleet {
 
