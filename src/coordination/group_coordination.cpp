@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/prioritised.hpp"
@@ -20,7 +21,15 @@ const char* const kCannotPass =
 std::string blockingPair(const std::vector<RobotTrack>& tracks, const CoordinationSpec& weights,
                          double dt, std::vector<int>& who) {
   if (tracks.size() <= 2) return "";
-  for (const CollisionFinding& f : findCollisions(tracks, weights.safetyMargin)) {
+  const CollisionFinding* previous = nullptr;
+  const std::vector<CollisionFinding> findings = findCollisions(tracks, weights.safetyMargin);
+  for (const CollisionFinding& f : findings) {
+    // a pair that meets more than once has one finding per meeting (sorted by pair): its
+    // diagram answers for all of them, so it is built and searched once
+    const bool samePair =
+        previous != nullptr && previous->robotA == f.robotA && previous->robotB == f.robotB;
+    previous = &f;
+    if (samePair) continue;
     const auto member = [&](int id) {
       for (const RobotTrack& t : tracks)
         if (t.robot == id) return t;
