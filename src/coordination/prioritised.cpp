@@ -9,6 +9,9 @@
 #include <set>
 #include <utility>
 
+#include "fleet/coordination/move_cost.hpp"
+#include "fleet/coordination/optimal_walk.hpp"
+#include "fleet/coordination/schedule_cost.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {
@@ -62,7 +65,10 @@ class TimeDiagram {
     int parked = 0;
     for (const auto* s : schedules_) parked = std::max(parked, static_cast<int>(s->size()) - 1);
     horizon_ = parked + end_;
-    haltCost_ = (weights_.idle + weights_.giveway * track_.priority) * dt_;
+    MoveTerms halt;  // what one halt costs away from collisions
+    halt.halted = 1.0;
+    halt.givewayWeight = track_.priority;
+    haltCost_ = fleet::moveCost(weights_, dt_, halt);
     indexNearOthers();
   }
 
@@ -149,14 +155,17 @@ class TimeDiagram {
                                  weights_.safetyMargin))
         return CoordinationDiagram::kInfinity;
     }
-    double cost = 0.0;
-    if (weights_.obstacle > 0.0 &&
-        ((a2 < end_ && collides(t2, a2 + 1, lo, hi)) || (a2 > 0 && collides(t2, a2 - 1, lo, hi)))) {
-      cost += weights_.obstacle;
+    MoveTerms move;
+    move.nearCollision = weights_.obstacle > 0.0 && ((a2 < end_ && collides(t2, a2 + 1, lo, hi)) ||
+                                                     (a2 > 0 && collides(t2, a2 - 1, lo, hi)));
+    if (a2 != a) {
+      const double ds = samples_.walked[a2] - samples_.walked[a];
+      move.squaredWalk = ds * ds;
+    } else if (a < end_) {
+      move.halted = 1.0;
+      move.givewayWeight = track_.priority;
     }
-    cost += weights_.distance * (samples_.walked[a2] - samples_.walked[a]);
-    if (a2 == a && a < end_) cost += haltCost_;
-    return cost;
+    return fleet::moveCost(weights_, dt_, move);
   }
 
   const RobotTrack& track_;
@@ -256,21 +265,12 @@ std::optional<std::vector<int>> planOne(const TimeDiagram& diagram) {
   if (dstar.computePath(start) != PlanStatus::Found) return std::nullopt;
   // close every state on an optimal path, then walk them advancing whenever that is as cheap
   // as halting: the robot halts as late as possible, as in the exact search
-  const double best = dstar.h(start);
-  const double plateau = best + 1e-9 * std::max(1.0, std::abs(best));
-  for (double f = dstar.minKey(); f >= 0 && f <= plateau; f = dstar.minKey()) dstar.processState();
+  closeOptimalPlateau(dstar, start);
   std::vector<int> halted;
   TimeDiagram::State x = start;
   for (int step = 0; x != diagram.goal(); ++step) {
-    const double hx = dstar.h(x);
-    const double tolerance = 1e-9 * std::max(1.0, std::abs(hx));
-    TimeDiagram::State next = dstar.back(x);
-    bool advanceTaken = false;
-    diagram.forEachSuccessor(x, [&](TimeDiagram::State y, double c) {
-      if (advanceTaken || dstar.tag(y) != DStarTag::Closed || !(dstar.h(y) + c <= hx + tolerance))
-        return;
-      next = y;
-      advanceTaken = diagram.indexOf(y) != diagram.indexOf(x);
+    const TimeDiagram::State next = optimalSuccessor(diagram, dstar, x, [&](TimeDiagram::State y) {
+      return diagram.indexOf(y) != diagram.indexOf(x);  // an advance ranks above a halt
     });
     if (next == decltype(dstar)::kNone) return std::nullopt;
     if (diagram.indexOf(next) == diagram.indexOf(x) && diagram.indexOf(x) < diagram.end()) {
