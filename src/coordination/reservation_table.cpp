@@ -9,7 +9,6 @@
 namespace fleet {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kFeasible = 1e-9;  // constraint slack accepted at a polygon vertex
 
 // The part of [xlo, xhi] where |a + b x| < h, as lo < hi; false when it is empty.
@@ -35,8 +34,8 @@ struct HalfPlane {
 // The range of tau over the polygon {(sigma, tau) : every half-plane holds} (bounded), by
 // enumerating its vertices; false when the polygon is empty or has no extent in tau.
 bool tauRange(const HalfPlane* hp, int n, double& lo, double& hi) {
-  lo = kInfinity;
-  hi = -kInfinity;
+  lo = kNever;
+  hi = -kNever;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       const double det = hp[i].a * hp[j].b - hp[i].b * hp[j].a;
@@ -91,7 +90,7 @@ void ReservationTable::add(const TimedPath& path) {
     addPiece({path.robot, path.size, a.position, b.position, a.time, b.time});
   }
   const TimedPoint& last = path.points.back();
-  addPiece({path.robot, path.size, last.position, last.position, last.time, kInfinity});
+  addPiece({path.robot, path.size, last.position, last.position, last.time, kNever});
 }
 
 void ReservationTable::addUntilEnd(const TimedPath& path) {
@@ -119,7 +118,7 @@ void ReservationTable::addPiece(const Reservation& r) {
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const auto c = static_cast<std::size_t>(cellIndex({x, y}));
-      if (r.t1 == kInfinity) {
+      if (r.t1 == kNever) {
         parkedByCell_[c].push_back(index);
         continue;
       }
@@ -298,7 +297,7 @@ double ReservationTable::earliestDeparture(const Vec2& q0, const Vec2& q1, doubl
   };
   for (int k = 0; k < count; ++k)
     for (const std::uint32_t i : parkedByCell_[cells[k]]) consider(i);
-  if (!(tau < hi)) return kInfinity;
+  if (!(tau < hi)) return kNever;
   // the finite pieces in order of their start, from the first that can still matter
   std::size_t next[3];
   for (int k = 0; k < count; ++k) {
@@ -321,9 +320,9 @@ double ReservationTable::earliestDeparture(const Vec2& q0, const Vec2& q1, doubl
     if (e.t0 - pad_ > tau + duration) break;
     if (e.t1 + pad_ < lo) continue;
     consider(e.piece);
-    if (!(tau < hi)) return kInfinity;
+    if (!(tau < hi)) return kNever;
   }
-  return tau < hi ? tau : kInfinity;
+  return tau < hi ? tau : kNever;
 }
 
 }  // namespace fleet

@@ -61,24 +61,11 @@ std::vector<Segment> segmentsOf(const TimedPath& p) {
   return out;
 }
 
-// a bounding box of a robot's whole motion, grown by `grow`
-struct Box {
-  Vec2 lo;
-  Vec2 hi;
-  bool overlaps(const Box& o) const {
-    return lo.x() < o.hi.x() && o.lo.x() < hi.x() && lo.y() < o.hi.y() && o.lo.y() < hi.y();
-  }
-};
-
-Box boxOf(const TimedPath& p, double grow) {
-  Box box{Vec2::Constant(kInf), Vec2::Constant(-kInf)};
-  for (const TimedPoint& q : p.points) {
-    box.lo = box.lo.cwiseMin(q.position);
-    box.hi = box.hi.cwiseMax(q.position);
-  }
-  box.lo.array() -= grow;
-  box.hi.array() += grow;
-  return box;
+// a bounding box of a robot's whole motion, grown by `grow` (one that meets nothing when the
+// robot has no path)
+PathBox wholeBoxOf(const TimedPath& p, double grow) {
+  if (p.points.empty()) return {Vec2::Constant(kInf), Vec2::Constant(-kInf)};
+  return boxOf(p, -kInf, grow);
 }
 
 }  // namespace
@@ -130,11 +117,11 @@ std::optional<ScheduleViolation> checkSchedule(const Grid<std::uint8_t>& blocked
     if (v && (!best || v->time < best->time)) best = v;
   }
   // pairs whose whole motions come close enough; each checked only up to the best so far
-  std::vector<Box> boxes;
-  for (const TimedPath& r : robots) boxes.push_back(boxOf(r, 0.5 * r.size + 0.5 * margin));
+  std::vector<PathBox> boxes;
+  for (const TimedPath& r : robots) boxes.push_back(wholeBoxOf(r, 0.5 * r.size + 0.5 * margin));
   for (std::size_t i = 0; i < robots.size(); ++i)
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      if (!boxes[i].overlaps(boxes[j])) continue;
+      if (!boxes[i].meets(boxes[j])) continue;
       const double to = best ? best->time : 1e300;
       const double t = firstOverlap(robots[i], robots[j], margin, 0.0, to);
       if (t < 0.0 || (best && !(t < best->time))) continue;

@@ -12,7 +12,6 @@
 namespace fleet {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kSameCost = 1e-9;  // path costs treated as equal
 
 // A search node: a graph state inside one safe interval of its cell, reached at time t.
@@ -47,9 +46,9 @@ std::vector<TimeInterval> safeIntervals(const std::vector<TimeInterval>& unsafe,
     if (u.hi <= cur) continue;
     if (u.lo > cur + kTimeEpsilon) safe.push_back({cur, u.lo});
     cur = std::max(cur, u.hi);
-    if (cur == kInfinity) break;
+    if (cur == kNever) break;
   }
-  if (cur < kInfinity) safe.push_back({cur, kInfinity});
+  if (cur < kNever) safe.push_back({cur, kNever});
   return safe;
 }
 
@@ -61,7 +60,7 @@ double earliestOutside(const std::vector<TimeInterval>& unsafe, double lo, doubl
     if (u.lo >= tau) break;
     tau = u.hi;
   }
-  return tau < hi ? tau : kInfinity;
+  return tau < hi ? tau : kNever;
 }
 
 class Search {
@@ -88,7 +87,7 @@ class Search {
         return plan;
       }
       const Cell cell = graph_.cellOf(n.state);
-      if (cell == goal && intervals(cell)[static_cast<std::size_t>(n.interval)].hi == kInfinity) {
+      if (cell == goal && intervals(cell)[static_cast<std::size_t>(n.interval)].hi == kNever) {
         plan.found = true;
         plan.cost = n.g;
         plan.path.points = reconstruct(e.node);
@@ -122,7 +121,7 @@ class Search {
     if (best != bestG_.end() && best->second <= n.g + kSameCost) return;
     bestG_[key] = n.g;
     const double h = q_.model->at(n.state);
-    if (h == kInfinity) return;
+    if (h == kNever) return;
     nodes_.push_back(n);
     open_.push({n.g + h, n.g, static_cast<int>(nodes_.size()) - 1});
   }
@@ -140,7 +139,7 @@ class Search {
       return;
     }
     // standing at the start point is safe until `until`
-    double until = kInfinity;
+    double until = kNever;
     for (const TimeInterval& u : table_.unsafeStanding(q_.position, q_.size)) {
       if (u.hi <= q_.startTime) continue;
       if (u.lo <= q_.startTime) return;  // not even safe now
@@ -154,7 +153,7 @@ class Search {
       const double hi = std::min(until, safe[j].hi - duration);
       if (!(lo < hi)) continue;
       const double tau = earliestOutside(unsafe, lo, hi);
-      if (tau == kInfinity) continue;
+      if (tau == kNever) continue;
       const double g = distance * graph_.weights().distance + q_.waitCost * (tau - q_.startTime);
       push({s, static_cast<int>(j), tau + duration, g, tau, -1});
     }
@@ -165,7 +164,7 @@ class Search {
     const Cell a = graph_.cellOf(n.state);
     const double leaveBy = intervals(a)[static_cast<std::size_t>(n.interval)].hi;
     graph_.forEachSuccessor(n.state, [&](GridGraph::State y, double cost) {
-      if (cost == kInfinity) return;
+      if (cost == kNever) return;
       const Cell b = graph_.cellOf(y);
       const double length = (a.x != b.x && a.y != b.y) ? std::sqrt(2.0) : 1.0;
       const double duration = length / q_.speed;
@@ -176,7 +175,7 @@ class Search {
         if (!(lo < hi)) continue;
         const double tau =
             table_.earliestDeparture(centreOf(a), centreOf(b), duration, q_.size, lo, hi);
-        if (tau == kInfinity) continue;
+        if (tau == kNever) continue;
         push({y, static_cast<int>(j), tau + duration, n.g + cost + q_.waitCost * (tau - n.t), tau,
               index});
       }

@@ -38,7 +38,7 @@ bool meet(const Timeline& a, const Timeline& b, double margin) {
 }
 
 // teams smaller than this are checked pair by pair
-constexpr std::size_t kHashFrom = 16;
+constexpr std::size_t kTimelineHashFrom = 16;
 
 // The pairs of timelines (i < j, ascending) that can meet(): those whose footprints, grown
 // by half the margin, share a bucket of space and steps at some step (with the parked end of
@@ -47,7 +47,7 @@ std::vector<std::pair<std::size_t, std::size_t>> meetingCandidates(
     const std::vector<Timeline>& timelines, double margin) {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   std::size_t longest = 0;
-  bool finite = timelines.size() >= kHashFrom && std::isfinite(margin);
+  bool finite = timelines.size() >= kTimelineHashFrom && std::isfinite(margin);
   for (const Timeline& line : timelines) {
     longest = std::max(longest, line.index.size());
     finite = finite && line.track != nullptr && std::isfinite(line.track->size);

@@ -6,6 +6,7 @@
 // a given size, when it may not stand at a point and when it may not start a straight move.
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fleet/coordination/timed_path.hpp"
@@ -13,6 +14,10 @@
 #include "fleet/core/vec2.hpp"
 
 namespace fleet {
+
+/// +infinity as a time: the end of a parked piece or the last safe interval, and "no safe
+/// departure" (what the table's queries return when there is none).
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
 /// An open time interval (lo, hi); hi may be +infinity.
 struct TimeInterval {
