@@ -27,5 +27,10 @@ function(fleet_module name)
   fleet_warnings(fleet_${name})
   if(FLEET_UNITY_BUILD)
     set_target_properties(fleet_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    # in a batch every .cpp is an included file, so GCC flags a class whose member's type is
+    # file-local (text.cpp's glyph cache) although each .cpp stays self-contained
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(fleet_${name} PRIVATE -Wno-subobject-linkage)
+    endif()
   endif()
 endfunction()
