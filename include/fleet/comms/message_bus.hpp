@@ -8,8 +8,8 @@
 #include <variant>
 #include <vector>
 
-#include "fleet/coordination/plan_method.hpp"
 #include "fleet/coordination/group_coordination.hpp"
+#include "fleet/coordination/plan_method.hpp"
 #include "fleet/coordination/timed_path.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/planning/grid_planner.hpp"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "fleet/coordination/collision_check.hpp"
-#include "fleet/coordination/plan_method.hpp"
 #include "fleet/coordination/group_coordination.hpp"
+#include "fleet/coordination/plan_method.hpp"
 #include "fleet/coordination/track.hpp"
 #include "fleet/core/vec2.hpp"
 #include "fleet/sim/agent.hpp"
