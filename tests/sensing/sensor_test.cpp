@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/grid_probe.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <utility>
@@ -10,59 +12,7 @@
 namespace fleet {
 namespace {
 
-// The true world as a grid of unit-square obstacles (1 = blocked): box queries by scanning,
-// ray casts by exact segment-vs-square slab intersection. Like Box2D, a square that contains
-// the start of the ray is not reported.
-class FakeProbe : public WorldProbe {
- public:
-  explicit FakeProbe(Grid<std::uint8_t> truth) : truth_(std::move(truth)) {}
-
-  std::vector<Cell> obstacleCellsInBox(const Vec2& lo, const Vec2& hi) const override {
-    std::vector<Cell> out;
-    for (int y = 0; y < truth_.height(); ++y)
-      for (int x = 0; x < truth_.width(); ++x)
-        if (truth_.at(x, y) && x + 0.5 >= lo.x() && x - 0.5 <= hi.x() && y + 0.5 >= lo.y() &&
-            y - 0.5 <= hi.y())
-          out.push_back({x, y});
-    return out;
-  }
-
-  std::optional<Vec2> firstObstacleHit(const Vec2& from, const Vec2& to) const override {
-    ++rays;
-    const Vec2 d = to - from;
-    double best = std::numeric_limits<double>::infinity();
-    for (int y = 0; y < truth_.height(); ++y) {
-      for (int x = 0; x < truth_.width(); ++x) {
-        if (!truth_.at(x, y)) continue;
-        double tIn = -std::numeric_limits<double>::infinity();
-        double tOut = std::numeric_limits<double>::infinity();
-        bool miss = false;
-        for (int k = 0; k < 2; ++k) {
-          const double lo = (k == 0 ? x : y) - 0.5;
-          const double hi = lo + 1.0;
-          if (d[k] == 0.0) {
-            if (from[k] < lo || from[k] > hi) miss = true;
-            continue;
-          }
-          double t0 = (lo - from[k]) / d[k];
-          double t1 = (hi - from[k]) / d[k];
-          if (t0 > t1) std::swap(t0, t1);
-          tIn = std::max(tIn, t0);
-          tOut = std::min(tOut, t1);
-        }
-        if (miss || tIn > tOut || tIn < 0.0 || tIn > 1.0) continue;  // tIn < 0: starts inside
-        best = std::min(best, tIn);
-      }
-    }
-    if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
-    return Vec2(from + best * d);
-  }
-
-  mutable int rays = 0;  ///< ray casts made so far
-
- private:
-  Grid<std::uint8_t> truth_;
-};
+using testing::GridProbe;
 
 Grid<std::uint8_t> gridWith(std::initializer_list<Cell> blocked, int w = 15, int h = 15) {
   Grid<std::uint8_t> g(w, h, 0);
@@ -74,7 +24,7 @@ using Cells = std::vector<Cell>;
 
 TEST(Sensor, ReportsExactlyTheHiddenCellsInRange) {
   // (7,5) and (7,6) are 2 and sqrt(5) away; (9,5) is 4 away, beyond the range of 3.
-  const FakeProbe world(gridWith({{7, 5}, {7, 6}, {9, 5}}));
+  const GridProbe world(gridWith({{7, 5}, {7, 6}, {9, 5}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies d = senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{7, 5}, {7, 6}}));
@@ -86,7 +36,7 @@ TEST(Sensor, ReportsExactlyTheHiddenCellsInRange) {
 }
 
 TEST(Sensor, SecondPassReportsNothingAndCastsNoRay) {
-  const FakeProbe world(gridWith({{7, 5}, {7, 6}, {3, 3}}));
+  const GridProbe world(gridWith({{7, 5}, {7, 6}, {3, 3}}));
   Grid<std::uint8_t> belief = gridWith({{3, 3}});  // (3,3) already known
   EXPECT_FALSE(senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief).empty());
   EXPECT_EQ(world.rays, 2);  // only the two cells whose belief was wrong needed a ray
@@ -97,7 +47,7 @@ TEST(Sensor, SecondPassReportsNothingAndCastsNoRay) {
 }
 
 TEST(Sensor, ObstacleBehindAnotherIsHiddenWithLineOfSight) {
-  const FakeProbe world(gridWith({{6, 5}, {8, 5}}));
+  const GridProbe world(gridWith({{6, 5}, {8, 5}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies seen = senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief);
   EXPECT_EQ(seen.nowBlocked, (Cells{{6, 5}}));
@@ -110,7 +60,7 @@ TEST(Sensor, ObstacleBehindAnotherIsHiddenWithLineOfSight) {
 
 TEST(Sensor, FreeCellBehindAnObstacleIsNotSeen) {
   // The belief wrongly blocks (8,5), but it hides behind the true obstacle (6,5).
-  const FakeProbe world(gridWith({{6, 5}}));
+  const GridProbe world(gridWith({{6, 5}}));
   Grid<std::uint8_t> belief = gridWith({{6, 5}, {8, 5}});
   EXPECT_TRUE(senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief).empty());
   EXPECT_EQ(belief.at(8, 5), 1);
@@ -118,7 +68,7 @@ TEST(Sensor, FreeCellBehindAnObstacleIsNotSeen) {
 }
 
 TEST(Sensor, RemovedObstacleIsReportedFree) {
-  const FakeProbe world(gridWith({}));
+  const GridProbe world(gridWith({}));
   Grid<std::uint8_t> belief = gridWith({{7, 5}, {5, 8}, {12, 5}});  // (12,5) out of range
   const Discrepancies d = senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief);
   EXPECT_TRUE(d.nowBlocked.empty());
@@ -127,7 +77,7 @@ TEST(Sensor, RemovedObstacleIsReportedFree) {
 }
 
 TEST(Sensor, OutputsAreRowMajor) {
-  const FakeProbe world(gridWith({{4, 7}, {6, 3}, {3, 4}, {6, 6}}));
+  const GridProbe world(gridWith({{4, 7}, {6, 3}, {3, 4}, {6, 6}}));
   Grid<std::uint8_t> belief = gridWith({{5, 3}, {7, 4}});
   const Discrepancies d = senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{6, 3}, {3, 4}, {6, 6}, {4, 7}}));
@@ -137,7 +87,7 @@ TEST(Sensor, OutputsAreRowMajor) {
 TEST(Sensor, OwnCellIsAlwaysSeen) {
   // An obstacle dropped on the robot: no ray can see it (the ray starts inside), and a range
   // of 0.1 excludes the cell centre 0.36 away; the robot's own cell is still sensed.
-  const FakeProbe world(gridWith({{5, 5}}));
+  const GridProbe world(gridWith({{5, 5}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies d = senseAndUpdate({0.1, true}, {5.3, 4.8}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{5, 5}}));
@@ -146,14 +96,14 @@ TEST(Sensor, OwnCellIsAlwaysSeen) {
 
 TEST(Sensor, RangeBoundaryIsInclusive) {
   // (8,5) is exactly 3 away, (7,7) is 2.83 away, (8,6) and (7,8) are 3.16 and 3.61 away.
-  const FakeProbe world(gridWith({{8, 5}, {7, 7}, {8, 6}, {7, 8}}));
+  const GridProbe world(gridWith({{8, 5}, {7, 7}, {8, 6}, {7, 8}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies d = senseAndUpdate({3.0, false}, {5.0, 5.0}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{8, 5}, {7, 7}}));
 }
 
 TEST(Sensor, ClipsToTheGridNearItsEdge) {
-  const FakeProbe world(gridWith({{0, 2}, {2, 0}, {3, 0}}));
+  const GridProbe world(gridWith({{0, 2}, {2, 0}, {3, 0}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies d = senseAndUpdate({2.5, true}, {0.0, 0.0}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{2, 0}, {0, 2}}));  // (3,0) is behind (2,0) and too far
@@ -162,7 +112,7 @@ TEST(Sensor, ClipsToTheGridNearItsEdge) {
 TEST(Sensor, DiagonalNeighbourIsSeenAtItsCornerAndHidesWhatIsBehind) {
   // Robot at (5,5): the ray to (6,6) first touches its corner (5.5,5.5); the rays to (7,7)
   // and (7,6) enter (6,6) first (at (5.5,5.5) and (6,5.5)), so those two stay hidden.
-  const FakeProbe world(gridWith({{6, 6}, {7, 7}, {7, 6}}));
+  const GridProbe world(gridWith({{6, 6}, {7, 7}, {7, 6}}));
   Grid<std::uint8_t> belief = gridWith({});
   const Discrepancies d = senseAndUpdate({3.0, true}, {5.0, 5.0}, world, belief);
   EXPECT_EQ(d.nowBlocked, (Cells{{6, 6}}));

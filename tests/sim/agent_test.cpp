@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "fleet/world/world_loader.hpp"
-#include "grid_probe.hpp"
+#include "support/grid_probe.hpp"
 
 namespace fleet {
 namespace {
+
+using testing::GridProbe;
 
 // two robots head-on in a one-cell corridor with a side pocket at (7, 2) (worlds/pocket.yaml)
 const char* kPocket = R"(

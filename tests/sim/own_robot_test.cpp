@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "fleet/world/world_loader.hpp"
-#include "grid_probe.hpp"
+#include "support/grid_probe.hpp"
 
 namespace fleet {
 namespace {
+
+using testing::GridProbe;
 
 // a 6x3 room; Ana goes along row 1 from (0, 1) to (5, 1) at 1 cell/s
 WorldSpec room(const char* extra = "") {
