@@ -27,10 +27,11 @@ if(FLEET_SANITIZE)
                       -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# each module's sources compiled a few at a time as one unit (CMake unity build): the headers
-# are parsed once per batch; ./test.sh's sanitizer tree uses it (file-local names must be
-# unique within a module for it to compile)
-option(FLEET_UNITY_BUILD "Compile the fleet_module libraries as unity batches" OFF)
+# each module's sources compiled a few at a time as one unit, each test directory's as one
+# (CMake unity build): the headers are parsed once per batch, which halves a fresh build.
+# File-local names must be unique within a module (and within a test directory) for it to
+# compile; OFF compiles file by file (quicker rebuilds after editing one file)
+option(FLEET_UNITY_BUILD "Compile the libraries and tests as unity batches" ON)
 option(FLEET_FUZZ "Build the libFuzzer targets in fuzz/ (clang only, see README Robustness)" OFF)
 if(FLEET_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

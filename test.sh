@@ -10,7 +10,7 @@ ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
 if [ "${FLEET_SKIP_SANITIZERS:-0}" != 1 ]; then
   echo "fleet: the test suite under AddressSanitizer + UndefinedBehaviorSanitizer" >&2
   BUILD_DIR="$PWD/build-asan" BUILD_TYPE=RelWithDebInfo \
-    FLEET_CMAKE_ARGS="-DFLEET_SANITIZE=ON -DFLEET_BUILD_BENCHMARKS=OFF -DFLEET_UNITY_BUILD=ON" fleet_setup
+    FLEET_CMAKE_ARGS="-DFLEET_SANITIZE=ON -DFLEET_BUILD_BENCHMARKS=OFF -DFLEET_TEST_SHARDS=4" fleet_setup
   ASAN_OPTIONS="detect_leaks=1" \
     LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

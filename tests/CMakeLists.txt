@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# 0: every GoogleTest test is its own ctest test; N > 0: each executable runs as N ctest
+# tests, one GoogleTest shard each (fewer process starts; a failure names the test in its log)
+set(FLEET_TEST_SHARDS 0 CACHE STRING "GoogleTest shards per test executable (0: one ctest test per test)")
+
 # fleet_test(name SOURCES... DEPS...): one GoogleTest executable registered with ctest.
 function(fleet_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -14,7 +18,26 @@ function(fleet_test name)
   # the test's own code is glue around the libraries (compiled as the build type says):
   # -O1 compiles it in two thirds of -O3's time
   target_compile_options(${name} PRIVATE -O1)
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  if(FLEET_UNITY_BUILD)
+    # one unit per test executable: gtest's and the libraries' headers, most of a test
+    # file's compile time, are parsed once (file-local names are unique per directory)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+    endif()
+  endif()
+  if(FLEET_TEST_SHARDS GREATER 0)
+    # a few processes per executable, each running a GoogleTest shard of its tests: what
+    # ./test.sh's sanitizer pass uses, where each process start costs ~0.1 s
+    math(EXPR last "${FLEET_TEST_SHARDS} - 1")
+    foreach(i RANGE ${last})
+      add_test(NAME ${name}.shard${i} COMMAND ${name})
+      set_tests_properties(${name}.shard${i} PROPERTIES
+        ENVIRONMENT "GTEST_TOTAL_SHARDS=${FLEET_TEST_SHARDS};GTEST_SHARD_INDEX=${i}")
+    endforeach()
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -1,5 +1,6 @@
 fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp run_output_dir_test.cpp
                            plot_scaling_cli_test.cpp output_schema_test.cpp
+                           schedule_cli_test.cpp render_module_test.cpp
                            DEPS fleet::world nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>"
                                             FLEET_VERSION="${PROJECT_VERSION}")
@@ -14,9 +15,3 @@ add_test(NAME scenario_expectations
          COMMAND fleet run --check --no-frames ${FLEET_CHECKED_WORLDS}
                  --out ${CMAKE_BINARY_DIR}/scenario_runs
                  --junit ${CMAKE_BINARY_DIR}/scenario_runs/junit.xml)
-fleet_test(schedule_cli_test SOURCES schedule_cli_test.cpp DEPS fleet::world nlohmann_json::nlohmann_json)
-target_compile_definitions(schedule_cli_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
-add_dependencies(schedule_cli_test fleet)
-fleet_test(render_module_test SOURCES render_module_test.cpp)
-target_compile_definitions(render_module_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>")
-add_dependencies(render_module_test fleet)

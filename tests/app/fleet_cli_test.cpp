@@ -18,9 +18,12 @@
 #include <vector>
 
 #include "fleet/world/movingai.hpp"
+#include "support/read_text.hpp"
 
 namespace fleet {
 namespace {
+
+using testing::readText;
 
 using testing::CliRun;
 using testing::runFleet;
@@ -191,24 +194,13 @@ TEST(FleetValidate, OkOrTheErrorWithExitStatus) {
   EXPECT_NE(r.err.find("robots[0].goal"), std::string::npos) << r.err;
 }
 
-std::string readFile(const std::string& path) {
-  std::string text;
-  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-    std::fclose(f);
-  }
-  return text;
-}
-
 TEST(FleetRun, WritesSummaryTraceAndPaths) {
   const std::string out = ::testing::TempDir() + "fleet_run_single_dynamic";
   const CliRun r =
       runFleet(std::string("run ") +
                FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(out + "/summary.json"));
   EXPECT_EQ(summary["world"], "single_dynamic");
   EXPECT_EQ(summary["status"], "ok");
   for (const char* key : {"time", "makespan", "robot_robot_contacts", "robot_obstacle_contacts",
@@ -218,11 +210,11 @@ TEST(FleetRun, WritesSummaryTraceAndPaths) {
   EXPECT_EQ(jay["name"], "Jay");
   EXPECT_TRUE(jay["reached_goal"].get<bool>());
   EXPECT_GE(jay["replans"].get<int>(), 1);
-  const auto trace = splitLines(readFile(out + "/trace.csv"));
+  const auto trace = splitLines(readText(out + "/trace.csv"));
   ASSERT_GT(trace.size(), 100u);
   EXPECT_EQ(trace[0], "t,robot,x,y,vx,vy,mode");
   EXPECT_EQ(trace[1].rfind("0.0166666", 0), 0u) << trace[1];
-  const auto paths = nlohmann::json::parse(readFile(out + "/paths.json"));
+  const auto paths = nlohmann::json::parse(readText(out + "/paths.json"));
   EXPECT_GE(paths["robots"][0]["paths"].size(), 2u);
   EXPECT_EQ(paths["robots"][0]["paths"][0]["reason"], "initial");
   // a second run gives byte-identical files
@@ -232,7 +224,7 @@ TEST(FleetRun, WritesSummaryTraceAndPaths) {
                 .status,
             0);
   for (const char* file : {"/summary.json", "/trace.csv", "/paths.json"})
-    EXPECT_EQ(readFile(out + file), readFile(again + file)) << file;
+    EXPECT_EQ(readText(out + file), readText(again + file)) << file;
 }
 
 // --trace-every N: trace.csv keeps steps N, 2N, ... and the last; the summary is unchanged
@@ -243,15 +235,15 @@ TEST(FleetRun, TraceEveryKeepsEveryNthStepAndTheLast) {
   ASSERT_EQ(runFleet("run " + world + " --no-frames --out " + all).status, 0);
   const CliRun r = runFleet("run " + world + " --no-frames --trace-every 25 --out " + some);
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto every = splitLines(readFile(all + "/trace.csv"));
-  const auto kept = splitLines(readFile(some + "/trace.csv"));
+  const auto every = splitLines(readText(all + "/trace.csv"));
+  const auto kept = splitLines(readText(some + "/trace.csv"));
   ASSERT_GT(every.size(), 100u);
   const std::size_t steps = every.size() - 1;  // one robot
   std::vector<std::string> expected = {every[0]};
   for (std::size_t k = 1; k <= steps; ++k)
     if (k % 25 == 0 || k == steps) expected.push_back(every[k]);
   EXPECT_EQ(kept, expected);
-  EXPECT_EQ(readFile(all + "/summary.json"), readFile(some + "/summary.json"));
+  EXPECT_EQ(readText(all + "/summary.json"), readText(some + "/summary.json"));
   for (const char* bad : {"0", "-3", "two", "1.5", ""}) {
     const CliRun e = runFleet("run " + world + " --no-frames --trace-every '" + bad + "' --out " +
                               some + "_bad");
@@ -265,7 +257,7 @@ TEST(FleetRun, CoordinationJsonRecordsTheCollisionAndTheWait) {
   const CliRun r = runFleet(std::string("run ") +
                             FLEET_SOURCE_DIR "/worlds/crossing.yaml --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(readFile(out + "/coordination.json"));
+  const auto j = nlohmann::json::parse(readText(out + "/coordination.json"));
   ASSERT_EQ(j["collisions_if_nobody_waits"].size(), 1u);
   EXPECT_EQ(j["collisions_if_nobody_waits"][0]["kind"], "vertex");
   EXPECT_NEAR(j["collisions_if_nobody_waits"][0]["place"][0].get<double>(), 10.0, 0.5);
@@ -275,7 +267,7 @@ TEST(FleetRun, CoordinationJsonRecordsTheCollisionAndTheWait) {
   EXPECT_EQ(g["diagram"]["dimensions"], 2);
   EXPECT_TRUE(g["halted_steps"]["Jay"].empty());
   EXPECT_EQ(g["halted_steps"]["Stella"], nlohmann::json::parse("[9]"));
-  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(out + "/summary.json"));
   EXPECT_DOUBLE_EQ(summary["performance_index"].get<double>(),
                    g["performance_index"].get<double>());
 }
@@ -296,7 +288,7 @@ TEST(FleetRun, CheckFailsWithAReadableListAndJunit) {
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("makespan: expected <= 5, got 9"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("robots.Ana.replans: expected >= 1, got 0"), std::string::npos) << r.out;
-  const std::string xml = readFile(junit);
+  const std::string xml = readText(junit);
   EXPECT_NE(xml.find("<failure"), std::string::npos) << xml;
   EXPECT_NE(xml.find("too_strict"), std::string::npos);
 }
@@ -307,13 +299,13 @@ TEST(FleetRun, FramesAtTheRequestedSizeAndViewAreCounted) {
       runFleet(std::string("run ") +
                FLEET_SOURCE_DIR "/worlds/single_static.yaml --size 96x64 --view top --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(out + "/summary.json"));
   const int frames = summary["frames_written"].get<int>();
   EXPECT_GE(frames, 307);  // 10 per simulated second over 30.63 s, plus the final state
   const std::string last = out + "/frames/frame_" +
                            std::string(6 - std::to_string(frames - 1).size(), '0') +
                            std::to_string(frames - 1) + ".png";
-  const std::string png = readFile(last);
+  const std::string png = readText(last);
   ASSERT_GT(png.size(), 24u) << last;
   // PNG IHDR: width and height, big-endian, at bytes 16..23
   auto be32 = [&](std::size_t at) {
@@ -334,7 +326,7 @@ TEST(FleetRun, VideoSaysPlainlyWhenFfmpegIsMissing) {
                "env PATH=/nonexistent ");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("ffmpeg is not installed"), std::string::npos) << r.out;
-  EXPECT_EQ(readFile(out + "/run.mp4"), "");
+  EXPECT_EQ(readText(out + "/run.mp4"), "");
 }
 
 TEST(FleetRun, VideoIsAnMp4WhereFfmpegExists) {
@@ -344,7 +336,7 @@ TEST(FleetRun, VideoIsAnMp4WhereFfmpegExists) {
       runFleet(std::string("run ") +
                FLEET_SOURCE_DIR "/worlds/single_static.yaml --size 64x64 --video --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string mp4 = readFile(out + "/run.mp4");
+  const std::string mp4 = readText(out + "/run.mp4");
   ASSERT_GT(mp4.size(), 1000u);
   EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an ISO media file
 }
@@ -380,7 +372,7 @@ TEST(FleetRun, BadWorldIsRejectedBeforeAnythingRuns) {
                FLEET_SOURCE_DIR "/worlds/showcase.yaml /nonexistent.yaml --out " + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/nonexistent.yaml: cannot open"), std::string::npos) << r.err;
-  EXPECT_EQ(readFile(out + "/showcase/summary.json"), "");
+  EXPECT_EQ(readText(out + "/showcase/summary.json"), "");
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "fleet/core/output_schema.hpp"
 #include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
+#include "support/shipped_world.hpp"
 
 namespace fleet {
 namespace {
@@ -24,12 +25,12 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::runFleet;
 
-const std::string kWorlds = FLEET_SOURCE_DIR "/worlds/";
+using testing::kShippedWorlds;
 
 using testing::readText;
 
 // a fresh scratch directory of this process
-std::string scratch(const std::string& name) {
+std::string schemaScratch(const std::string& name) {
   const std::string dir =
       ::testing::TempDir() + "fleet_schema_" + name + "_" + std::to_string(getpid());
   fs::remove_all(dir);
@@ -60,8 +61,8 @@ std::vector<std::string> jsonFilesUnder(const std::string& dir) {
 
 TEST(OutputSchema, EveryJsonFileOfARunStartsWithSchemaVersion) {
   // two worlds into one --out: the per-world files and the shared manifest and timings
-  const std::string out = scratch("run");
-  const CliRun r = runFleet("run " + kWorlds + "three_robots.yaml " + kWorlds +
+  const std::string out = schemaScratch("run");
+  const CliRun r = runFleet("run " + kShippedWorlds + "three_robots.yaml " + kShippedWorlds +
                             "dead_end.yaml --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> files = jsonFilesUnder(out);
@@ -84,7 +85,7 @@ TEST(OutputSchema, EveryJsonFileOfARunStartsWithSchemaVersion) {
     expectSchemaVersionFirst(text, f);
   }
   // fleet check-schedule reads the schedule.json it wrote
-  const CliRun check = runFleet("check-schedule " + kWorlds + "three_robots.yaml " + out +
+  const CliRun check = runFleet("check-schedule " + kShippedWorlds + "three_robots.yaml " + out +
                                 "/three_robots/schedule.json");
   EXPECT_EQ(check.status, 0) << check.out << check.err;
 }
@@ -94,7 +95,7 @@ TEST(OutputSchema, PlanJsonStartsWithSchemaVersion) {
   for (const std::string& args :
        {"plan --map " + map + " --start 1,1 --goal 30,30 --json",
         "plan --map " + map + " --start 1,1 --goal 30,30 --block 10,10,12,12 --from 5,5 --json",
-        "plan " + kWorlds + "crossing.yaml --json"}) {
+        "plan " + kShippedWorlds + "crossing.yaml --json"}) {
     const CliRun r = runFleet(args);
     ASSERT_EQ(r.status, 0) << args << "\n" << r.err;
     EXPECT_EQ(r.out.rfind("{\"schema_version\":1,", 0), 0u) << r.out.substr(0, 80);
@@ -103,8 +104,8 @@ TEST(OutputSchema, PlanJsonStartsWithSchemaVersion) {
 }
 
 TEST(OutputSchema, SweepJsonFilesStartWithSchemaVersion) {
-  const std::string out = scratch("sweep");
-  const CliRun r = runFleet("sweep " + kWorlds +
+  const std::string out = schemaScratch("sweep");
+  const CliRun r = runFleet("sweep " + kShippedWorlds +
                             "crossing.yaml --param coordination.idle=1,2 --jobs 1 --no-plots "
                             "--out " +
                             out);
@@ -113,7 +114,7 @@ TEST(OutputSchema, SweepJsonFilesStartWithSchemaVersion) {
   EXPECT_EQ(jsonFilesUnder(out), expected);
   for (const std::string& f : expected) expectSchemaVersionFirst(readText(out + "/" + f), f);
   // sweep-merge writes them again
-  const std::string merged = scratch("merged");
+  const std::string merged = schemaScratch("merged");
   const CliRun m = runFleet("sweep-merge " + out + " --no-plots --out " + merged);
   ASSERT_EQ(m.status, 0) << m.err;
   EXPECT_EQ(jsonFilesUnder(merged), expected);

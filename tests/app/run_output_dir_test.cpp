@@ -10,6 +10,7 @@
 
 #include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
+#include "support/shipped_world.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::runFleet;
 
-const std::string kWorlds = FLEET_SOURCE_DIR "/worlds/";
+using testing::kShippedWorlds;
 
 using testing::readText;
 
@@ -77,10 +78,12 @@ std::set<std::string> manifestFiles(const nlohmann::json& m) {
 TEST(FleetRunOutputs, ASecondRunLeavesNothingOfTheFirst) {
   const std::string out = scratch("stale") + "/R";
   // the first run makes more frames (37 s) than the second (21 s)
-  const CliRun first = runFleet("run " + kWorlds + "single_dynamic.yaml --size 16x16 --out " + out);
+  const CliRun first =
+      runFleet("run " + kShippedWorlds + "single_dynamic.yaml --size 16x16 --out " + out);
   ASSERT_EQ(first.status, 0) << first.err;
   const std::size_t firstFrames = framesIn(out + "/frames");
-  const CliRun second = runFleet("run " + kWorlds + "crossing.yaml --size 16x16 --out " + out);
+  const CliRun second =
+      runFleet("run " + kShippedWorlds + "crossing.yaml --size 16x16 --out " + out);
   ASSERT_EQ(second.status, 0) << second.err;
   const auto summary = nlohmann::json::parse(readText(out + "/summary.json"));
   const int frames = summary["frames_written"].get<int>();
@@ -94,7 +97,8 @@ TEST(FleetRunOutputs, ASecondRunLeavesNothingOfTheFirst) {
   EXPECT_EQ(manifest["frames"][0]["count"], frames);
   EXPECT_EQ(manifest["worlds"][0]["name"], "crossing");
   // then --no-frames: no frames directory, no coordination.png left behind
-  const CliRun third = runFleet("run " + kWorlds + "single_static.yaml --no-frames --out " + out);
+  const CliRun third =
+      runFleet("run " + kShippedWorlds + "single_static.yaml --no-frames --out " + out);
   ASSERT_EQ(third.status, 0) << third.err;
   EXPECT_FALSE(fs::exists(out + "/frames"));
   EXPECT_FALSE(fs::exists(out + "/coordination.png"));
@@ -215,7 +219,7 @@ TEST(FleetRunOutputs, OutThatIsAFileFailsBeforeSimulating) {
 
 TEST(FleetRunOutputs, UnwritableOutAndJunitExitWith3) {
   const std::string dir = scratch("unwritable");
-  const std::string world = kWorlds + "single_static.yaml";
+  const std::string world = kShippedWorlds + "single_static.yaml";
   writeText(dir + "/blocker", "x");
   const CliRun under = runFleet("run " + world + " --no-frames --out " + dir + "/blocker/R");
   EXPECT_EQ(under.status, 3) << under.err;
@@ -241,29 +245,32 @@ TEST(FleetRunOutputs, UnwritableOutAndJunitExitWith3) {
 
 TEST(FleetRunOutputs, AHeldLockIsExit3AndTouchesNothing) {
   const std::string dir = scratch("lock");
-  const std::string world = kWorlds + "single_static.yaml";
+  const std::string world = kShippedWorlds + "single_static.yaml";
   ASSERT_EQ(runFleet("run " + world + " --no-frames --out " + dir + "/R").status, 0);
   const std::string before = readText(dir + "/R/summary.json");
   const int fd = ::open((dir + "/.R.lock").c_str(), O_RDWR);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
-  const CliRun r = runFleet("run " + kWorlds + "crossing.yaml --no-frames --out " + dir + "/R");
+  const CliRun r =
+      runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames --out " + dir + "/R");
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("another fleet run is writing"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
   ::close(fd);
   EXPECT_EQ(readText(dir + "/R/summary.json"), before);
   // released: the next run goes ahead
-  EXPECT_EQ(runFleet("run " + kWorlds + "crossing.yaml --no-frames --out " + dir + "/R").status, 0);
+  EXPECT_EQ(
+      runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames --out " + dir + "/R").status,
+      0);
 }
 
 TEST(FleetRunOutputs, ConcurrentRunsIntoOneOutNeverMix) {
   const std::string dir = scratch("concurrent");
   const std::string out = dir + "/R";
   // both at once, in the background; each either completes or is refused with exit 3
-  const std::string cmd = std::string(FLEET_BINARY) + " run " + kWorlds +
+  const std::string cmd = std::string(FLEET_BINARY) + " run " + kShippedWorlds +
                           "crossing.yaml --no-frames --out " + out + " >/dev/null 2>&1; echo $? >" +
-                          dir + "/a.rc & " + FLEET_BINARY + " run " + kWorlds +
+                          dir + "/a.rc & " + FLEET_BINARY + " run " + kShippedWorlds +
                           "three_robots.yaml --no-frames --out " + out +
                           " >/dev/null 2>&1; echo $? >" + dir + "/b.rc; wait";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -293,7 +300,7 @@ TEST(FleetRunOutputs, ConcurrentRunsIntoOneOutNeverMix) {
 TEST(FleetRunOutputs, AtRendersOneFrameAndTheOutputs) {
   const std::string dir = scratch("at");
   const CliRun r =
-      runFleet("run " + kWorlds + "crossing.yaml --at 9.5 --size 16x16 --out " + dir + "/R");
+      runFleet("run " + kShippedWorlds + "crossing.yaml --at 9.5 --size 16x16 --out " + dir + "/R");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(framesIn(dir + "/R/frames"), 1u);
   EXPECT_TRUE(fs::exists(dir + "/R/frames/frame_000000.png"));
@@ -306,11 +313,11 @@ TEST(FleetRunOutputs, AtRendersOneFrameAndTheOutputs) {
 TEST(FleetRunOutputs, FromToAndFpsChooseTheFrames) {
   const std::string dir = scratch("window");
   // crossing at 10 fps: frames at 5.0, 5.1, ..., 6.0 -> 11; at 20 fps -> 21
-  const CliRun ten =
-      runFleet("run " + kWorlds + "crossing.yaml --from 5 --to 6 --size 16x16 --out " + dir + "/A");
+  const CliRun ten = runFleet("run " + kShippedWorlds +
+                              "crossing.yaml --from 5 --to 6 --size 16x16 --out " + dir + "/A");
   ASSERT_EQ(ten.status, 0) << ten.err;
   EXPECT_EQ(framesIn(dir + "/A/frames"), 11u);
-  const CliRun twenty = runFleet("run " + kWorlds +
+  const CliRun twenty = runFleet("run " + kShippedWorlds +
                                  "crossing.yaml --from 5 --to 6 --fps 20 "
                                  "--size 16x16 --out " +
                                  dir + "/B");
@@ -318,7 +325,7 @@ TEST(FleetRunOutputs, FromToAndFpsChooseTheFrames) {
   EXPECT_EQ(framesIn(dir + "/B/frames"), 21u);
   // --fps alone: a whole run at 2 frames per second (21 s: 43 frames, the last at the end)
   const CliRun fps =
-      runFleet("run " + kWorlds + "crossing.yaml --fps 2 --size 16x16 --out " + dir + "/D");
+      runFleet("run " + kShippedWorlds + "crossing.yaml --fps 2 --size 16x16 --out " + dir + "/D");
   ASSERT_EQ(fps.status, 0) << fps.err;
   EXPECT_EQ(framesIn(dir + "/D/frames"), 43u);
   // the first frame of the window is the state at t = 5: the frame a whole run makes there
@@ -328,7 +335,7 @@ TEST(FleetRunOutputs, FromToAndFpsChooseTheFrames) {
 }
 
 TEST(FleetRunOutputs, FrameOptionsAreValidated) {
-  const std::string world = kWorlds + "crossing.yaml";
+  const std::string world = kShippedWorlds + "crossing.yaml";
   const std::string out = scratch("badframes") + "/R";
   const std::vector<std::pair<std::string, std::string>> cases = {{"--at x", "--at"},
                                                                   {"--at -1", "--at"},
@@ -350,7 +357,7 @@ TEST(FleetRunOutputs, FrameOptionsAreValidated) {
 
 TEST(FleetRunOutputs, ParamOverridesAWorldKeyAsSweepDoes) {
   const std::string dir = scratch("param");
-  const CliRun r = runFleet("run " + kWorlds +
+  const CliRun r = runFleet("run " + kShippedWorlds +
                             "crossing.yaml --no-frames --param sim.max_time=5 --param "
                             "robots.Jay.speed=2 --out " +
                             dir + "/R");
@@ -366,8 +373,8 @@ TEST(FleetRunOutputs, ParamOverridesAWorldKeyAsSweepDoes) {
            {"--param sim.dt=0.1,0.2", "--param sim.dt"},
            {"--param robots.Nobody.speed=1", "Nobody"},
            {"--param noequals", "--param noequals"}}) {
-    const CliRun bad =
-        runFleet("run " + kWorlds + "crossing.yaml --no-frames " + args + " --out " + dir + "/bad");
+    const CliRun bad = runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames " + args +
+                                " --out " + dir + "/bad");
     EXPECT_EQ(bad.status, 2) << args << ": " << bad.err;
     EXPECT_NE(bad.err.find(needle), std::string::npos) << args << ": " << bad.err;
   }
@@ -376,7 +383,7 @@ TEST(FleetRunOutputs, ParamOverridesAWorldKeyAsSweepDoes) {
 
 TEST(FleetRunOutputs, JunitTimeIsWallSecondsWithTheSimulatedTimeAsAProperty) {
   const std::string dir = scratch("junit");
-  const CliRun r = runFleet("run " + kWorlds + "crossing.yaml --no-frames --out " + dir +
+  const CliRun r = runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames --out " + dir +
                             "/R --junit " + dir + "/R/junit.xml");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string xml = readText(dir + "/R/junit.xml");
@@ -406,7 +413,8 @@ TEST(FleetPlan, JsonGivesMicrosForThePlanAndTheRepair) {
   EXPECT_GT(j["micros"].get<long long>(), 0);
   EXPECT_GE(j["replan"]["micros"].get<long long>(), 0);
   EXPECT_LT(j["replan"]["micros"].get<long long>(), j["micros"].get<long long>());
-  const auto w = nlohmann::json::parse(runFleet("plan " + kWorlds + "crossing.yaml --json").out);
+  const auto w =
+      nlohmann::json::parse(runFleet("plan " + kShippedWorlds + "crossing.yaml --json").out);
   ASSERT_EQ(w["robots"].size(), 2u);
   for (const auto& robot : w["robots"]) EXPECT_TRUE(robot.contains("micros")) << robot.dump();
 }

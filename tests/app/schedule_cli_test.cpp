@@ -12,24 +12,20 @@
 #include <string>
 
 #include "fleet/world/movingai.hpp"
+#include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
 
 namespace fleet {
 namespace {
 
+using testing::readText;
+
 using testing::CliRun;
 using testing::runFleet;
 
-const std::string kData = FLEET_TEST_DATA_DIR "/movingai/";
-const std::string kMap = kData + "random-32-32-10.map";
-const std::string kScen = kData + "random-32-32-10-random-1.scen";
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+const std::string kMovingAiData = FLEET_TEST_DATA_DIR "/movingai/";
+const std::string kMap = kMovingAiData + "random-32-32-10.map";
+const std::string kScen = kMovingAiData + "random-32-32-10-random-1.scen";
 
 std::string writeFile(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
@@ -59,10 +55,10 @@ TEST_F(ScheduleCli, RunOnAMovingAiInstanceWritesScheduleJson) {
   ASSERT_EQ(run_->status, 0) << run_->err;
   EXPECT_NE(run_->out.find("random-32-32-10-random-1_n5_o0: "), std::string::npos) << run_->out;
   EXPECT_NE(run_->out.find("schedule.json"), std::string::npos) << run_->out;
-  const auto summary = nlohmann::json::parse(readFile(out_ + "/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(out_ + "/summary.json"));
   EXPECT_EQ(summary["world"], "random-32-32-10-random-1_n5_o0");
   ASSERT_EQ(summary["robots"].size(), 5u);
-  const auto schedule = nlohmann::json::parse(readFile(schedulePath()));
+  const auto schedule = nlohmann::json::parse(readText(schedulePath()));
   ASSERT_EQ(schedule["robots"].size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {
     const auto& r = schedule["robots"][i];
@@ -82,7 +78,7 @@ TEST_F(ScheduleCli, RunOnAMovingAiInstanceWritesScheduleJson) {
 
 TEST_F(ScheduleCli, CheckScheduleAcceptsTheRunsSchedule) {
   ASSERT_EQ(run_->status, 0) << run_->err;
-  const auto summary = nlohmann::json::parse(readFile(out_ + "/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(out_ + "/summary.json"));
   const CliRun r = runFleet("check-schedule --map " + kMap + " " + schedulePath());
   char expected[96];
   std::snprintf(expected, sizeof expected, "valid: 5 robots, makespan %.2f s\n",
@@ -105,7 +101,7 @@ TEST_F(ScheduleCli, TheWorldKeyRunsTheSameInstance) {
       ::testing::TempDir() + "fleet_schedule_cli_world_" + std::to_string(getpid());
   const CliRun r = runFleet("run " + world + " --no-frames --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(readFile(out + "/schedule.json"), readFile(schedulePath()));
+  EXPECT_EQ(readText(out + "/schedule.json"), readText(schedulePath()));
   // checked against the world file, with its (default) safety margin
   const CliRun c = runFleet("check-schedule " + world + " " + out + "/schedule.json");
   EXPECT_EQ(c.status,
@@ -115,7 +111,7 @@ TEST_F(ScheduleCli, TheWorldKeyRunsTheSameInstance) {
 
 TEST_F(ScheduleCli, ATamperedScheduleExitsOneWithTheFirstViolation) {
   ASSERT_EQ(run_->status, 0) << run_->err;
-  auto schedule = nlohmann::json::parse(readFile(schedulePath()));
+  auto schedule = nlohmann::json::parse(readText(schedulePath()));
   // r1 follows r0's motion exactly: they collide at once where r0 starts
   auto collide = schedule;
   collide["robots"][1]["waypoints"] = collide["robots"][0]["waypoints"];
@@ -258,7 +254,7 @@ TEST(ScheduleCliErrors, RunArgumentsForAMovingAiInstance) {
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind(c.message, 0), 0u) << c.args << "\n" << r.err;
   }
-  EXPECT_EQ(readFile(out + "/summary.json"), "");
+  EXPECT_EQ(readText(out + "/summary.json"), "");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include "support/read_text.hpp"
 #include "support/run_fleet.hpp"
 
 #include <cstdio>
@@ -17,13 +18,10 @@
 namespace fleet {
 namespace {
 
+using testing::readText;
+
 using testing::CliRun;
 using testing::runFleet;
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::size_t lineCount(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -58,11 +56,11 @@ TEST_F(SweepCli, OneRowPerRunIdenticalForAnyJobCount) {
   ASSERT_EQ(one.status, 0) << one.err;
   const CliRun two = runFleet(sweep("j2", "--jobs 2"));
   ASSERT_EQ(two.status, 0) << two.err;
-  const std::string csv = readFile(dir_ + "/j1/results.csv");
+  const std::string csv = readText(dir_ + "/j1/results.csv");
   EXPECT_EQ(lineCount(csv), 1u + 6u);
-  EXPECT_EQ(csv, readFile(dir_ + "/j2/results.csv"));
-  EXPECT_EQ(readFile(dir_ + "/j1/best.json"), readFile(dir_ + "/j2/best.json"));
-  const auto best = nlohmann::json::parse(readFile(dir_ + "/j1/best.json"));
+  EXPECT_EQ(csv, readText(dir_ + "/j2/results.csv"));
+  EXPECT_EQ(readText(dir_ + "/j1/best.json"), readText(dir_ + "/j2/best.json"));
+  const auto best = nlohmann::json::parse(readText(dir_ + "/j1/best.json"));
   EXPECT_EQ(best["runs"], 6);
   const std::string bestWorld = dir_ + "/j1/" + best["worlds"][0]["world_file"].get<std::string>();
   const CliRun validate = runFleet("validate " + bestWorld);
@@ -77,21 +75,21 @@ TEST_F(SweepCli, ShardsMergedEqualTheWholeSweep) {
   const CliRun s2 = runFleet(sweep("s2", "--shard 2/2"));
   ASSERT_EQ(s1.status, 0) << s1.err;
   ASSERT_EQ(s2.status, 0) << s2.err;
-  EXPECT_EQ(lineCount(readFile(dir_ + "/s1/results.csv")), 1u + 3u);
+  EXPECT_EQ(lineCount(readText(dir_ + "/s1/results.csv")), 1u + 3u);
   const CliRun merged =
       runFleet("sweep-merge " + dir_ + "/s1 " + dir_ + "/s2 --out " + dir_ + "/merged");
   ASSERT_EQ(merged.status, 0) << merged.err;
   EXPECT_NE(merged.out.find("6 of 6 runs"), std::string::npos) << merged.out;
-  EXPECT_EQ(readFile(dir_ + "/merged/results.csv"), readFile(dir_ + "/all/results.csv"));
-  EXPECT_EQ(readFile(dir_ + "/merged/best.json"), readFile(dir_ + "/all/best.json"));
-  EXPECT_EQ(readFile(dir_ + "/merged/best_tiny.yaml"), readFile(dir_ + "/all/best_tiny.yaml"));
+  EXPECT_EQ(readText(dir_ + "/merged/results.csv"), readText(dir_ + "/all/results.csv"));
+  EXPECT_EQ(readText(dir_ + "/merged/best.json"), readText(dir_ + "/all/best.json"));
+  EXPECT_EQ(readText(dir_ + "/merged/best_tiny.yaml"), readText(dir_ + "/all/best_tiny.yaml"));
 }
 
 TEST_F(SweepCli, AKilledSweepResumesWithoutRedoingOrLosingRuns) {
   ASSERT_EQ(runFleet(sweep("whole")).status, 0);
   // "kill" a sweep: two complete rows and half a line were on disk
   ASSERT_EQ(runFleet(sweep("killed")).status, 0);
-  const std::string csv = readFile(dir_ + "/killed/results.csv");
+  const std::string csv = readText(dir_ + "/killed/results.csv");
   std::size_t cut = 0;
   for (int line = 0; line < 3; ++line) cut = csv.find('\n', cut) + 1;
   std::ofstream(dir_ + "/killed/results.csv", std::ios::trunc) << csv.substr(0, cut + 7);
@@ -100,8 +98,8 @@ TEST_F(SweepCli, AKilledSweepResumesWithoutRedoingOrLosingRuns) {
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("2 already done, 4 to run"), std::string::npos) << resumed.out;
   EXPECT_NE(resumed.out.find("dropped 1 incomplete"), std::string::npos) << resumed.out;
-  EXPECT_EQ(readFile(dir_ + "/killed/results.csv"), readFile(dir_ + "/whole/results.csv"));
-  EXPECT_EQ(readFile(dir_ + "/killed/best.json"), readFile(dir_ + "/whole/best.json"));
+  EXPECT_EQ(readText(dir_ + "/killed/results.csv"), readText(dir_ + "/whole/results.csv"));
+  EXPECT_EQ(readText(dir_ + "/killed/best.json"), readText(dir_ + "/whole/best.json"));
   // the same command once more runs nothing
   const CliRun again = runFleet(sweep("killed"));
   EXPECT_NE(again.out.find("6 already done, 0 to run"), std::string::npos) << again.out;
@@ -145,7 +143,7 @@ TEST_F(SweepCli, PerformanceIndexOverASweptWeightWarns) {
   const CliRun m = runFleet(base + "m --param coordination.idle=0,1 --no-plots");
   ASSERT_EQ(m.status, 0) << m.err;
   EXPECT_EQ(m.err, "");
-  EXPECT_NE(readFile(dir_ + "/m/best.json").find("\"metric\": \"makespan\""), std::string::npos);
+  EXPECT_NE(readText(dir_ + "/m/best.json").find("\"metric\": \"makespan\""), std::string::npos);
   const CliRun g =
       runFleet(base + "g --param weights.turn=0,1 --metric performance_index --no-plots");
   EXPECT_EQ(g.err, "");
@@ -172,7 +170,7 @@ TEST_F(SweepCli, AResumeAfterTheMapChangedRerunsTheWorld) {
   const std::string cmd =
       "sweep " + world + " --param weights.turn=0,1 --no-plots --out " + dir_ + "/";
   ASSERT_EQ(runFleet(cmd + "r").status, 0);
-  const std::string before = readFile(dir_ + "/r/results.csv");
+  const std::string before = readText(dir_ + "/r/results.csv");
   writeMap(true);
   const CliRun resumed = runFleet(cmd + "r");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
@@ -181,9 +179,9 @@ TEST_F(SweepCli, AResumeAfterTheMapChangedRerunsTheWorld) {
       << resumed.out;
   // exactly what a fresh sweep on the new map gives, no row of the old map left
   ASSERT_EQ(runFleet(cmd + "fresh").status, 0);
-  EXPECT_EQ(readFile(dir_ + "/r/results.csv"), readFile(dir_ + "/fresh/results.csv"));
-  EXPECT_NE(readFile(dir_ + "/r/results.csv"), before);
-  EXPECT_EQ(lineCount(readFile(dir_ + "/r/results.csv")), 1u + 2u);
+  EXPECT_EQ(readText(dir_ + "/r/results.csv"), readText(dir_ + "/fresh/results.csv"));
+  EXPECT_NE(readText(dir_ + "/r/results.csv"), before);
+  EXPECT_EQ(lineCount(readText(dir_ + "/r/results.csv")), 1u + 2u);
   // unchanged since: nothing to redo
   const CliRun again = runFleet(cmd + "r");
   EXPECT_NE(again.out.find("2 already done, 0 to run"), std::string::npos) << again.out;
@@ -219,7 +217,7 @@ TEST_F(SweepCli, WorldNamesThatCollideAsFileNamesExit2) {
 
 TEST_F(SweepCli, MergeOfACorruptResultsFileIsALocatedError) {
   ASSERT_EQ(runFleet(sweep("s1", "--shard 1/2 --no-plots")).status, 0);
-  std::string csv = readFile(dir_ + "/s1/results.csv");
+  std::string csv = readText(dir_ + "/s1/results.csv");
   // line 3 overwritten by bytes of a binary file
   const std::size_t line3 = csv.find('\n', csv.find('\n') + 1) + 1;
   const std::size_t end = csv.find('\n', line3);

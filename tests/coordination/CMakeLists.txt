@@ -1,11 +1,6 @@
-fleet_test(collision_test SOURCES track_test.cpp collision_check_test.cpp DEPS fleet::coordination)
-fleet_test(diagram_test SOURCES diagram_test.cpp DEPS fleet::coordination)
-fleet_test(prioritised_test SOURCES prioritised_test.cpp DEPS fleet::coordination)
-fleet_test(team_test SOURCES team_coordination_test.cpp DEPS fleet::coordination)
-fleet_test(deadlock_parking_test SOURCES deadlock_parking_test.cpp DEPS fleet::coordination)
-fleet_test(spacetime_planner_test SOURCES spacetime_planner_test.cpp DEPS fleet::coordination)
-fleet_test(grid_fallback_test SOURCES grid_fallback_test.cpp DEPS fleet::coordination)
-fleet_test(schedule_check_test SOURCES schedule_check_test.cpp DEPS fleet::coordination)
-fleet_test(local_round_test SOURCES local_round_test.cpp DEPS fleet::coordination)
-fleet_test(move_cost_test SOURCES move_cost_test.cpp DEPS fleet::coordination)
-fleet_test(timed_path_test SOURCES timed_path_test.cpp DEPS fleet::coordination)
+fleet_test(coordination_test
+  SOURCES track_test.cpp collision_check_test.cpp diagram_test.cpp prioritised_test.cpp
+          team_coordination_test.cpp deadlock_parking_test.cpp spacetime_planner_test.cpp
+          grid_fallback_test.cpp schedule_check_test.cpp local_round_test.cpp
+          move_cost_test.cpp timed_path_test.cpp
+  DEPS fleet::coordination)

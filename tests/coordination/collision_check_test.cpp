@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -15,7 +16,6 @@ namespace {
 
 using Kind = CollisionFinding::Kind;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const double kSqrt2 = std::sqrt(2.0);
 
 std::vector<Vec2> line(Vec2 from, Vec2 step, int cells) {
   std::vector<Vec2> pts;
@@ -25,10 +25,10 @@ std::vector<Vec2> line(Vec2 from, Vec2 step, int cells) {
 
 // The report's crossing: Jay (0,0)->(20,20), Stella (20,0)->(0,20), both at sqrt(2) cells/s.
 RobotTrack jay() {
-  return makeTrack(0, line({0, 0}, {1, 1}, 20), kSqrt2, 0.8);
+  return makeTrack(0, line({0, 0}, {1, 1}, 20), std::numbers::sqrt2, 0.8);
 }
 RobotTrack stella() {
-  return makeTrack(1, line({20, 0}, {-1, 1}, 20), kSqrt2, 0.8);
+  return makeTrack(1, line({20, 0}, {-1, 1}, 20), std::numbers::sqrt2, 0.8);
 }
 
 TEST(CollisionCheck, ReportCrossingIsAVertexCollisionAtTheCentreAroundTenSeconds) {

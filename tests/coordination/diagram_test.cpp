@@ -11,6 +11,7 @@
 
 #include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/planning/dstar.hpp"
+#include "support/coordination_weights.hpp"
 #include "support/random_tracks.hpp"
 
 namespace fleet {
@@ -19,16 +20,7 @@ namespace {
 using State = CoordinationDiagram::State;
 using testing::randomCrossingPath;
 
-CoordinationSpec weights(double obstacle, double distance, double idle, double giveway,
-                         double margin = 0.1) {
-  CoordinationSpec w;
-  w.obstacle = obstacle;
-  w.distance = distance;
-  w.idle = idle;
-  w.giveway = giveway;
-  w.safetyMargin = margin;
-  return w;
-}
+using testing::weights;
 
 // waypoints on every cell of the straight (or diagonal) segment a -> b
 std::vector<Vec2> line(int ax, int ay, int bx, int by) {

@@ -51,27 +51,27 @@ bool isFree(const Grid<std::uint8_t>& g, int x, int y) {
 // footprints (squares of side size, margin between them) overlap strictly, no footprint
 // overlaps a blocked cell, each robot moves at its speed or halts, starts where it stands and
 // ends on its goal.
-testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
-                                      const std::vector<FallbackRobot>& robots, double margin,
-                                      double startTime, const FallbackPlan& plan) {
-  if (!plan.found) return testing::AssertionFailure() << "not found: " << plan.reason;
+::testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
+                                        const std::vector<FallbackRobot>& robots, double margin,
+                                        double startTime, const FallbackPlan& plan) {
+  if (!plan.found) return ::testing::AssertionFailure() << "not found: " << plan.reason;
   const std::size_t n = robots.size();
-  if (plan.paths.size() != n) return testing::AssertionFailure() << "path count";
+  if (plan.paths.size() != n) return ::testing::AssertionFailure() << "path count";
   double end = startTime;
   for (std::size_t i = 0; i < n; ++i) {
     const TimedPath& p = plan.paths[i];
     const FallbackRobot& r = robots[i];
     if (p.points.empty() || p.robot != r.robot)
-      return testing::AssertionFailure() << "robot " << r.robot << ": no path";
+      return ::testing::AssertionFailure() << "robot " << r.robot << ": no path";
     if (p.points.front().time != startTime || (p.points.front().position - r.position).norm() > 0)
-      return testing::AssertionFailure() << "robot " << r.robot << ": wrong start";
+      return ::testing::AssertionFailure() << "robot " << r.robot << ": wrong start";
     if ((p.points.back().position - centreOf(r.goal)).norm() > 1e-9)
-      return testing::AssertionFailure() << "robot " << r.robot << ": does not end on its goal";
+      return ::testing::AssertionFailure() << "robot " << r.robot << ": does not end on its goal";
     for (std::size_t k = 1; k < p.points.size(); ++k) {
       const double dt = p.points[k].time - p.points[k - 1].time;
       const double len = (p.points[k].position - p.points[k - 1].position).norm();
       if (dt < 0 || (len > 1e-9 && (dt <= 0 || std::abs(len / dt - r.speed) > 1e-6 * r.speed)))
-        return testing::AssertionFailure()
+        return ::testing::AssertionFailure()
                << "robot " << r.robot << ": segment " << k << " not at its speed or halted";
     }
     // compressed: no two pieces in a row with one velocity, no trailing halt
@@ -81,11 +81,11 @@ testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
       const Vec2 v1 = (p.points[k].position - p.points[k - 1].position) /
                       (p.points[k].time - p.points[k - 1].time);
       if ((v0 - v1).norm() < 1e-9)
-        return testing::AssertionFailure()
+        return ::testing::AssertionFailure()
                << "robot " << r.robot << ": waypoint " << k - 1 << " splits one motion in two";
     }
     if (p.points.size() >= 2 && p.points.back().position == p.points[p.points.size() - 2].position)
-      return testing::AssertionFailure() << "robot " << r.robot << ": ends with a halt";
+      return ::testing::AssertionFailure() << "robot " << r.robot << ": ends with a halt";
     end = std::max(end, p.endTime());
   }
   const double dt = (plan.stepSeconds > 0 ? plan.stepSeconds : 1.0) / 50.0;
@@ -98,7 +98,7 @@ testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
       const FallbackRobot& r = robots[i];
       pos[i] = plan.paths[i].at(t);
       if (k > 0 && (pos[i] - prev[i]).norm() > r.speed * dt * (1 + 1e-6) + 1e-9)
-        return testing::AssertionFailure() << "robot " << r.robot << " too fast at t=" << t;
+        return ::testing::AssertionFailure() << "robot " << r.robot << " too fast at t=" << t;
       const double reach = 0.5 * (r.size + 1.0);
       const int cx = static_cast<int>(std::lround(pos[i].x()));
       const int cy = static_cast<int>(std::lround(pos[i].y()));
@@ -106,8 +106,8 @@ testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
         for (int y = cy - 1; y <= cy + 1; ++y)
           if (!isFree(blocked, x, y) && std::abs(pos[i].x() - x) < reach &&
               std::abs(pos[i].y() - y) < reach)
-            return testing::AssertionFailure() << "robot " << r.robot << " touches blocked cell ("
-                                               << x << ", " << y << ") at t=" << t;
+            return ::testing::AssertionFailure() << "robot " << r.robot << " touches blocked cell ("
+                                                 << x << ", " << y << ") at t=" << t;
     }
     for (std::size_t i = 0; i < n; ++i) byX[i] = i;
     std::sort(byX.begin(), byX.end(),
@@ -117,12 +117,12 @@ testing::AssertionResult sampledValid(const Grid<std::uint8_t>& blocked,
         const std::size_t a = byX[u], b = byX[w];
         const double h = 0.5 * (robots[a].size + robots[b].size) + margin;
         if (std::abs(pos[a].x() - pos[b].x()) < h && std::abs(pos[a].y() - pos[b].y()) < h)
-          return testing::AssertionFailure() << "robots " << robots[a].robot << " and "
-                                             << robots[b].robot << " overlap at t=" << t;
+          return ::testing::AssertionFailure() << "robots " << robots[a].robot << " and "
+                                               << robots[b].robot << " overlap at t=" << t;
       }
     prev = pos;
   }
-  return testing::AssertionSuccess();
+  return ::testing::AssertionSuccess();
 }
 
 // Brute force over joint configurations in the same step model: each robot stays or moves

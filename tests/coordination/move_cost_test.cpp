@@ -2,20 +2,14 @@
 // and the order they are added in.
 
 #include "fleet/coordination/move_cost.hpp"
+#include "support/coordination_weights.hpp"
 
 #include <gtest/gtest.h>
 
 namespace fleet {
 namespace {
 
-CoordinationSpec weights(double obstacle, double distance, double idle, double giveway) {
-  CoordinationSpec w;
-  w.obstacle = obstacle;
-  w.distance = distance;
-  w.idle = idle;
-  w.giveway = giveway;
-  return w;
-}
+using testing::weights;
 
 TEST(MoveCost, EachTermCarriesItsWeight) {
   const CoordinationSpec w = weights(5.0, 2.0, 3.0, 7.0);

@@ -12,6 +12,7 @@
 #include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/coordination/group_coordination.hpp"
 #include "fleet/coordination/schedule_cost.hpp"
+#include "support/coordination_weights.hpp"
 #include "support/random_tracks.hpp"
 
 namespace fleet {
@@ -19,15 +20,7 @@ namespace {
 
 using testing::randomCrossingPath;
 
-CoordinationSpec weights(double obstacle, double distance, double idle, double giveway) {
-  CoordinationSpec w;
-  w.obstacle = obstacle;
-  w.distance = distance;
-  w.idle = idle;
-  w.giveway = giveway;
-  w.safetyMargin = 0.1;
-  return w;
-}
+using testing::weights;
 
 using testing::straightLine;
 

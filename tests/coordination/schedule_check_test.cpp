@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <vector>
@@ -13,8 +14,7 @@
 namespace fleet {
 namespace {
 
-using Kind = ScheduleViolation::Kind;
-const double kSqrt2 = std::sqrt(2.0);
+using ViolationKind = ScheduleViolation::Kind;
 
 // a robot's schedule from (x, y, t) triples
 TimedPath path(int robot, std::vector<std::array<double, 3>> points, double size = 0.8) {
@@ -35,7 +35,7 @@ TEST(ScheduleCheck, SwapIsACollisionWhereTheGrownFootprintsFirstMeet) {
                                       path(1, {{1, 0, 0}, {0, 0, 1}})};
   const auto v = checkSchedule(emptyGrid(3, 1), robots, 0.1);
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->kind, Kind::Collision);
+  EXPECT_EQ(v->kind, ViolationKind::Collision);
   EXPECT_EQ(v->robotA, 0);
   EXPECT_EQ(v->robotB, 1);
   EXPECT_NEAR(v->time, 0.05, 1e-12);
@@ -50,7 +50,7 @@ TEST(ScheduleCheck, VertexMeetingIsACollisionBeforeBothReachTheCell) {
                                       path(1, {{1, 0, 0}, {1, 1, 1}})};
   const auto v = checkSchedule(emptyGrid(2, 2), robots, 0.1);
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->kind, Kind::Collision);
+  EXPECT_EQ(v->kind, ViolationKind::Collision);
   EXPECT_NEAR(v->time, 0.1, 1e-12);
   // and with the second robot a second late they never meet... except that the first one
   // stays on (1,1) for good, so the second still collides when it arrives
@@ -64,28 +64,29 @@ TEST(ScheduleCheck, VertexMeetingIsACollisionBeforeBothReachTheCell) {
 TEST(ScheduleCheck, DiagonalMovePastARobotOnAnOrthogonalNeighbourCollides) {
   // (0,0) -> (1,1) at sqrt 2 cells/s... over sqrt 2 s, while the other stands on (1,0):
   // d = (tau - 1, tau), |d| < 0.9 on both axes for tau in (0.1, 0.9)
-  const std::vector<TimedPath> robots{path(0, {{0, 0, 0}, {1, 1, kSqrt2}}), path(1, {{1, 0, 0}})};
+  const std::vector<TimedPath> robots{path(0, {{0, 0, 0}, {1, 1, std::numbers::sqrt2}}),
+                                      path(1, {{1, 0, 0}})};
   const auto v = checkSchedule(emptyGrid(2, 2), robots, 0.1);
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->kind, Kind::Collision);
-  EXPECT_NEAR(v->time, 0.1 * kSqrt2, 1e-12);
+  EXPECT_EQ(v->kind, ViolationKind::Collision);
+  EXPECT_NEAR(v->time, 0.1 * std::numbers::sqrt2, 1e-12);
   // the footprints of side 0.8 overlap even without a margin (tau in (0.2, 0.8))
   const auto w = checkSchedule(emptyGrid(2, 2), robots, 0.0);
   ASSERT_TRUE(w);
-  EXPECT_NEAR(w->time, 0.2 * kSqrt2, 1e-12);
+  EXPECT_NEAR(w->time, 0.2 * std::numbers::sqrt2, 1e-12);
 }
 
 TEST(ScheduleCheck, CornerCutThroughABlockedCellIsReported) {
   Grid<std::uint8_t> grid = emptyGrid(2, 2);
   grid.at(1, 0) = 1;
-  const std::vector<TimedPath> robots{path(0, {{0, 0, 0}, {1, 1, kSqrt2}})};
+  const std::vector<TimedPath> robots{path(0, {{0, 0, 0}, {1, 1, std::numbers::sqrt2}})};
   // footprint half 0.4 against the cell's half 0.5: tau in (0.1, 0.9)
   const auto v = checkSchedule(grid, robots, 0.1);
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->kind, Kind::Blocked);
+  EXPECT_EQ(v->kind, ViolationKind::Blocked);
   EXPECT_EQ(v->robotA, 0);
   EXPECT_EQ(v->cell, (Cell{1, 0}));
-  EXPECT_NEAR(v->time, 0.1 * kSqrt2, 1e-12);
+  EXPECT_NEAR(v->time, 0.1 * std::numbers::sqrt2, 1e-12);
   EXPECT_NEAR(v->place.x(), 0.1, 1e-12);
   // along the free edges instead, the footprint never overlaps the cell
   const std::vector<TimedPath> around{path(0, {{0, 0, 0}, {0, 1, 1}, {1, 1, 2}})};
@@ -97,18 +98,18 @@ TEST(ScheduleCheck, StandingOnABlockedCellOrOutsideTheGrid) {
   grid.at(2, 2) = 1;
   const auto v = checkSchedule(grid, {path(0, {{2, 2, 3}})}, 0.1);
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->kind, Kind::Blocked);
+  EXPECT_EQ(v->kind, ViolationKind::Blocked);
   EXPECT_EQ(v->time, 0.0);  // it stands there from t = 0
   // leaving through the east border: x + 0.4 > 3.5 from x = 3.1 on
   const auto w = checkSchedule(grid, {path(0, {{3, 0, 0}, {4, 0, 1}})}, 0.1);
   ASSERT_TRUE(w);
-  EXPECT_EQ(w->kind, Kind::Outside);
+  EXPECT_EQ(w->kind, ViolationKind::Outside);
   EXPECT_NEAR(w->time, 0.1, 1e-12);
   EXPECT_NEAR(w->place.x(), 3.1, 1e-12);
   // a robot bigger than the grid is outside at once
   const auto big = checkSchedule(grid, {path(0, {{1.5, 1.5, 0}}, 5.0)}, 0.1);
   ASSERT_TRUE(big);
-  EXPECT_EQ(big->kind, Kind::Outside);
+  EXPECT_EQ(big->kind, ViolationKind::Outside);
   EXPECT_EQ(big->time, 0.0);
 }
 
@@ -136,14 +137,14 @@ TEST(ScheduleCheck, TheEarliestOfSeveralViolationsIsChosen) {
   {
     const auto v = checkSchedule(grid, {intoBlock, walker, stander, leaver}, 0.1);
     ASSERT_TRUE(v);
-    EXPECT_EQ(v->kind, Kind::Outside);
+    EXPECT_EQ(v->kind, ViolationKind::Outside);
     EXPECT_EQ(v->robotA, 3);
     EXPECT_NEAR(v->time, 0.1, 1e-12);
   }
   {
     const auto v = checkSchedule(grid, {walker, stander, intoBlock}, 0.1);
     ASSERT_TRUE(v);
-    EXPECT_EQ(v->kind, Kind::Blocked);
+    EXPECT_EQ(v->kind, ViolationKind::Blocked);
     EXPECT_EQ(v->robotA, 0);
     EXPECT_EQ(v->cell, (Cell{5, 5}));
     EXPECT_NEAR(v->time, 2.1, 1e-12);
@@ -151,7 +152,7 @@ TEST(ScheduleCheck, TheEarliestOfSeveralViolationsIsChosen) {
   {
     const auto v = checkSchedule(grid, {walker, stander}, 0.1);
     ASSERT_TRUE(v);
-    EXPECT_EQ(v->kind, Kind::Collision);
+    EXPECT_EQ(v->kind, ViolationKind::Collision);
     EXPECT_EQ(v->robotA, 1);
     EXPECT_EQ(v->robotB, 2);
     EXPECT_NEAR(v->time, 3.1, 1e-12);
@@ -259,8 +260,8 @@ TEST(ScheduleCheck, AgreesWithABruteForceSamplerOnRandomSchedules) {
     if (sampled && exact->time < *sampled - kStep) {
       ++short_;
       std::printf("trial %d: %s at %.6f s, first sample at %.3f s\n", trial,
-                  exact->kind == Kind::Collision ? "collision" : "map violation", exact->time,
-                  *sampled);
+                  exact->kind == ViolationKind::Collision ? "collision" : "map violation",
+                  exact->time, *sampled);
     }
   }
   // the generator makes both kinds of schedule

@@ -14,7 +14,7 @@
 namespace fleet {
 namespace {
 
-constexpr double kMargin = 0.1;
+constexpr double kSafetyMargin = 0.1;
 
 std::shared_ptr<const CostToGo> modelOf(const Grid<std::uint8_t>& blocked, Cell goal,
                                         GridWeights weights = {}) {
@@ -44,7 +44,7 @@ TimedPath line(int robot, std::vector<std::pair<Vec2, double>> points) {
 
 SpaceTimePlan plan(const CostToGo& model, Cell start, const std::vector<TimedPath>& fixed, int w,
                    int h, double startTime = 0.0) {
-  ReservationTable table(w, h, kMargin, 0.8, 0.0);
+  ReservationTable table(w, h, kSafetyMargin, 0.8, 0.0);
   for (const TimedPath& f : fixed) table.add(f);
   SpaceTimeQuery q;
   q.robot = 99;
@@ -82,7 +82,7 @@ TEST(SpaceTimePlanner, StepsIntoThePocketToLetAHeadOnRobotPass) {
   bool usedPocket = false;
   for (const TimedPoint& q : p.path.points) usedPocket = usedPocket || q.position == Vec2(5, 2);
   EXPECT_TRUE(usedPocket);
-  EXPECT_TRUE(sampledClear(p.path, fixed, kMargin, p.path.endTime() + 5));
+  EXPECT_TRUE(sampledClear(p.path, fixed, kSafetyMargin, p.path.endTime() + 5));
   // without the pocket there is no way past
   blocked.at(5, 2) = 1;
   const auto closed = modelOf(blocked, {10, 1});
@@ -106,7 +106,7 @@ TEST(SpaceTimePlanner, ARobotParkedForGoodInAOneCellCorridorBlocksTheWay) {
   const SpaceTimePlan q = plan(*open, {0, 0}, leaves, 5, 2);
   ASSERT_TRUE(q.found);
   EXPECT_GT(q.path.haltedSeconds(), 0.0);  // it waits for the other to step aside
-  EXPECT_TRUE(sampledClear(q.path, leaves, kMargin, q.path.endTime() + 5));
+  EXPECT_TRUE(sampledClear(q.path, leaves, kSafetyMargin, q.path.endTime() + 5));
 }
 
 // brute force: Dijkstra over (cell, time index) on a time grid of dt, departures only at grid
@@ -119,7 +119,7 @@ double bruteForceArrival(const Grid<std::uint8_t>& blocked, Cell start, Cell goa
     for (double t = t0; t <= t1 + 1e-12; t += 0.01)
       for (const TimedPath& f : fixed) {
         const Vec2 b = f.at(t);
-        const double hh = 0.8 + kMargin - 1e-6;
+        const double hh = 0.8 + kSafetyMargin - 1e-6;
         if (std::abs(c.x - b.x()) < hh && std::abs(c.y - b.y()) < hh) return false;
       }
     return true;
@@ -129,7 +129,7 @@ double bruteForceArrival(const Grid<std::uint8_t>& blocked, Cell start, Cell goa
       const Vec2 p = centreOf(a) + (centreOf(b) - centreOf(a)) * (s / d);
       for (const TimedPath& f : fixed) {
         const Vec2 o = f.at(t0 + s);
-        const double hh = 0.8 + kMargin - 1e-6;
+        const double hh = 0.8 + kSafetyMargin - 1e-6;
         if (std::abs(p.x() - o.x()) < hh && std::abs(p.y() - o.y()) < hh) return false;
       }
     }
@@ -212,7 +212,8 @@ TEST(SpaceTimePlanner, MatchesABruteForceSearchOnRandomSmallInstances) {
       continue;
     }
     ++compared;
-    EXPECT_TRUE(sampledClear(p.path, {other}, kMargin, p.path.endTime() + 8)) << "trial " << trial;
+    EXPECT_TRUE(sampledClear(p.path, {other}, kSafetyMargin, p.path.endTime() + 8))
+        << "trial " << trial;
     // SIPP departs at any instant, the brute force only on a 0.05 s grid
     EXPECT_LE(p.path.endTime(), brute + 1e-6) << "trial " << trial;
     EXPECT_LE(brute - p.path.endTime(), 0.05 * 12) << "trial " << trial;

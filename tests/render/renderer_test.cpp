@@ -93,7 +93,7 @@ std::string describe(const std::uint8_t* p) {
          ")";
 }
 
-std::filesystem::path scratchDir() {
+std::filesystem::path rendererScratchDir() {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("fleet_renderer_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -426,7 +426,7 @@ TEST(RendererChild, DISABLED_WriteFixedScene) {
 // process (this test binary in child mode).
 TEST(Renderer, SameFramesWithOneAndTwoLlvmpipeThreads) {
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
-  const auto dir = scratchDir();
+  const auto dir = rendererScratchDir();
   std::array<std::string, 2> frames;
   for (int threads : {1, 2}) {
     const auto png = dir / ("lp_threads_" + std::to_string(threads) + ".png");

@@ -157,7 +157,7 @@ TEST(Hud, EmptyLinesDrawNothing) {
   const TextPainter text;
   const Image blank = Image::filled(100, 100, 10, 20, 30);
   Image image = blank;
-  drawHud(image, {}, text);
+  drawHud(image, std::vector<std::string>{}, text);
   EXPECT_EQ(image.rgba, blank.rgba);
 }
 

@@ -1,16 +1,7 @@
-fleet_test(expectations_test SOURCES expectations_test.cpp DEPS fleet::sim)
-fleet_test(simulation_test SOURCES simulation_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(team_planning_test SOURCES team_planning_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(schedule_recorder_test SOURCES schedule_recorder_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(run_outputs_test SOURCES run_outputs_test.cpp DEPS fleet::sim fleet::world nlohmann_json::nlohmann_json)
-fleet_test(substep_test SOURCES substep_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(trapped_test SOURCES trapped_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(step_memory_test SOURCES step_memory_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(coordination_round_test SOURCES coordination_round_test.cpp DEPS fleet::sim fleet::world nlohmann_json::nlohmann_json)
-fleet_test(footprint_planning_test SOURCES footprint_planning_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(shared_answers_test SOURCES shared_answers_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(belief_overlay_test SOURCES belief_overlay_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(run_world_test SOURCES run_world_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(agent_test SOURCES agent_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(own_robot_test SOURCES own_robot_test.cpp DEPS fleet::sim fleet::world)
-fleet_test(team_view_test SOURCES team_view_test.cpp DEPS fleet::sim)
+fleet_test(sim_test
+  SOURCES expectations_test.cpp simulation_test.cpp team_planning_test.cpp
+          schedule_recorder_test.cpp run_outputs_test.cpp substep_test.cpp trapped_test.cpp
+          step_memory_test.cpp coordination_round_test.cpp footprint_planning_test.cpp
+          shared_answers_test.cpp belief_overlay_test.cpp run_world_test.cpp agent_test.cpp
+          own_robot_test.cpp team_view_test.cpp
+  DEPS fleet::sim fleet::world nlohmann_json::nlohmann_json)

@@ -10,13 +10,12 @@
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/shipped_world.hpp"
 
 namespace fleet {
 namespace {
 
-WorldSpec scenario(const std::string& name) {
-  return loadWorld(std::string(FLEET_SOURCE_DIR) + "/worlds/" + name + ".yaml");
-}
+using testing::shippedWorld;
 
 const RobotSummary& robotNamed(const RunSummary& s, const std::string& name) {
   for (const RobotSummary& r : s.robots)
@@ -29,7 +28,7 @@ bool lists(const std::vector<std::string>& names, const std::string& name) {
 }
 
 TEST(CoordinationRounds, SingleDynamicRecordsTheStartAndEveryRepairAfterTheDrop) {
-  Simulation sim(scenario("single_dynamic"));
+  Simulation sim(shippedWorld("single_dynamic"));
   const RunSummary& s = sim.run();
   ASSERT_EQ(s.status, "ok");
   const auto& rounds = sim.rounds();
@@ -111,7 +110,7 @@ TEST(CoordinationRounds, AHaltAfterADropIsExplainedByTheRoundThatPlannedIt) {
 }
 
 TEST(CoordinationRounds, ThreeRobotsWaitOnlyForThoseThatPassFirst) {
-  Simulation sim(scenario("three_robots"));
+  Simulation sim(shippedWorld("three_robots"));
   const RunSummary& s = sim.run();
   ASSERT_EQ(s.status, "ok");
   const CoordinationRound& start = sim.rounds().front();
@@ -137,7 +136,7 @@ TEST(CoordinationRounds, ThreeRobotsWaitOnlyForThoseThatPassFirst) {
 }
 
 TEST(CoordinationRounds, CrossingPlacesTheCollisionAtTheCentreAtTenSeconds) {
-  Simulation sim(scenario("crossing"));
+  Simulation sim(shippedWorld("crossing"));
   ASSERT_EQ(sim.rounds().size(), 1u);
   const auto& c = sim.rounds()[0].collisions;
   ASSERT_EQ(c.size(), 1u);
@@ -165,7 +164,7 @@ TEST(CoordinationRounds, CrossingPlacesTheCollisionAtTheCentreAtTenSeconds) {
 }
 
 TEST(CoordinationRounds, DeadlockedGroupsAreReportedNotFound) {
-  Simulation sim(scenario("dead_end"));
+  Simulation sim(shippedWorld("dead_end"));
   const RunSummary& s = sim.run();
   ASSERT_EQ(s.status, "deadlock");
   ASSERT_EQ(s.groups.size(), 1u);
@@ -178,7 +177,7 @@ TEST(CoordinationRounds, DeadlockedGroupsAreReportedNotFound) {
 }
 
 TEST(CoordinationRounds, AVelocityOnlyDeadlockIsAGroupWithoutAPlanToo) {
-  WorldSpec world = scenario("dead_end");
+  WorldSpec world = shippedWorld("dead_end");
   world.coordination.strategy = CoordinationSpec::Strategy::VelocityOnly;
   Simulation sim(world);
   const RunSummary& s = sim.run();
@@ -190,7 +189,7 @@ TEST(CoordinationRounds, AVelocityOnlyDeadlockIsAGroupWithoutAPlanToo) {
 }
 
 TEST(CoordinationRounds, DetoursAreCountedWhereARobotStepsAside) {
-  Simulation pocket(scenario("pocket"));
+  Simulation pocket(shippedWorld("pocket"));
   const RunSummary& p = pocket.run();
   ASSERT_EQ(p.status, "ok");
   // one of them steps into the pocket at (7, 2), which is on neither D* path
@@ -199,7 +198,7 @@ TEST(CoordinationRounds, DetoursAreCountedWhereARobotStepsAside) {
   const auto json = nlohmann::json::parse(summaryJson(p));
   EXPECT_EQ(json["robots"][0]["detours"].get<int>() + json["robots"][1]["detours"].get<int>(),
             detours);
-  Simulation crossing(scenario("crossing"));
+  Simulation crossing(shippedWorld("crossing"));
   for (const RobotSummary& r : crossing.run().robots) EXPECT_EQ(r.detours, 0) << r.name;
 }
 

@@ -27,6 +27,7 @@
 #include "fleet/world/world_loader.hpp"
 
 #include "support/read_text.hpp"
+#include "support/shipped_world.hpp"
 
 namespace fleet {
 namespace {
@@ -221,10 +222,7 @@ TEST(TraceCsv, WriteErrorsAreReportedByClose) {
 
 // ---- the JSON outputs: schema_version first, every key documented in docs/outputs.md ----
 
-WorldSpec shippedWorld(const std::string& name) {
-  const std::string path = FLEET_SOURCE_DIR "/worlds/" + name + ".yaml";
-  return parseWorld(readText(path), path);
-}
+using testing::shippedWorld;
 
 // a drop traps Ana where she stands (a `trapped` round), Ben arrives
 WorldSpec trappingWorld() {

@@ -8,18 +8,17 @@
 
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/shipped_world.hpp"
 
 namespace fleet {
 namespace {
 
-WorldSpec scenario(const std::string& name) {
-  return loadWorld(std::string(FLEET_SOURCE_DIR "/worlds/") + name + ".yaml");
-}
+using testing::shippedWorld;
 
 TEST(Simulation, ReportScenariosArriveWithoutContacts) {
   for (const char* name : {"showcase", "single_static", "single_dynamic"}) {
     SCOPED_TRACE(name);
-    const WorldSpec world = scenario(name);
+    const WorldSpec world = shippedWorld(name);
     Simulation sim(world);
     const RunSummary& s = sim.run();
     EXPECT_EQ(s.status, "ok");
@@ -35,7 +34,7 @@ TEST(Simulation, ReportScenariosArriveWithoutContacts) {
 }
 
 TEST(Simulation, SingleDynamicSensesTheDropAndReplansAroundIt) {
-  const WorldSpec world = scenario("single_dynamic");
+  const WorldSpec world = shippedWorld("single_dynamic");
   ASSERT_EQ(world.events.size(), 1u);
   Simulation sim(world);
   sim.run();
@@ -58,7 +57,7 @@ TEST(Simulation, SingleDynamicSensesTheDropAndReplansAroundIt) {
 }
 
 TEST(Simulation, SameInputsGiveByteIdenticalOutputs) {
-  const WorldSpec world = scenario("single_dynamic");
+  const WorldSpec world = shippedWorld("single_dynamic");
   Simulation a(world);
   Simulation b(world);
   a.run();
@@ -73,7 +72,7 @@ TEST(Simulation, SingleDynamicFinalPosesMatchTheGoldenHash) {
   // FNV-1a over the final robot positions and velocities (PhysicsWorld::stateHash) after
   // the whole single_dynamic run: any change to planning, sensing, control or physics that
   // moves Jay by one bit shows up here. Debian 12 x86-64, Box2D 2.4.1; update deliberately.
-  const WorldSpec world = scenario("single_dynamic");
+  const WorldSpec world = shippedWorld("single_dynamic");
   Simulation sim(world);
   sim.run();
   EXPECT_EQ(sim.steps(), 2233u);
@@ -194,7 +193,7 @@ sim: {max_time: 20}
 
 TEST(Simulation, CrossingMakesExactlyOneRobotWaitOneTimeUnitAtNine) {
   // the report's figures 4-6: equal priorities, unit idle cost
-  const WorldSpec world = scenario("crossing");
+  const WorldSpec world = shippedWorld("crossing");
   Simulation sim(world);
   const RunSummary& s = sim.run();
   EXPECT_EQ(s.status, "ok");
@@ -216,7 +215,7 @@ TEST(Simulation, CrossingMakesExactlyOneRobotWaitOneTimeUnitAtNine) {
 TEST(Simulation, EveryAgentAdoptsTheSameProposal) {
   for (const char* name : {"crossing", "three_robots", "crossing_obstacles"}) {
     SCOPED_TRACE(name);
-    const WorldSpec world = scenario(name);
+    const WorldSpec world = shippedWorld(name);
     Simulation sim(world);
     const ProposalMessage& first = sim.agents()[0]->adopted();
     ASSERT_GE(first.group.size(), 2u);
@@ -259,7 +258,7 @@ robots:
 }
 
 TEST(Simulation, WarehouseIsPlannedInSpaceTimeWithoutContacts) {
-  const WorldSpec world = scenario("warehouse");
+  const WorldSpec world = shippedWorld("warehouse");
   ASSERT_GE(world.robots.size(), 12u);
   ASSERT_EQ(world.blocked.width(), 64);
   Simulation sim(world);
@@ -284,7 +283,7 @@ TEST(Simulation, WarehouseIsPlannedInSpaceTimeWithoutContacts) {
 TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
   // three_robots with the exact search limited to two robots: the same zero contacts, the
   // summary names the method and why
-  WorldSpec world = scenario("three_robots");
+  WorldSpec world = shippedWorld("three_robots");
   world.coordination.maxExactRobots = 2;
   world.coordination.strategy = CoordinationSpec::Strategy::VelocityOnly;  // waits only
   Simulation sim(world);
@@ -297,14 +296,14 @@ TEST(Simulation, AGroupAboveTheExactLimitIsCoordinatedByPriority) {
   EXPECT_EQ(s.groups[0].reason, "3 robots > max_exact_robots 2");
   EXPECT_TRUE(s.groups[0].found);
   // the exact search of the same world is at least as good
-  Simulation exact(scenario("three_robots"));
+  Simulation exact(shippedWorld("three_robots"));
   EXPECT_EQ(exact.summary().groups.at(0).method, "diagram");
   EXPECT_EQ(exact.summary().groups.at(0).search, "exact");
   EXPECT_LE(exact.summary().groups[0].performanceIndex, s.groups[0].performanceIndex + 1e-9);
 }
 
 TEST(Simulation, AgentsHearEachOthersPaths) {
-  const WorldSpec world = scenario("crossing");
+  const WorldSpec world = shippedWorld("crossing");
   Simulation sim(world);
   sim.step();
   const auto& heard = sim.agents()[0]->othersPaths();

@@ -11,13 +11,12 @@
 #include "fleet/sim/run_outputs.hpp"
 #include "fleet/sim/simulation.hpp"
 #include "fleet/world/world_loader.hpp"
+#include "support/shipped_world.hpp"
 
 namespace fleet {
 namespace {
 
-WorldSpec scenario(const std::string& name) {
-  return loadWorld(std::string(FLEET_SOURCE_DIR "/worlds/") + name + ".yaml");
-}
+using testing::shippedWorld;
 
 const RobotSummary& robot(const RunSummary& s, const std::string& name) {
   for (const RobotSummary& r : s.robots)
@@ -34,7 +33,7 @@ double costOf(const RunSummary& s) {  // distance + idle with unit weights, as e
 TEST(TeamPlanning, TheTeamWorldsAllArriveWithoutContact) {
   for (const char* name : {"corner_swap", "pocket", "circle", "dense"}) {
     SCOPED_TRACE(name);
-    Simulation sim(scenario(name));
+    Simulation sim(shippedWorld(name));
     const RunSummary& s = sim.run();
     EXPECT_EQ(s.status, "ok");
     EXPECT_EQ(s.robotRobotContacts, 0);
@@ -51,14 +50,14 @@ TEST(TeamPlanning, TheTeamWorldsAllArriveWithoutContact) {
 }
 
 TEST(TeamPlanning, WaitingAloneDeadlocksThePocket) {
-  WorldSpec world = scenario("pocket");
+  WorldSpec world = shippedWorld("pocket");
   world.coordination.strategy = CoordinationSpec::Strategy::VelocityOnly;
   Simulation sim(world);
   EXPECT_EQ(sim.run().status, "deadlock");
 }
 
 TEST(TeamPlanning, CorridorSwapOneRobotTakesTheLoop) {
-  Simulation sim(scenario("corridor_swap"));
+  Simulation sim(shippedWorld("corridor_swap"));
   const RunSummary& s = sim.run();
   EXPECT_EQ(s.status, "ok");
   EXPECT_EQ(s.robotRobotContacts, 0);
@@ -67,7 +66,7 @@ TEST(TeamPlanning, CorridorSwapOneRobotTakesTheLoop) {
 }
 
 TEST(TeamPlanning, NarrowCrossingBeatsWaiting) {
-  WorldSpec world = scenario("narrow_crossing");
+  WorldSpec world = shippedWorld("narrow_crossing");
   Simulation combined(world);
   const RunSummary c = combined.run();
   world.coordination.strategy = CoordinationSpec::Strategy::VelocityOnly;
@@ -80,7 +79,7 @@ TEST(TeamPlanning, NarrowCrossingBeatsWaiting) {
 }
 
 TEST(TeamPlanning, DeadEndEndsAtOnceWithStatusDeadlock) {
-  Simulation sim(scenario("dead_end"));
+  Simulation sim(shippedWorld("dead_end"));
   const RunSummary& s = sim.run();
   EXPECT_EQ(s.status, "deadlock");
   EXPECT_EQ(s.deadlocked, (std::vector<std::string>{"Ana", "Ben"}));
@@ -96,7 +95,7 @@ TEST(TeamPlanning, AgentsThinkingInParallelChangeNothing) {
   // coordination spreads the agents over threads: one or three give identical outputs
   for (const char* name : {"narrow_crossing", "dead_end", "warehouse", "dense"}) {
     SCOPED_TRACE(name);
-    const WorldSpec world = scenario(name);
+    const WorldSpec world = shippedWorld(name);
     std::string first;
     for (unsigned threads : {1u, 3u}) {
       Simulation sim(world, threads);

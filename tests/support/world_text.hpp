@@ -16,6 +16,14 @@ inline const std::string kTwoRobots =
     "  - {name: Jay, start: [0, 0], goal: [20, 20]}\n"
     "  - {name: Stella, start: [20, 0], goal: [0, 20]}\n";
 
+/// Two robots swapping corners of a 6x6 grid at sqrt(2) cells/s (the sweep tests' world).
+inline const std::string kTinyWorld = R"(name: tiny
+grid: {width: 6, height: 6}
+robots:
+  - {name: Jay, start: [0, 0], goal: [5, 5], speed: 1.4142135623730951}
+  - {name: Stella, start: [5, 0], goal: [0, 5], speed: 1.4142135623730951}
+)";
+
 /// The 21x21 grid line that kTwoRobots starts with.
 inline const std::string kGrid = "grid: {width: 21, height: 21}\n";
 /// Jay from corner to corner of that grid, as one `robots:` entry.

@@ -16,8 +16,8 @@
 namespace fleet {
 namespace {
 
-RunResult row(const std::string& world, std::vector<std::string> values, double makespan,
-              const std::string& status = "ok", int contacts = 0) {
+RunResult resultRow(const std::string& world, std::vector<std::string> values, double makespan,
+                    const std::string& status = "ok", int contacts = 0) {
   RunResult r;
   r.run = {world, std::move(values)};
   r.status = status;
@@ -56,8 +56,8 @@ TEST(SweepResults, ShardsAreDisjointAndCoverEverything) {
 TEST(SweepResults, CsvRoundTripsAndDropsTornLines) {
   const std::vector<std::string> names{"weights.turn"};
   const std::string path = ::testing::TempDir() + "sweep_results_roundtrip.csv";
-  const RunResult a = row("a,b \"quoted\"", {"0.5"}, 21.25);
-  const RunResult b = row("w", {"1"}, 1e-7, "timeout");
+  const RunResult a = resultRow("a,b \"quoted\"", {"0.5"}, 21.25);
+  const RunResult b = resultRow("w", {"1"}, 1e-7, "timeout");
   std::string full = resultsLine(b);
   {
     std::ofstream out(path, std::ios::binary);
@@ -85,8 +85,8 @@ std::string corruptResults(const std::string& name, const std::string& bad) {
   const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
   std::ofstream out(path, std::ios::binary);
   out << resultsHeader({"weights.turn"}) << "\n"
-      << resultsLine(row("w", {"0"}, 3)) << bad << "\n"
-      << resultsLine(row("w", {"2"}, 4));
+      << resultsLine(resultRow("w", {"0"}, 3)) << bad << "\n"
+      << resultsLine(resultRow("w", {"2"}, 4));
   return path;
 }
 
@@ -130,7 +130,7 @@ TEST(SweepResults, StrictReadingLocatesCorruptRowsAndEscapesBytes) {
   // an unterminated last line (a killed shard) is still only dropped
   const std::string torn = corruptResults("sweep_results_torn.csv", "");
   std::ofstream(torn, std::ios::binary) << resultsHeader({"weights.turn"}) << "\n"
-                                        << resultsLine(row("w", {"0"}, 3)) << "w,1,o";
+                                        << resultsLine(resultRow("w", {"0"}, 3)) << "w,1,o";
   EXPECT_EQ(readResults(torn, resultsHeader({"weights.turn"}), true).tornLines, 1u);
   for (const std::string& p : {binary, number, fields, header, torn}) std::remove(p.c_str());
 }

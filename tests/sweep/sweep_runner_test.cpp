@@ -13,19 +13,15 @@
 #include "fleet/core/content_hash.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "support/thrown_error.hpp"
+#include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
-const std::string kWorld = R"(name: tiny
-grid: {width: 6, height: 6}
-robots:
-  - {name: Jay, start: [0, 0], goal: [5, 5], speed: 1.4142135623730951}
-  - {name: Stella, start: [5, 0], goal: [0, 5], speed: 1.4142135623730951}
-)";
+using testing::kTinyWorld;
 
 SweepWorld tinyWorld() {
-  return {"tiny.yaml", "tiny", kWorld, {}};
+  return {"tiny.yaml", "tiny", kTinyWorld, {}};
 }
 
 TEST(SweepRunner, AWorldsInputsAreItsMapAndScenarioWithTheirContentHashes) {
@@ -45,7 +41,7 @@ TEST(SweepRunner, AWorldsInputsAreItsMapAndScenarioWithTheirContentHashes) {
   EXPECT_EQ(w.inputs[1].hash, contentHash(w.inputs[1].path));
   EXPECT_NE(w.inputs[0].hash, w.inputs[1].hash);
   // a world on a plain grid reads nothing else
-  std::ofstream(world, std::ios::trunc) << kWorld;
+  std::ofstream(world, std::ios::trunc) << kTinyWorld;
   EXPECT_TRUE(loadSweepWorld(world, {}).inputs.empty());
   std::remove(world.c_str());
 }

@@ -15,32 +15,26 @@
 #include "fleet/core/content_hash.hpp"
 #include "fleet/core/diagnostic.hpp"
 #include "fleet/sweep/sweep_session.hpp"
+#include "support/read_text.hpp"
+#include "support/world_text.hpp"
 
 namespace fleet {
 namespace {
 
-const std::string kWorld = R"(name: tiny
-grid: {width: 6, height: 6}
-robots:
-  - {name: Jay, start: [0, 0], goal: [5, 5], speed: 1.4142135623730951}
-  - {name: Stella, start: [5, 0], goal: [0, 5], speed: 1.4142135623730951}
-)";
+using testing::readText;
+
+using testing::kTinyWorld;
 
 SweepSetup setupWith(const std::vector<std::string>& params) {
   SweepSetup s;
-  s.worlds.push_back({"tiny.yaml", "tiny", kWorld, {}});
+  s.worlds.push_back({"tiny.yaml", "tiny", kTinyWorld, {}});
   for (const std::string& p : params) s.params.push_back(parseSweepParam(p));
   return s;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST(SweepSession, PlanSizeIsTheGridAndShardsSplitIt) {
   SweepSetup s = setupWith({"weights.turn=0:1:0.5", "coordination.idle=0,2"});
-  s.worlds.push_back({"other.yaml", "other", kWorld, {}});
+  s.worlds.push_back({"other.yaml", "other", kTinyWorld, {}});
   EXPECT_EQ(planSweep(s).runs.size(), 12u);
   s.shard = parseShard("2/5");
   const SweepPlan p = planSweep(s);
@@ -87,7 +81,7 @@ TEST(SweepSession, ResumeKeepsFinishedRunsAndFinishWritesSortedOutputs) {
   EXPECT_EQ(dropped, 0u);
   const SweepOutcome out = finishSweep(dir, s, plan.paramNames, rows);
   EXPECT_EQ(out.sorted.front().run.values[0], "0");
-  const std::string csv = readFile(dir + "/results.csv");
+  const std::string csv = readText(dir + "/results.csv");
   EXPECT_LT(csv.find("\ntiny,0,"), csv.find("\ntiny,1,"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/best_tiny.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/best.json"));
@@ -103,7 +97,7 @@ TEST(SweepSession, WorldNamesThatGiveTheSameFileNamesAreRejected) {
   for (const auto& [a, b] :
        {std::pair<std::string, std::string>{"x y", "x_y"}, {"Tiny", "tiny"}, {"a/b", "a:b"}}) {
     SweepSetup s = setupWith({"weights.turn=0"});
-    s.worlds = {{"one.yaml", a, kWorld, {}}, {"two.yaml", b, kWorld, {}}};
+    s.worlds = {{"one.yaml", a, kTinyWorld, {}}, {"two.yaml", b, kTinyWorld, {}}};
     try {
       planSweep(s);
       ADD_FAILURE() << a << " / " << b << " accepted";
@@ -118,7 +112,7 @@ TEST(SweepSession, WorldNamesThatGiveTheSameFileNamesAreRejected) {
   }
   // names that stay apart are fine
   SweepSetup s = setupWith({"weights.turn=0"});
-  s.worlds = {{"one.yaml", "x-y", kWorld, {}}, {"two.yaml", "x_y", kWorld, {}}};
+  s.worlds = {{"one.yaml", "x-y", kTinyWorld, {}}, {"two.yaml", "x_y", kTinyWorld, {}}};
   EXPECT_EQ(planSweep(s).runs.size(), 2u);
 }
 
@@ -147,7 +141,7 @@ TEST(SweepSession, ResumeRerunsAWorldWhoseInputFilesChanged) {
   std::vector<std::string> notes;
   EXPECT_EQ(resumeSweep(dir, s, plan, nullptr, &notes).size(), 2u);
   EXPECT_TRUE(notes.empty());
-  EXPECT_NE(readFile(dir + "/sweep.json").find("00000000000000aa"), std::string::npos);
+  EXPECT_NE(readText(dir + "/sweep.json").find("00000000000000aa"), std::string::npos);
   // the map was edited (same path, other bytes): none of the world's runs count as done
   SweepSetup edited = s;
   edited.worlds[0].inputs[0].hash = "00000000000000bb";
@@ -157,9 +151,9 @@ TEST(SweepSession, ResumeRerunsAWorldWhoseInputFilesChanged) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0], "tiny.yaml: maps/a.map changed since the runs in " + dir +
                           "; its 2 earlier runs are run again");
-  EXPECT_EQ(readFile(dir + "/results.csv"), resultsHeader(plan.paramNames) + "\n");
+  EXPECT_EQ(readText(dir + "/results.csv"), resultsHeader(plan.paramNames) + "\n");
   // sweep.json now records the new contents; the next resume keeps what runs from here
-  EXPECT_NE(readFile(dir + "/sweep.json").find("00000000000000bb"), std::string::npos);
+  EXPECT_NE(readText(dir + "/sweep.json").find("00000000000000bb"), std::string::npos);
   {
     ResultsAppender appender(dir);
     appender.append(fakeRow("0"));

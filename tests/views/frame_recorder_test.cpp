@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fleet/world/world_loader.hpp"
+#include "support/pixel_colour.hpp"
 
 namespace fleet {
 namespace {
@@ -52,11 +53,7 @@ Eigen::Vector3d topPixel(const WorldSpec& world, int size, const Eigen::Vector3d
   return projectToPixel(builder.camera(), builder.viewport(), point);
 }
 
-// is the pixel close to the colour (0..255)?
-bool near(const std::uint8_t* px, Rgb c, int tolerance) {
-  return std::abs(px[0] - c.r) <= tolerance && std::abs(px[1] - c.g) <= tolerance &&
-         std::abs(px[2] - c.b) <= tolerance;
-}
+using testing::nearColour;
 
 TEST(FrameRecorder, FramesAtTheWorldsRateShowTheRobotAndTheDrop) {
   const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml");
@@ -70,15 +67,15 @@ TEST(FrameRecorder, FramesAtTheWorldsRateShowTheRobotAndTheDrop) {
   EXPECT_EQ(first.height, 200);
   // the robot's colour at its projected position in the first frame
   const Eigen::Vector3d jay = topPixel(world, 200, {0.0, 0.0, 0.4});
-  EXPECT_TRUE(near(first.image.at(int(jay.x()), int(jay.y())), world.robots[0].color, 40));
+  EXPECT_TRUE(nearColour(first.image.at(int(jay.x()), int(jay.y())), world.robots[0].color, 40));
   // the drop's colour: absent before t = 4 s, present after, at the drop's centre
   const Cell d = world.events[0].obstacle.cells[world.events[0].obstacle.cells.size() / 2];
   const Eigen::Vector3d at = topPixel(world, 200, {double(d.x), double(d.y), 0.9});
   const Rgb purple = world.events[0].obstacle.color;
   const PngInfo before = readPng(frameName(dir, 39));  // t = 3.9 s
   const PngInfo after = readPng(frameName(dir, 41));   // t = 4.1 s
-  EXPECT_FALSE(near(before.image.at(int(at.x()), int(at.y())), purple, 30));
-  EXPECT_TRUE(near(after.image.at(int(at.x()), int(at.y())), purple, 40));
+  EXPECT_FALSE(nearColour(before.image.at(int(at.x()), int(at.y())), purple, 30));
+  EXPECT_TRUE(nearColour(after.image.at(int(at.x()), int(at.y())), purple, 40));
   // consecutive frames differ while the robot moves
   EXPECT_NE(readBytes(frameName(dir, 10)), readBytes(frameName(dir, 11)));
 }
@@ -93,8 +90,8 @@ TEST(FrameRecorder, PredictedCollisionIsMarkedUntilItsTime) {
   const Rgb stella = world.robots[1].color;
   const PngInfo early = readPng(frameName(dir, 40));   // t = 4 s: still ahead
   const PngInfo later = readPng(frameName(dir, 150));  // t = 15 s: past
-  EXPECT_TRUE(near(early.image.at(int(at.x()), int(at.y())), stella, 60));
-  EXPECT_FALSE(near(later.image.at(int(at.x()), int(at.y())), stella, 60));
+  EXPECT_TRUE(nearColour(early.image.at(int(at.x()), int(at.y())), stella, 60));
+  EXPECT_FALSE(nearColour(later.image.at(int(at.x()), int(at.y())), stella, 60));
 }
 
 TEST(FrameRecorder, TwoRunsGiveByteIdenticalFrames) {

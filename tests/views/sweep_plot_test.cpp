@@ -2,6 +2,7 @@
 // runs that may not win are marked.
 
 #include "fleet/views/sweep_plot.hpp"
+#include "support/pixel_colour.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +15,6 @@
 namespace fleet {
 namespace {
 
-struct Rgb {
-  int r, g, b;
-};
 // the plots' colours as bytes (lround(v * 255))
 constexpr Rgb kLine{26, 92, 199};         // eligible runs
 constexpr Rgb kBest{217, 84, 26};         // the winner's ring / outline
@@ -24,10 +22,7 @@ constexpr Rgb kHatchBack{204, 204, 209};  // heat map: may not win
 constexpr Rgb kLow{68, 1, 84};            // heat map: the lowest value
 constexpr Rgb kHigh{253, 231, 37};        // heat map: the highest value
 
-bool near(const std::uint8_t* p, Rgb c, int tolerance = 2) {
-  return std::abs(p[0] - c.r) <= tolerance && std::abs(p[1] - c.g) <= tolerance &&
-         std::abs(p[2] - c.b) <= tolerance;
-}
+using testing::nearColour;
 
 struct Found {
   int count = 0;
@@ -39,7 +34,7 @@ Found find(const Image& image, Rgb c, int x0 = 0, int x1 = -1) {
   Found f;
   for (int y = 0; y < image.height; ++y)
     for (int x = x0; x < x1; ++x)
-      if (near(image.at(x, y), c)) {
+      if (nearColour(image.at(x, y), c)) {
         ++f.count;
         f.meanX += x;
         f.meanY += y;
