@@ -173,6 +173,13 @@ target_link_libraries(fleet PRIVATE fleet::views fleet::render fleet::sweep flee
                                     fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
+if(FLEET_UNITY_BUILD)
+  # the commands share CLI11's headers, most of their compile time
+  set_target_properties(fleet PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(fleet PRIVATE -Wno-subobject-linkage)
+  endif()
+endif()
 # the GL module resolves sim/, physics/, core/... against the executable; building `fleet`
 # builds it
 set_target_properties(fleet PROPERTIES ENABLE_EXPORTS ON)

@@ -53,16 +53,51 @@ TEST(ShortestNumber, AppendsToWhatIsThere) {
   EXPECT_EQ(out, "x=2.5,-1e+100");
 }
 
-// powers of two: the doubles below are spaced half as far as those above, where the shortest
-// digits (std::to_chars) and the nearest ones of that length (%g) can part (2^-24 is
-// 5.9604644775390625e-08 by %g, not to_chars' 16 digits)
-TEST(ShortestNumber, EveryPowerOfTwoAndItsNeighboursMatchTheDefinition) {
+// the significant digits of a number's text (no sign, point, leading zeros or exponent)
+std::string digitsOf(const std::string& text) {
+  std::string d;
+  for (char c : text) {
+    if (c == 'e') break;
+    if (c >= '0' && c <= '9' && !(d.empty() && c == '0')) d += c;
+  }
+  while (d.size() > 1 && d.back() == '0') d.pop_back();
+  return d;
+}
+
+bool isPowerOfTwo(double v) {
+  int exponent = 0;
+  return v != 0.0 && std::frexp(std::abs(v), &exponent) == 0.5;
+}
+
+// the text reads back as v; off powers of two and subnormals it is the definition itself
+// (the nearest digits of the shortest length that reads back). At a power of two the doubles
+// below are spaced half as far as those above, and among subnormals an ulp is large against
+// %g's 6 digits: there the shortest digits may be fewer than the definition's (2^-24: 16
+// where %g needs 17; the smallest subnormal is 5e-324, not 4.94066e-324)
+void expectShortest(double v) {
+  const std::string text = formatShortest(v);
+  ASSERT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+  const std::string definition = reference(v);
+  if (isPowerOfTwo(v) || std::abs(v) < std::numeric_limits<double>::min())
+    ASSERT_LE(digitsOf(text).size(), digitsOf(definition).size()) << text << " " << definition;
+  else
+    ASSERT_EQ(text, definition) << std::bit_cast<std::uint64_t>(v);
+}
+
+TEST(ShortestNumber, EveryPowerOfTwoAndItsNeighboursReadBackWithTheFewestDigits) {
   for (int k = -1074; k <= 1023; ++k) {
     const double v = std::ldexp(1.0, k);
-    for (double x : {v, -v, std::nextafter(v, 0.0), std::nextafter(v, HUGE_VAL)})
-      ASSERT_EQ(formatShortest(x), reference(x)) << "2^" << k;
+    for (double x : {v, -v, std::nextafter(v, 0.0), std::nextafter(v, HUGE_VAL)}) {
+      SCOPED_TRACE(k);
+      expectShortest(x);
+    }
   }
-  EXPECT_EQ(formatShortest(std::ldexp(1.0, -24)), "5.9604644775390625e-08");
+  // Python's repr (shortest round trip, David Gay's algorithm) gives the same digits
+  EXPECT_EQ(formatShortest(std::ldexp(1.0, -24)), "5.960464477539063e-08");
+  EXPECT_EQ(formatShortest(std::ldexp(1.0, -20)), "9.5367431640625e-07");
+  EXPECT_EQ(formatShortest(std::ldexp(1.0, 60)), "1.152921504606847e+18");
+  EXPECT_EQ(formatShortest(std::ldexp(1.0, 53)), "9007199254740992");
+  EXPECT_EQ(formatShortest(std::numeric_limits<double>::denorm_min()), "5e-324");
 }
 
 TEST(ShortestNumber, RandomBitPatternsSubnormalsAndStepsMatchTheDefinition) {
@@ -79,8 +114,7 @@ TEST(ShortestNumber, RandomBitPatternsSubnormalsAndStepsMatchTheDefinition) {
     for (double f : {0.999999, 0.9999995, 1.000001, 9.999999999999999}) values.push_back(base * f);
   for (double v : values) {
     if (std::isnan(v)) continue;  // %g's sign of a NaN is not the point here
-    ASSERT_EQ(formatShortest(v), reference(v)) << std::bit_cast<std::uint64_t>(v);
-    ASSERT_EQ(std::strtod(formatShortest(v).c_str(), nullptr), v);
+    expectShortest(v);
   }
 }
 

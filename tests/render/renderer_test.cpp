@@ -431,11 +431,13 @@ TEST(Renderer, SameFramesWithOneAndTwoLlvmpipeThreads) {
   for (int threads : {1, 2}) {
     const auto png = dir / ("lp_threads_" + std::to_string(threads) + ".png");
     const auto log = dir / ("lp_threads_" + std::to_string(threads) + ".log");
-    const std::string command = "LP_NUM_THREADS=" + std::to_string(threads) +
-                                " FLEET_RENDER_CHILD_OUT='" + png.string() + "' '" + exe +
-                                "' --gtest_also_run_disabled_tests"
-                                " --gtest_filter=RendererChild.DISABLED_WriteFixedScene > '" +
-                                log.string() + "' 2>&1";
+    // (without the sharding variables of a sharded run, which would filter the child's test out)
+    const std::string command =
+        "env -u GTEST_TOTAL_SHARDS -u GTEST_SHARD_INDEX LP_NUM_THREADS=" + std::to_string(threads) +
+        " FLEET_RENDER_CHILD_OUT='" + png.string() + "' '" + exe +
+        "' --gtest_also_run_disabled_tests"
+        " --gtest_filter=RendererChild.DISABLED_WriteFixedScene > '" +
+        log.string() + "' 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << readBytes(log);
     frames[static_cast<std::size_t>(threads - 1)] = readBytes(png);
     ASSERT_FALSE(frames[static_cast<std::size_t>(threads - 1)].empty());
