@@ -26,6 +26,10 @@ if(FLEET_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+  # executables at a fixed address: as position-independent executables they carry ~700k
+  # relocations of the sanitizers' metadata, applied at every start (~50 ms per process; the
+  # tests start thousands). The libraries stay PIC (libfleet_gl.so links some of them)
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 # each module's sources compiled a few at a time as one unit, each test directory's as one
 # (CMake unity build): the headers are parsed once per batch, which halves a fresh build.

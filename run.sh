@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
-fleet_setup
+FLEET_CMAKE_ARGS="-DFLEET_BUILD_UNIT_TESTS=OFF" fleet_setup  # the unit tests: ./test.sh
 world="${1:-worlds/single_dynamic.yaml}"
 name="$(basename "$world" .yaml)"
 echo "fleet: running $world" >&2

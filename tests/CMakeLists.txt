@@ -5,10 +5,18 @@ include(GoogleTest)
 # tests, one GoogleTest shard each (fewer process starts; a failure names the test in its log)
 set(FLEET_TEST_SHARDS 0 CACHE STRING "GoogleTest shards per test executable (0: one ctest test per test)")
 
+# OFF: the GoogleTest executables are not built (targets outside `all`) and only the end-to-end
+# tests of the binary, the scripts and the package run. ./run.sh and ./test.sh configure
+# build/ so; ./test.sh runs the unit tests in build-asan/, under the sanitizers
+option(FLEET_BUILD_UNIT_TESTS "Build and register the GoogleTest unit tests" ON)
+
 # fleet_test(name SOURCES... DEPS...): one GoogleTest executable registered with ctest.
 function(fleet_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  if(NOT FLEET_BUILD_UNIT_TESTS)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
@@ -16,8 +24,13 @@ function(fleet_test name)
     FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fleet_warnings(${name})
   # the test's own code is glue around the libraries (compiled as the build type says):
-  # -O1 compiles it in two thirds of -O3's time
-  target_compile_options(${name} PRIVATE -O1)
+  # -O1 compiles it in two thirds of -O3's time; instrumented by the sanitizers, -O0 in
+  # three fifths of -O1's
+  if(FLEET_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  else()
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   if(FLEET_UNITY_BUILD)
     # one unit per test executable: gtest's and the libraries' headers, most of a test
     # file's compile time, are parsed once (file-local names are unique per directory)
@@ -26,7 +39,9 @@ function(fleet_test name)
       target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
     endif()
   endif()
-  if(FLEET_TEST_SHARDS GREATER 0)
+  if(NOT FLEET_BUILD_UNIT_TESTS)
+    return()
+  elseif(FLEET_TEST_SHARDS GREATER 0)
     # a few processes per executable, each running a GoogleTest shard of its tests: what
     # ./test.sh's sanitizer pass uses, where each process start costs ~0.1 s
     math(EXPR last "${FLEET_TEST_SHARDS} - 1")
