@@ -283,15 +283,12 @@ std::vector<std::pair<std::size_t, std::size_t>> nearPairs(
 
 namespace {
 
-// teams smaller than this are checked pair by pair (hashing would cost more than it saves)
-constexpr std::size_t kHashFrom = 16;
-
 // the candidate pairs of findCollisions: every pair whose grown footprints can be in the same
 // place at the same time; all pairs when some track's timing is not finite
 std::vector<std::pair<std::size_t, std::size_t>> collisionCandidates(
     const std::vector<RobotTrack>& tracks, double safetyMargin) {
   std::vector<std::pair<std::size_t, std::size_t>> all;
-  bool finite = tracks.size() >= kHashFrom;
+  bool finite = tracks.size() >= kPairHashingFrom;
   double horizon = 0.0;  // every robot has arrived by then
   double fastest = 0.0;
   for (const RobotTrack& t : tracks) {

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "fleet/coordination/collision_check.hpp"
 #include "fleet/coordination/schedule_cost.hpp"
 
 namespace fleet {
@@ -37,9 +38,6 @@ bool meet(const Timeline& a, const Timeline& b, double margin) {
   return false;
 }
 
-// teams smaller than this are checked pair by pair
-constexpr std::size_t kTimelineHashFrom = 16;
-
 // The pairs of timelines (i < j, ascending) that can meet(): those whose footprints, grown
 // by half the margin, share a bucket of space and steps at some step (with the parked end of
 // the shorter timeline up to the longer one's last step). All pairs for small teams.
@@ -47,7 +45,7 @@ std::vector<std::pair<std::size_t, std::size_t>> meetingCandidates(
     const std::vector<Timeline>& timelines, double margin) {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   std::size_t longest = 0;
-  bool finite = timelines.size() >= kTimelineHashFrom && std::isfinite(margin);
+  bool finite = timelines.size() >= kPairHashingFrom && std::isfinite(margin);
   for (const Timeline& line : timelines) {
     longest = std::max(longest, line.index.size());
     finite = finite && line.track != nullptr && std::isfinite(line.track->size);

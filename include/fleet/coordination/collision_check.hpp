@@ -12,6 +12,11 @@
 
 namespace fleet {
 
+/// Teams at least this large find their candidate pairs by hashing space and time into
+/// buckets (findCollisions here, the team coordination's meeting pairs); smaller teams check
+/// every pair, which costs less than the hashing.
+constexpr std::size_t kPairHashingFrom = 16;
+
 /// A predicted collision between two robots.
 struct CollisionFinding {
   /// What kind of meeting it is.
