@@ -6,7 +6,7 @@
 
 FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
                 libbenchmark-dev libeigen3-dev libbox2d-dev libosmesa6-dev libpng-dev
-                libfreetype-dev fonts-dejavu-core pkg-config
+                libfreetype-dev fonts-dejavu-core pkg-config help2man
                 pybind11-dev python3-dev python3-numpy python3-optuna)
 
 source "$(dirname "${BASH_SOURCE[0]}")/options.sh"  # missing_packages
