@@ -48,18 +48,28 @@ page_text() { sed -E 's/\\-/-/g; s/\\f[BIRP]//g; s/\\[,/&]//g' "$1"; }
 section() { awk -v name="$1" '/^\.SH /{on = ($0 == ".SH " name || $0 == ".SH \"" name "\"")} on'; }
 # the long options of a --help text (the option column: lines starting with "  -")
 options() { grep -E '^ +-' | grep -oE -- '--[a-z][a-z-]*' | sort -u; }
-names() { grep -qE -- "(^|[^a-z-])$1([^a-z-]|\$)"; }
+# does text $2 name option (or word) $1, as a whole word? (bash's regex: no process per test)
+names() { [[ $2 =~ (^|[^a-z-])$1([^a-z-]|$) ]]; }
 
 failures=0
 fail() { echo "$*"; failures=$((failures + 1)); }
 
-commands=$("$fleet" --help | sed -n '/^Subcommands:/,/^$/p' | awk '/^  [a-z]/ {print $1}')
+declare -A help opts  # each page's --help text and its long options
+help[fleet]=$("$fleet" --help)
+commands=$(sed -n '/^Subcommands:/,/^$/p' <<<"${help[fleet]}" | awk '/^  [a-z]/ {print $1}')
 [[ -n $commands ]] || { echo "no subcommands in \`fleet --help\`"; exit 1; }
 pages=(fleet)
-for c in $commands; do pages+=("fleet-$c"); done
-
-all_options=$("$fleet" --help | options)
-for c in $commands; do all_options+=$'\n'$("$fleet" "$c" --help | options); done
+for c in $commands; do
+  pages+=("fleet-$c")
+  help[fleet-$c]=$("$fleet" "$c" --help)
+done
+declare -A known  # every long option of fleet and its subcommands
+for p in "${pages[@]}"; do
+  opts[$p]=$(options <<<"${help[$p]}")
+  for o in ${opts[$p]}; do known[$o]=1; done
+done
+# the codes of the --help's "Exit status: 0 success; 1 ...; ...", which EXIT STATUS stands for
+help_codes=$(grep -oE '^Exit status: .*' <<<"${help[fleet]}" | grep -oE '(: |; )[0-9]+ ' | tr -dc '0-9\n')
 
 for p in "${pages[@]}"; do
   file=$mandir/$p.1
@@ -67,32 +77,28 @@ for p in "${pages[@]}"; do
   [[ $p == fleet || -f $docs/$p.h2m ]] ||
     fail "$docs/$p.h2m: missing (the DESCRIPTION details and EXAMPLES of $p.1)"
   text=$(page_text "$file")
-  command=${p#fleet-}
-  if [[ $p == fleet ]]; then help=$("$fleet" --help); else help=$("$fleet" "$command" --help); fi
-  opts=$(section OPTIONS <<<"$text")
-  for o in $(options <<<"$help"); do
-    names "$o" <<<"$opts" || fail "$file: OPTIONS does not describe $o"
+  options_section=$(section OPTIONS <<<"$text")
+  for o in ${opts[$p]}; do
+    names "$o" "$options_section" || fail "$file: OPTIONS does not describe $o"
   done
   if [[ $p == fleet ]]; then
     for c in $commands; do
-      grep -qxF "$c" <<<"$opts" || fail "$file: OPTIONS does not list the subcommand $c"
+      [[ $'\n'$options_section$'\n' == *$'\n'$c$'\n'* ]] ||
+        fail "$file: OPTIONS does not list the subcommand $c"
     done
   fi
-  for s in "EXIT STATUS" EXAMPLES; do
-    [[ -n $(section "$s" <<<"$text") ]] || fail "$file: no section $s"
-  done
-  # EXIT STATUS (man-common.h2m) stands for the --help's "Exit status: 0 success; 1 ...; ..."
-  help_codes=$(grep -oE '^Exit status: .*' <<<"$help" | grep -oE '(: |; )[0-9]+ ' | tr -dc '0-9\n')
+  [[ -n $(section EXAMPLES <<<"$text") ]] || fail "$file: no section EXAMPLES"
   page_codes=$(section "EXIT STATUS" <<<"$text" | awk 'prev == ".TP" && $1 == ".B" {print $2} {prev = $0}')
   [[ -n $help_codes && $help_codes == "$page_codes" ]] ||
     fail "$file: EXIT STATUS lists codes" $page_codes "but the --help" $help_codes
   see_also=$(section "SEE ALSO" <<<"$text")
   for other in "${pages[@]}"; do
     [[ $other == "$p" ]] && continue
-    grep -qE "^\.BR $other \(1\)" <<<"$see_also" || fail "$file: SEE ALSO does not name $other(1)"
+    [[ $'\n'$see_also == *$'\n'".BR $other (1)"* ]] || fail "$file: SEE ALSO does not name $other(1)"
   done
+  # every option the page names, hand-written text included, is one of fleet's
   for o in $(grep -oE -- '(^|[^a-z-])--[a-z][a-z-]*' <<<"$text" | grep -oE -- '--[a-z-]+' | sort -u); do
-    grep -qxF -- "$o" <<<"$all_options" || fail "$file: names $o, which no --help of fleet has"
+    [[ -n ${known[$o]:-} ]] || fail "$file: names $o, which no --help of fleet has"
   done
 done
 # no page or include of a subcommand that is no more
