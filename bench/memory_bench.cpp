@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
     MessageBus bus(robots);  // dropped with what it holds: only the agent's own state stays
     agents.push_back(std::make_unique<RobotAgent>(i, world, priors));
     agents.back()->planInitial(0.0, bus);
-    if (!agents.back()->paths().empty()) expansions += agents.back()->paths().back().expansions;
+    if (!agents.back()->robot().paths().empty())
+      expansions += agents.back()->robot().paths().back().expansions;
     // a coordination round: the remaining path, with the cost to go for space-time planning
     agents.back()->broadcastRemainingPath(centreOf(world.robots[i].start), 0.0, bus);
   }
@@ -148,7 +149,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < robots; ++i)
       agents[i]->broadcastRemainingPath(centreOf(world.robots[i].start), 0.0, bus);
     bus.flush();
-    for (auto& agent : agents) agent->receive(bus);
+    for (auto& agent : agents) agent->team().receive(bus);
     const long delivered = residentBytes();
     std::printf("rss with others' paths %7.1f MB (+%.0f bytes per agent)\n",
                 static_cast<double>(delivered) / 1e6,

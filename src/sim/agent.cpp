@@ -7,6 +7,9 @@
 #include <string>
 
 #include "fleet/coordination/collision_check.hpp"
+#include "fleet/coordination/grid_fallback.hpp"
+#include "fleet/coordination/local_round.hpp"
+#include "fleet/coordination/spacetime_team.hpp"
 #include "fleet/coordination/team_coordination.hpp"
 #include "fleet/core/tolerances.hpp"
 

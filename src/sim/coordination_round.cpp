@@ -114,8 +114,9 @@ std::vector<CollisionFinding> collisionsWith(const std::vector<RobotTrack>& trac
   return out;
 }
 
-RoundGroup groupOf(const RobotAgent& agent) {
-  const ProposalMessage& p = agent.adopted();
+// the group `team` adopted in its last round, as the outputs record it
+RoundGroup groupOf(const TeamView& team) {
+  const ProposalMessage& p = team.adopted();
   RoundGroup g;
   g.robots = p.group;
   g.method = p.method;
@@ -125,12 +126,12 @@ RoundGroup groupOf(const RobotAgent& agent) {
   g.reason = p.reason;
   g.reasonRobots = p.reasonRobots;
   g.ordersTried = p.ordersTried;
-  g.proposals = agent.heardProposals();
+  g.proposals = team.heardProposals();
   g.startTime = p.startTime;
   g.stepSeconds = p.method == PlanMethod::Diagram && !p.haltedSteps.empty() ? p.stepSeconds : 0.0;
   if (g.stepSeconds > 0.0) {
     g.haltedSteps = p.haltedSteps;
-    g.tracks = agent.groupTracks();
+    g.tracks = team.groupTracks();
   }
   return g;
 }
@@ -159,7 +160,7 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   const double margin = world_.coordination.safetyMargin;
   const RobotAgent& first = *agents_.front();
   // the robots it re-coordinated when not the whole team
-  const std::vector<int>* const scope = first.replannedRobots();
+  const std::vector<int>* const scope = first.team().replannedRobots();
   CoordinationRound round;
   round.index = static_cast<int>(rounds_.size());
   round.time = now;
@@ -168,25 +169,28 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
                                          : RoundTrigger::Repair;
   if (round.trigger == RoundTrigger::Repair) round.repaired = repairedNow_;
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    if (agents_[i]->mode() == RobotMode::Trapped) round.trapped.push_back(static_cast<int>(i));
+    if (agents_[i]->robot().mode() == RobotMode::Trapped)
+      round.trapped.push_back(static_cast<int>(i));
   for (int r : round.repaired)
-    if (agents_[r]->mode() == RobotMode::Unreachable) round.unreachable.push_back(r);
-  round.scope = first.replannedOnlyRepaired() ? "repaired" : scope != nullptr ? "groups" : "team";
-  round.collisions = scope != nullptr ? collisionsWith(first.roundTracks(), *scope, margin)
-                                      : first.predictedCollisions();
+    if (agents_[r]->robot().mode() == RobotMode::Unreachable) round.unreachable.push_back(r);
+  const bool onlyRepaired = first.team().round().onlyRepaired;
+  round.scope = onlyRepaired ? "repaired" : scope != nullptr ? "groups" : "team";
+  round.collisions = scope != nullptr ? collisionsWith(first.team().roundTracks(), *scope, margin)
+                                      : first.team().predictedCollisions();
   round.performanceIndex = summary_.performanceIndex;
   const auto replanned = [&](int id) { return scope == nullptr || inList(*scope, id); };
 
   // the groups it planned: each as its lowest-id member adopted it; groups left without a
   // plan (deadlocked) as their lowest member saw them
   for (const auto& agent : agents_) {
-    const int id = agent->id();
+    const int id = agent->robot().id();
     if (!replanned(id)) continue;
-    const ProposalMessage& p = agent->adopted();
-    if (agent->deadlocked() && !agent->blockedGroup().empty() &&
-        agent->blockedGroup().front() == id && (p.group.size() < 2 || p.group.front() != id)) {
-      RoundGroup g = groupOf(*agent);
-      g.robots = agent->blockedGroup();
+    const ProposalMessage& p = agent->team().adopted();
+    const RoundConclusion& concluded = agent->team().round();
+    if (concluded.deadlocked && !concluded.blockedGroup.empty() &&
+        concluded.blockedGroup.front() == id && (p.group.size() < 2 || p.group.front() != id)) {
+      RoundGroup g = groupOf(agent->team());
+      g.robots = concluded.blockedGroup;
       g.found = false;
       g.performanceIndex = 0.0;
       g.stepSeconds = 0.0;
@@ -198,7 +202,7 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
     }
     if (p.group.empty() || p.group.front() != id) continue;
     if (p.method == PlanMethod::Alone) continue;  // nothing coordinated
-    round.groups.push_back(groupOf(*agent));
+    round.groups.push_back(groupOf(agent->team()));
   }
   std::stable_sort(round.groups.begin(), round.groups.end(),
                    [](const RoundGroup& a, const RoundGroup& b) { return a.robots < b.robots; });
@@ -206,14 +210,14 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   // every robot's adopted plan from now on, its halts, whom each halt yields to, detours
   std::vector<TimedPath> plans;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (stoppedForGood(agents_[i]->mode())) {
+    if (stoppedForGood(agents_[i]->robot().mode())) {
       TimedPath still;
       still.robot = static_cast<int>(i);
       still.size = world_.robots[i].size;
       still.points.push_back({positions[i], now});
       plans.push_back(std::move(still));
     } else {
-      plans.push_back(agents_[i]->plannedSchedule(positions[i], now));
+      plans.push_back(agents_[i]->robot().scheduleFrom(positions[i], now));
     }
   }
   std::vector<PathBox> boxes;  // where each plan goes (footprint included)
@@ -221,9 +225,9 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const RobotAgent& agent = *agents_[i];
     RoundRobot robot;
-    robot.robot = agent.id();
-    robot.replanned = replanned(agent.id());
-    robot.deadlocked = agent.mode() == RobotMode::Deadlocked;
+    robot.robot = agent.robot().id();
+    robot.replanned = replanned(agent.robot().id());
+    robot.deadlocked = agent.robot().mode() == RobotMode::Deadlocked;
     if (robot.replanned) {
       robot.halts = haltsOf(plans[i]);
       for (RoundHalt& h : robot.halts) {
@@ -234,13 +238,13 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
               firstOverlap(without, plans[j], margin, h.from) >= 0.0)
             h.yieldsTo.push_back(static_cast<int>(j));
       }
-      const ProposalMessage& p = agent.adopted();
+      const ProposalMessage& p = agent.team().adopted();
       const bool rerouted =
           (p.method == PlanMethod::SpaceTime || p.method == PlanMethod::Fallback) && p.found &&
-          inList(p.group, agent.id());
+          inList(p.group, agent.robot().id());
       if (rerouted) {
         const PathRecord* dstar = nullptr;
-        for (const PathRecord& r : agent.paths())
+        for (const PathRecord& r : agent.robot().paths())
           if (r.reason == "initial" || r.reason == "sensed") dstar = &r;
         std::vector<Vec2> points;
         for (const TimedPoint& q : plans[i].points) points.push_back(q.position);
@@ -280,10 +284,11 @@ void Simulation::recordRound(const std::vector<Vec2>& positions, double now) {
   summary_.deadlocked.clear();
   summary_.deadlockReason.clear();
   for (const auto& agent : agents_)
-    if (agent->deadlocked()) {
-      summary_.deadlocked.push_back(world_.robots[agent->id()].name);
+    if (agent->team().round().deadlocked) {
+      summary_.deadlocked.push_back(world_.robots[agent->robot().id()].name);
       if (summary_.deadlockReason.empty())
-        summary_.deadlockReason = withNames(agent->adopted().reason, agent->adopted().reasonRobots);
+        summary_.deadlockReason =
+            withNames(agent->team().adopted().reason, agent->team().adopted().reasonRobots);
     }
   rounds_.push_back(std::move(round));
   updateWaitsFor();

@@ -182,7 +182,7 @@ std::string pathsJson(const Simulation& sim) {
   Json robots = Json::array();
   for (const auto& agent : sim.agents()) {
     Json paths = Json::array();
-    for (const PathRecord& p : agent->paths()) {
+    for (const PathRecord& p : agent->robot().paths()) {
       Json cells = Json::array();
       for (Cell c : p.cells) cells.push_back({c.x, c.y});
       paths.push_back({{"time", p.time},
@@ -191,7 +191,7 @@ std::string pathsJson(const Simulation& sim) {
                        {"expansions", p.expansions},
                        {"cells", cells}});
     }
-    robots.push_back({{"name", sim.world().robots[agent->id()].name}, {"paths", paths}});
+    robots.push_back({{"name", sim.world().robots[agent->robot().id()].name}, {"paths", paths}});
   }
   const Json out = {
       {"schema_version", kOutputSchemaVersion}, {"world", sim.world().name}, {"robots", robots}};

@@ -71,7 +71,7 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads, bool shar
   const auto priors = std::make_shared<const PriorMaps>(world_);
   for (std::size_t i = 0; i < world_.robots.size(); ++i) {
     agents_.push_back(std::make_unique<RobotAgent>(static_cast<int>(i), world_, priors));
-    if (shareAnswers) agents_.back()->setMemos(&memos_);
+    if (shareAnswers) agents_.back()->team().setMemos(&memos_);
     RobotSummary r;
     r.name = world_.robots[i].name;
     summary_.robots.push_back(r);
@@ -85,7 +85,7 @@ Simulation::Simulation(const WorldSpec& world, unsigned workerThreads, bool shar
   sense(true);
   coordinate();
   for (std::size_t i = 0; i < agents_.size(); ++i)
-    if (stopped(agents_[i]->mode())) haltStart_[i] = 0.0;
+    if (stopped(agents_[i]->robot().mode())) haltStart_[i] = 0.0;
 }
 
 Simulation::~Simulation() = default;
@@ -115,11 +115,11 @@ void Simulation::coordinate() {
   const CoordinationSpec& weights = world_.coordination;
   const auto deliver = [&] {
     bus_.flush();
-    for (auto& agent : agents_) agent->receive(bus_);
+    for (auto& agent : agents_) agent->team().receive(bus_);
   };
   memos_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    agents_[i]->beginCoordination();
+    agents_[i]->team().clearOwnMemos();
     agents_[i]->broadcastRemainingPath(positions[i], now, bus_);
   }
   deliver();
@@ -135,7 +135,7 @@ void Simulation::coordinate() {
     deliver();
     total = 0.0;
     for (auto& agent : agents_) total += agent->adopt();
-    if (!agents_.front()->wantsFullRound()) break;
+    if (!agents_.front()->team().round().wantsFullRound) break;
   }
   summary_.performanceIndex = total;
   ++coordinationRounds_;
@@ -183,7 +183,7 @@ void Simulation::step() {
     dropped = true;
   }
   bus_.flush();
-  for (auto& agent : agents_) agent->receive(bus_);
+  for (auto& agent : agents_) agent->team().receive(bus_);
   // a repaired path is re-broadcast and its group re-coordinates from where everyone stands
   // (a robot alone too: its round is recorded with its trigger)
   // (also when a robot was trapped: it stands for good where the others may plan to pass)
@@ -199,7 +199,7 @@ void Simulation::step() {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       const int id = static_cast<int>(i);
       from[i] = physics_->position(id);
-      const Vec2 command = agents_[i]->command(from[i], t, h);
+      const Vec2 command = agents_[i]->robot().command(from[i], t, h);
       physics_->setVelocity(id, command);
       schedule_.record(t, id, from[i], command);
     }
@@ -208,8 +208,8 @@ void Simulation::step() {
       const Vec2 at = physics_->position(static_cast<int>(i));
       RobotSummary& r = summary_.robots[i];
       r.pathLength += (at - from[i]).norm();
-      agents_[i]->settle(at);
-      if (agents_[i]->mode() == RobotMode::Arrived && !r.reachedGoal) {
+      agents_[i]->robot().settle(at);
+      if (agents_[i]->robot().mode() == RobotMode::Arrived && !r.reachedGoal) {
         r.reachedGoal = true;
         r.arrivalTime = tEnd;
       }
@@ -220,7 +220,7 @@ void Simulation::step() {
     const int id = static_cast<int>(i);
     const Vec2 after = physics_->position(id);
     RobotSummary& r = summary_.robots[i];
-    const RobotMode mode = agents_[i]->mode();
+    const RobotMode mode = agents_[i]->robot().mode();
     // halts: intervals spent stopped before the goal
     if (stopped(mode) && haltStart_[i] < 0) haltStart_[i] = now;
     if (!stopped(mode) && haltStart_[i] >= 0) {
@@ -234,12 +234,12 @@ void Simulation::step() {
       if (recordTrace_) trace_.push_back(row);
     }
   }
-  const bool allDone =
-      std::all_of(agents_.begin(), agents_.end(), [](const auto& a) { return over(a->mode()); });
+  const bool allDone = std::all_of(agents_.begin(), agents_.end(),
+                                   [](const auto& a) { return over(a->robot().mode()); });
   if (allDone) {
     const auto any = [&](RobotMode m) {
       return std::any_of(agents_.begin(), agents_.end(),
-                         [m](const auto& a) { return a->mode() == m; });
+                         [m](const auto& a) { return a->robot().mode() == m; });
     };
     finish(any(RobotMode::Deadlocked)    ? "deadlock"
            : any(RobotMode::Trapped)     ? "trapped"
@@ -262,10 +262,10 @@ void Simulation::finish(const std::string& status) {
       r.halts.push_back({haltStart_[i], end});
       haltStart_[i] = -1.0;
     }
-    r.unreachable = agents_[i]->mode() == RobotMode::Unreachable;
-    r.deadlocked = agents_[i]->mode() == RobotMode::Deadlocked;
-    r.trapped = agents_[i]->mode() == RobotMode::Trapped;
-    r.replans = agents_[i]->replans();
+    r.unreachable = agents_[i]->robot().mode() == RobotMode::Unreachable;
+    r.deadlocked = agents_[i]->robot().mode() == RobotMode::Deadlocked;
+    r.trapped = agents_[i]->robot().mode() == RobotMode::Trapped;
+    r.replans = agents_[i]->robot().replans();
     if (!r.reachedGoal) r.arrivalTime.reset();  // never arrived: no arrival time
     r.idleTime = 0.0;
     for (const HaltInterval& h : r.halts) r.idleTime += h.to - h.from;
@@ -282,7 +282,7 @@ bool Simulation::trapUnder(const std::vector<Cell>& cells) {
   bool any = false;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const int id = static_cast<int>(i);
-    if (agents_[i]->mode() == RobotMode::Trapped) continue;
+    if (agents_[i]->robot().mode() == RobotMode::Trapped) continue;
     const Cell here = cellContaining(physics_->position(id));
     if (std::find(cells.begin(), cells.end(), here) == cells.end()) continue;
     agents_[i]->trap();

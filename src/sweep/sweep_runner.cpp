@@ -65,7 +65,7 @@ RunResult runSweepConfiguration(const SweepWorld& world, const std::vector<std::
     r.replans += robot.replans;
   }
   for (const auto& agent : sim.agents())
-    for (const PathRecord& p : agent->paths()) r.expansions += p.expansions;
+    for (const PathRecord& p : agent->robot().paths()) r.expansions += p.expansions;
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return r;
 }

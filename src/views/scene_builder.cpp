@@ -160,7 +160,7 @@ Scene SceneBuilder::build() const {
     std::vector<Cell> unknown;
     for (Cell c : o.cells) {
       bool seen = false;
-      for (const auto& agent : sim_.agents()) seen = seen || agent->belief()[c] != 0;
+      for (const auto& agent : sim_.agents()) seen = seen || agent->robot().belief()[c] != 0;
       (seen ? sensed : unknown).push_back(c);
     }
     addCellBoxes(sensed, w.width(), w.height(), toRgba(o.color), raised_, scene.boxes);
@@ -173,26 +173,27 @@ Scene SceneBuilder::build() const {
   scene.viewport = layout_.view;
   std::vector<std::size_t> robotBoxes;  // index of each robot's box
   for (const auto& agent : sim_.agents()) {
-    const RobotSpec& r = w.robots[agent->id()];
+    const RobotSpec& r = w.robots[agent->robot().id()];
     SceneBox goal;
     goal.centre = {double(r.goal.x), double(r.goal.y), 0.65 + groundAt(r.goal.x, r.goal.y)};
     goal.size = {1.3, 1.3, 1.3};
     goal.color = toRgba(r.color, 0.5f);
     scene.boxes.push_back(goal);
 
-    const Vec2 p = sim_.physics().position(agent->id());
+    const Vec2 p = sim_.physics().position(agent->robot().id());
     SceneBox robot;
     robot.centre = {p.x(), p.y(), r.size / 2 + groundAt(p.x(), p.y())};
     robot.size = {r.size, r.size, r.size};
     robot.color = toRgba(r.color);
     robotBoxes.push_back(scene.boxes.size());  // its goal is the box before it
-    robot.outlined = agent->mode() == RobotMode::Halted ||
-                     agent->mode() == RobotMode::Unreachable ||
-                     agent->mode() == RobotMode::Deadlocked || agent->mode() == RobotMode::Trapped;
+    robot.outlined = agent->robot().mode() == RobotMode::Halted ||
+                     agent->robot().mode() == RobotMode::Unreachable ||
+                     agent->robot().mode() == RobotMode::Deadlocked ||
+                     agent->robot().mode() == RobotMode::Trapped;
     scene.boxes.push_back(robot);
 
     // superseded paths: the first (render.paths: first_and_current), every one (all) or none
-    const auto& paths = agent->paths();
+    const auto& paths = agent->robot().paths();
     const std::size_t superseded = paths.empty() ? 0 : paths.size() - 1;
     const std::size_t shown = w.render.paths == "all"       ? superseded
                               : w.render.paths == "current" ? 0
@@ -201,10 +202,11 @@ Scene SceneBuilder::build() const {
         w.render.oldPathColor ? toRgba(*w.render.oldPathColor, 0.8f) : faded(toRgba(r.color));
     for (std::size_t i = 0; i < shown; ++i)
       scene.lines.push_back({onGround(cellPoints(paths[i].cells), kPathLift, raised_), old, 2.5f});
-    if (!paths.empty() && agent->mode() != RobotMode::Arrived) {
+    if (!paths.empty() && agent->robot().mode() != RobotMode::Arrived) {
       // the current path from where the robot is now
       std::vector<Eigen::Vector2d> remaining;
-      for (const Vec2& q : agent->follower().remainingFrom(p)) remaining.push_back({q.x(), q.y()});
+      for (const Vec2& q : agent->robot().follower().remainingFrom(p))
+        remaining.push_back({q.x(), q.y()});
       SceneLine current{onGround(remaining, kPathLift * 2, raised_), toRgba(r.color), 3.5f};
       if (current.points.size() >= 2) scene.lines.push_back(current);
     }
@@ -214,8 +216,8 @@ Scene SceneBuilder::build() const {
   // contact would have ended
   if (!sim_.agents().empty()) {
     const RobotAgent& first = *sim_.agents().front();
-    const double since = first.adopted().startTime;
-    for (const CollisionFinding& c : first.predictedCollisions()) {
+    const double since = first.team().adopted().startTime;
+    for (const CollisionFinding& c : first.team().predictedCollisions()) {
       const double until = std::isfinite(c.end) ? c.end : c.deepest;  // +inf: they stay met
       if (sim_.time() > since + until) continue;
       SceneBox marker;
@@ -238,13 +240,13 @@ Scene SceneBuilder::build() const {
   hud.labels = labels_;
   for (std::size_t k = 0; k < sim_.agents().size(); ++k) {
     const RobotAgent& agent = *sim_.agents()[k];
-    const char* state = toString(agent.mode());
-    const auto& paths = agent.paths();
+    const char* state = toString(agent.robot().mode());
+    const auto& paths = agent.robot().paths();
     if (paths.size() > 1 && sim_.time() - paths.back().time < 0.5 &&
-        agent.mode() == RobotMode::Moving)
+        agent.robot().mode() == RobotMode::Moving)
       state = "replanning";
     const SceneBox& robot = scene.boxes[robotBoxes[k]];
-    HudRobot entry{w.robots[agent.id()].name, robot.color, state,
+    HudRobot entry{w.robots[agent.robot().id()].name, robot.color, state,
                    boxFootprint(camera_, layout_.view, robot)};
     hud.keepClear.push_back(entry.footprint);
     hud.keepClear.push_back(boxFootprint(camera_, layout_.view, scene.boxes[robotBoxes[k] - 1]));

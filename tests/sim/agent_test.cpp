@@ -37,12 +37,12 @@ struct Team {
   }
   void deliver() {
     bus.flush();
-    for (auto& a : agents) a->receive(bus);
+    for (auto& a : agents) a->team().receive(bus);
   }
   // one coordination round at `time` from `positions` (Simulation::coordinate without threads)
   double round(const std::vector<Vec2>& positions, double time, const CoordinationSpec& weights) {
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      agents[i]->beginCoordination();
+      agents[i]->team().clearOwnMemos();
       agents[i]->broadcastRemainingPath(positions[i], time, bus);
     }
     deliver();
@@ -54,7 +54,7 @@ struct Team {
       deliver();
       total = 0.0;
       for (auto& a : agents) total += a->adopt();
-      if (!agents.front()->wantsFullRound()) break;
+      if (!agents.front()->team().round().wantsFullRound) break;
     }
     return total;
   }
@@ -67,7 +67,7 @@ TEST(RobotAgent, BroadcastsItsInitialPathTimedAtItsSpeed) {
   Team team(world);
   for (auto& a : team.agents) a->planInitial(0.0, team.bus);
   team.deliver();
-  const auto& heard = team.agents[1]->othersPaths();
+  const auto& heard = team.agents[1]->team().othersPaths();
   ASSERT_EQ(heard.count(0), 1u);
   const PathMessage& ana = *heard.at(0);
   // where it stands, then the D* path from its start cell to its goal at 1 cell/s from t = 0
@@ -79,7 +79,7 @@ TEST(RobotAgent, BroadcastsItsInitialPathTimedAtItsSpeed) {
     EXPECT_DOUBLE_EQ(ana.path[i].time, static_cast<double>(i - 1));
   }
   EXPECT_FALSE(ana.replanned);
-  EXPECT_EQ(team.agents[0]->othersPaths().at(1)->path.front().position, Vec2(14, 1));
+  EXPECT_EQ(team.agents[0]->team().othersPaths().at(1)->path.front().position, Vec2(14, 1));
 }
 
 TEST(RobotAgent, ARepairIsBroadcastAsAReplannedPathAroundWhatItSensed) {
@@ -99,10 +99,10 @@ robots:
   truth.at(2, 2) = 1;  // in Ana's way, 2 cells ahead
   RobotAgent& ana = *team.agents[0];
   EXPECT_TRUE(ana.senseAndRepair(GridProbe(truth), {0, 2}, 1.0, team.bus));
-  EXPECT_EQ(ana.replans(), 1);
-  EXPECT_EQ(ana.paths().back().reason, "sensed");
+  EXPECT_EQ(ana.robot().replans(), 1);
+  EXPECT_EQ(ana.robot().paths().back().reason, "sensed");
   team.deliver();
-  const PathMessage& repaired = *team.agents[1]->othersPaths().at(0);
+  const PathMessage& repaired = *team.agents[1]->team().othersPaths().at(0);
   EXPECT_TRUE(repaired.replanned);
   EXPECT_EQ(repaired.path.front().position, Vec2(0, 2));
   EXPECT_DOUBLE_EQ(repaired.path.front().time, 1.0);
@@ -127,12 +127,12 @@ TEST(RobotAgent, ARepairThatFindsNoWayLeavesItUnreachableAndSendsNothing) {
   RobotAgent& ana = *team.agents[0];
   const std::uint64_t sent = team.bus.sent();
   EXPECT_TRUE(ana.senseAndRepair(GridProbe(truth), {1, 1}, 1.0, team.bus));
-  EXPECT_EQ(ana.mode(), RobotMode::Unreachable);
+  EXPECT_EQ(ana.robot().mode(), RobotMode::Unreachable);
   EXPECT_EQ(team.bus.sent(), sent);
   // halted for good: it senses no more
   truth.at(3, 1) = 0;
   EXPECT_FALSE(ana.senseAndRepair(GridProbe(truth), {1, 1}, 2.0, team.bus));
-  EXPECT_EQ(ana.replans(), 1);
+  EXPECT_EQ(ana.robot().replans(), 1);
 }
 
 TEST(RobotAgent, WithStrategyNoneNobodyListensSoNothingIsSent) {
@@ -142,7 +142,7 @@ TEST(RobotAgent, WithStrategyNoneNobodyListensSoNothingIsSent) {
   Team team(world);
   for (auto& a : team.agents) a->planInitial(0.0, team.bus);
   EXPECT_EQ(team.bus.sent(), 0u);
-  EXPECT_EQ(team.agents[0]->paths().size(), 1u);  // it still plans
+  EXPECT_EQ(team.agents[0]->robot().paths().size(), 1u);  // it still plans
 }
 
 TEST(RobotAgent, HeadOnInACorridorBothAdoptTheTeamsFallbackThroughThePocket) {
@@ -156,25 +156,25 @@ TEST(RobotAgent, HeadOnInACorridorBothAdoptTheTeamsFallbackThroughThePocket) {
   const RobotAgent& ben = *team.agents[1];
   // waiting alone deadlocks: the pair goes to space-time, where neither proposer's orders
   // find a plan (worlds/pocket.yaml's round 0), so both adopt the whole team's fallback
-  EXPECT_EQ(ana.spaceTimeGroup(), (std::vector<int>{0, 1}));
-  ASSERT_EQ(ana.heardProposals().size(), 2u);
-  for (const HeardProposal& p : ana.heardProposals()) {
+  EXPECT_EQ(ana.team().round().spaceTimeGroup, (std::vector<int>{0, 1}));
+  ASSERT_EQ(ana.team().heardProposals().size(), 2u);
+  for (const HeardProposal& p : ana.team().heardProposals()) {
     EXPECT_EQ(p.method, PlanMethod::SpaceTime);
     EXPECT_FALSE(p.found);
   }
-  EXPECT_EQ(ana.adopted().group, (std::vector<int>{0, 1}));
-  EXPECT_EQ(ana.adopted().method, PlanMethod::Fallback);
-  EXPECT_TRUE(ana.adopted().found);
-  EXPECT_DOUBLE_EQ(ana.adopted().performanceIndex, 34.0);
-  EXPECT_EQ(ben.adopted().performanceIndex, ana.adopted().performanceIndex);
-  EXPECT_DOUBLE_EQ(total, ana.adopted().performanceIndex);  // the group counted once
-  EXPECT_FALSE(ana.deadlocked());
-  EXPECT_EQ(ana.roundTracks().size(), 2u);
-  ASSERT_EQ(ana.groupTracks().size(), 2u);
-  EXPECT_EQ(ana.groupTracks()[1].robot, 1);
+  EXPECT_EQ(ana.team().adopted().group, (std::vector<int>{0, 1}));
+  EXPECT_EQ(ana.team().adopted().method, PlanMethod::Fallback);
+  EXPECT_TRUE(ana.team().adopted().found);
+  EXPECT_DOUBLE_EQ(ana.team().adopted().performanceIndex, 34.0);
+  EXPECT_EQ(ben.team().adopted().performanceIndex, ana.team().adopted().performanceIndex);
+  EXPECT_DOUBLE_EQ(total, ana.team().adopted().performanceIndex);  // the group counted once
+  EXPECT_FALSE(ana.team().round().deadlocked);
+  EXPECT_EQ(ana.team().roundTracks().size(), 2u);
+  ASSERT_EQ(ana.team().groupTracks().size(), 2u);
+  EXPECT_EQ(ana.team().groupTracks()[1].robot, 1);
   // the plans they follow never bring them closer than the safety margin
-  const TimedPath a = ana.plannedSchedule(starts[0], 0.0);
-  const TimedPath b = ben.plannedSchedule(starts[1], 0.0);
+  const TimedPath a = ana.robot().scheduleFrom(starts[0], 0.0);
+  const TimedPath b = ben.robot().scheduleFrom(starts[1], 0.0);
   EXPECT_LT(firstOverlap(a, b, world.coordination.safetyMargin), 0.0);
   EXPECT_EQ(a.points.back().position, Vec2(14, 1));
   EXPECT_EQ(b.points.back().position, Vec2(0, 1));
@@ -182,8 +182,8 @@ TEST(RobotAgent, HeadOnInACorridorBothAdoptTheTeamsFallbackThroughThePocket) {
   for (const TimedPath* p : {&a, &b})
     for (const TimedPoint& q : p->points) pocket = pocket || q.position == Vec2(7, 2);
   EXPECT_TRUE(pocket);  // one of them steps aside
-  EXPECT_EQ(ana.paths().back().reason, "fallback");
-  EXPECT_EQ(ben.paths().back().reason, "fallback");
+  EXPECT_EQ(ana.robot().paths().back().reason, "fallback");
+  EXPECT_EQ(ben.robot().paths().back().reason, "fallback");
 }
 
 TEST(RobotAgent, TheReportsMethodDeadlocksThePairAndParksIt) {
@@ -195,12 +195,12 @@ TEST(RobotAgent, TheReportsMethodDeadlocksThePairAndParksIt) {
   team.deliver();
   team.round({{0, 1}, {14, 1}}, 0.0, world.coordination);
   for (const auto& agent : team.agents) {
-    EXPECT_TRUE(agent->deadlocked());
-    EXPECT_EQ(agent->blockedGroup(), (std::vector<int>{0, 1}));
-    EXPECT_EQ(agent->mode(), RobotMode::Deadlocked);
-    EXPECT_EQ(agent->command({0, 1}, 0.0, 0.1), Vec2::Zero());
+    EXPECT_TRUE(agent->team().round().deadlocked);
+    EXPECT_EQ(agent->team().round().blockedGroup, (std::vector<int>{0, 1}));
+    EXPECT_EQ(agent->robot().mode(), RobotMode::Deadlocked);
+    EXPECT_EQ(agent->robot().command({0, 1}, 0.0, 0.1), Vec2::Zero());
   }
-  EXPECT_FALSE(team.agents[0]->predictedCollisions().empty());
+  EXPECT_FALSE(team.agents[0]->team().predictedCollisions().empty());
 }
 
 TEST(RobotAgent, ATrappedRobotIsNoLongerDeadlockedAndStaysPut) {
@@ -212,9 +212,9 @@ TEST(RobotAgent, ATrappedRobotIsNoLongerDeadlockedAndStaysPut) {
   team.deliver();
   team.round({{0, 1}, {14, 1}}, 0.0, world.coordination);
   team.agents[0]->trap();
-  EXPECT_EQ(team.agents[0]->mode(), RobotMode::Trapped);
-  EXPECT_FALSE(team.agents[0]->deadlocked());
-  EXPECT_TRUE(team.agents[0]->plannedHalts().empty());
+  EXPECT_EQ(team.agents[0]->robot().mode(), RobotMode::Trapped);
+  EXPECT_FALSE(team.agents[0]->team().round().deadlocked);
+  EXPECT_TRUE(team.agents[0]->robot().plannedHalts().empty());
 }
 
 }  // namespace

@@ -62,8 +62,8 @@ TEST(BeliefOverlay, AgentsShareOnePriorAndEachHoldsWhatItSensed) {
   const WorldSpec world = parseWorld(kTwoRobots, "overlay.yaml");
   Simulation sim(world, 1);
   EXPECT_EQ(sim.run().status, "ok");
-  const BeliefMap& a = sim.agents()[0]->belief();
-  const BeliefMap& b = sim.agents()[1]->belief();
+  const BeliefMap& a = sim.agents()[0]->robot().belief();
+  const BeliefMap& b = sim.agents()[1]->robot().belief();
   EXPECT_EQ(&a.prior(), &b.prior());  // one copy of the map for the team
   EXPECT_EQ(a.prior(), world.blocked);
   EXPECT_EQ(a.differingCells(), (std::vector<Cell>{{7, 2}}));
@@ -71,8 +71,8 @@ TEST(BeliefOverlay, AgentsShareOnePriorAndEachHoldsWhatItSensed) {
   EXPECT_EQ(b.differences(), 0u);
   EXPECT_EQ(at(b, 7, 2), 0);
   EXPECT_EQ(at(a.prior(), 7, 2), 0);
-  EXPECT_GE(sim.agents()[0]->replans(), 1);
-  EXPECT_EQ(sim.agents()[1]->replans(), 0);
+  EXPECT_GE(sim.agents()[0]->robot().replans(), 1);
+  EXPECT_EQ(sim.agents()[1]->robot().replans(), 0);
 }
 
 }  // namespace

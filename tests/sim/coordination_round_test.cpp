@@ -44,7 +44,7 @@ TEST(CoordinationRounds, SingleDynamicRecordsTheStartAndEveryRepairAfterTheDrop)
   EXPECT_EQ(rounds[1].trigger, RoundTrigger::Repair);
   // the drop is at t = 4; Jay repairs when he senses it (sensing passes every 0.1 s)
   EXPECT_GT(rounds[1].time, 4.0);
-  EXPECT_EQ(rounds[1].time, sim.agents()[0]->paths()[1].time);
+  EXPECT_EQ(rounds[1].time, sim.agents()[0]->robot().paths()[1].time);
   EXPECT_NEAR(std::remainder(rounds[1].time, 0.1), 0.0, 1e-9);
   EXPECT_EQ(rounds[1].repaired, std::vector<int>{0});
   EXPECT_TRUE(rounds[1].unreachable.empty());

@@ -31,7 +31,7 @@ robots:
 // every cell of every path the robot planned leaves room for its footprint in the true world
 void expectPathsFit(const Simulation& sim, const Grid<std::uint8_t>& trueBlocked) {
   const Grid<std::uint8_t> room = inflateBlocked(trueBlocked, footprintReach(2.5));
-  for (const PathRecord& p : sim.agents()[0]->paths())
+  for (const PathRecord& p : sim.agents()[0]->robot().paths())
     for (const Cell& c : p.cells) EXPECT_FALSE(room[c]) << "(" << c.x << "," << c.y << ")";
 }
 
@@ -41,7 +41,7 @@ TEST(FootprintPlanning, AWideRobotGoesRoundThroughTheWideOpening) {
   const RunSummary& s = sim.run();
   EXPECT_EQ(s.status, "ok");
   EXPECT_EQ(s.robotObstacleContacts, 0);
-  const std::vector<Cell>& cells = sim.agents()[0]->paths().front().cells;
+  const std::vector<Cell>& cells = sim.agents()[0]->robot().paths().front().cells;
   bool crossedLow = false;
   for (const Cell& c : cells) crossedLow = crossedLow || (c.x == 9 && c.y >= 1 && c.y <= 2);
   EXPECT_TRUE(crossedLow);
@@ -59,7 +59,7 @@ TEST(FootprintPlanning, ASensedObstacleIsInflatedToo) {
   EXPECT_EQ(s.robotObstacleContacts, 0);
   Grid<std::uint8_t> truth = world.blocked;
   truth[Cell{9, 3}] = 1;
-  const std::vector<Cell>& last = sim.agents()[0]->paths().back().cells;
+  const std::vector<Cell>& last = sim.agents()[0]->robot().paths().back().cells;
   bool throughRowOne = false;
   for (const Cell& c : last) throughRowOne = throughRowOne || (c.x == 9 && c.y == 1);
   EXPECT_TRUE(throughRowOne);

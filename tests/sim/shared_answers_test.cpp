@@ -63,9 +63,10 @@ TEST(SharedAnswers, StrategyNoneRunsNoRoundAndSendsNoMessage) {
   EXPECT_TRUE(s.groups.empty());
   int replans = 0;
   for (const auto& agent : sim.agents()) {
-    EXPECT_TRUE(agent->othersPaths().empty()) << "robot " << agent->id() << " heard a path";
-    EXPECT_TRUE(agent->plannedHalts().empty());
-    replans += agent->replans();
+    EXPECT_TRUE(agent->team().othersPaths().empty())
+        << "robot " << agent->robot().id() << " heard a path";
+    EXPECT_TRUE(agent->robot().plannedHalts().empty());
+    replans += agent->robot().replans();
   }
   EXPECT_GT(replans, 0) << "robots still sense and repair their own D* paths";
   EXPECT_EQ(outputsOf(world, 3, true), outputsOf(world, 1, true));

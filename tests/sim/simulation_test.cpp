@@ -39,8 +39,8 @@ TEST(Simulation, SingleDynamicSensesTheDropAndReplansAroundIt) {
   Simulation sim(world);
   sim.run();
   const RobotAgent& jay = *sim.agents()[0];
-  ASSERT_GE(jay.paths().size(), 2u);
-  EXPECT_GE(jay.replans(), 1);
+  ASSERT_GE(jay.robot().paths().size(), 2u);
+  EXPECT_GE(jay.robot().replans(), 1);
   // the first path crosses the dropped cells, the last one does not
   auto crossesDrop = [&](const std::vector<Cell>& cells) {
     for (Cell c : cells)
@@ -48,10 +48,10 @@ TEST(Simulation, SingleDynamicSensesTheDropAndReplansAroundIt) {
         if (c == d) return true;
     return false;
   };
-  EXPECT_TRUE(crossesDrop(jay.paths().front().cells));
-  EXPECT_FALSE(crossesDrop(jay.paths().back().cells));
-  EXPECT_GE(jay.paths()[1].time, world.events[0].at);
-  EXPECT_EQ(sim.summary().robots[0].replans, jay.replans());
+  EXPECT_TRUE(crossesDrop(jay.robot().paths().front().cells));
+  EXPECT_FALSE(crossesDrop(jay.robot().paths().back().cells));
+  EXPECT_GE(jay.robot().paths()[1].time, world.events[0].at);
+  EXPECT_EQ(sim.summary().robots[0].replans, jay.robot().replans());
   // the robot's own belief now holds the drop; the prior map did not
   for (Cell d : world.events[0].obstacle.cells) EXPECT_FALSE(world.blocked[d]);
 }
@@ -217,16 +217,16 @@ TEST(Simulation, EveryAgentAdoptsTheSameProposal) {
     SCOPED_TRACE(name);
     const WorldSpec world = shippedWorld(name);
     Simulation sim(world);
-    const ProposalMessage& first = sim.agents()[0]->adopted();
+    const ProposalMessage& first = sim.agents()[0]->team().adopted();
     ASSERT_GE(first.group.size(), 2u);
     for (const auto& agent : sim.agents()) {
-      const ProposalMessage& p = agent->adopted();
+      const ProposalMessage& p = agent->team().adopted();
       EXPECT_EQ(p.group, first.group);
       EXPECT_EQ(p.performanceIndex, first.performanceIndex);
       EXPECT_EQ(p.haltedSteps, first.haltedSteps);
       // each agent computed its own proposal from messages and it is no better than the one
       // adopted (minimum J)
-      EXPECT_LE(p.performanceIndex, agent->ownProposal().performanceIndex);
+      EXPECT_LE(p.performanceIndex, agent->team().ownProposal().performanceIndex);
     }
     const RunSummary& s = sim.run();
     EXPECT_EQ(s.robotRobotContacts, 0);
@@ -252,7 +252,8 @@ robots:
   EXPECT_EQ(s.status, "ok");
   EXPECT_GE(s.robots[0].replans, 1);
   EXPECT_GE(sim.coordinationRounds(), 2);
-  EXPECT_GT(sim.agents()[1]->adopted().startTime, 2.9);  // the latest round began after the drop
+  EXPECT_GT(sim.agents()[1]->team().adopted().startTime,
+            2.9);  // the latest round began after the drop
   EXPECT_EQ(s.robotRobotContacts, 0);
   EXPECT_EQ(s.robotObstacleContacts, 0);
 }
@@ -306,9 +307,9 @@ TEST(Simulation, AgentsHearEachOthersPaths) {
   const WorldSpec world = shippedWorld("crossing");
   Simulation sim(world);
   sim.step();
-  const auto& heard = sim.agents()[0]->othersPaths();
+  const auto& heard = sim.agents()[0]->team().othersPaths();
   ASSERT_EQ(heard.count(1), 1u);
-  EXPECT_EQ(sim.agents()[1]->othersPaths().count(0), 1u);
+  EXPECT_EQ(sim.agents()[1]->team().othersPaths().count(0), 1u);
   const PathMessage& stella = *heard.at(1);
   EXPECT_DOUBLE_EQ(stella.path.front().time, 0.0);
   EXPECT_NEAR(stella.path.back().time, 20.0, 1e-9);  // 20 diagonal steps at sqrt(2) cells/s
@@ -339,7 +340,7 @@ robots:
   while (!sim.finished()) {
     sim.step();
     for (int r = 0; r < 2; ++r) {
-      const auto& paths = sim.agents()[static_cast<std::size_t>(r)]->paths();
+      const auto& paths = sim.agents()[static_cast<std::size_t>(r)]->robot().paths();
       for (; seen[static_cast<std::size_t>(r)] < paths.size();
            ++seen[static_cast<std::size_t>(r)]) {
         const PathRecord& p = paths[seen[static_cast<std::size_t>(r)]];

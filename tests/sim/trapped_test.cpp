@@ -45,7 +45,7 @@ robots:
   EXPECT_FALSE(ana.reachedGoal);
   EXPECT_FALSE(ana.unreachable);
   EXPECT_FALSE(ana.arrivalTime.has_value());
-  EXPECT_EQ(sim.agents()[0]->mode(), RobotMode::Trapped);
+  EXPECT_EQ(sim.agents()[0]->robot().mode(), RobotMode::Trapped);
   EXPECT_EQ(sim.trace().back().mode, RobotMode::Trapped);
   EXPECT_TRUE(sim.physics().frozen(0));
   // it stays where the drop caught it

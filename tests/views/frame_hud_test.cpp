@@ -21,8 +21,8 @@ using Kind = SceneCamera::Kind;
 std::vector<PixelRect> robotAndGoalPixels(const Simulation& sim, const SceneBuilder& builder) {
   std::vector<PixelRect> out;
   for (const auto& agent : sim.agents()) {
-    const RobotSpec& r = sim.world().robots[agent->id()];
-    const Vec2 p = sim.physics().position(agent->id());
+    const RobotSpec& r = sim.world().robots[agent->robot().id()];
+    const Vec2 p = sim.physics().position(agent->robot().id());
     SceneBox robot;
     robot.centre = {p.x(), p.y(), r.size / 2};
     robot.size = {r.size, r.size, r.size};
@@ -164,9 +164,10 @@ struct Repaired {
 };
 Repaired repairedJay(WorldSpec world) {
   Simulation sim(world);
-  while (!sim.finished() && (sim.agents()[0]->paths().size() < 3 || sim.time() < 8.0)) sim.step();
+  while (!sim.finished() && (sim.agents()[0]->robot().paths().size() < 3 || sim.time() < 8.0))
+    sim.step();
   Repaired out;
-  out.paths = sim.agents()[0]->paths().size();
+  out.paths = sim.agents()[0]->robot().paths().size();
   out.lines = SceneBuilder(sim, Kind::Top, 200, 200).build().lines;
   return out;
 }

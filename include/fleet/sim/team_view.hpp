@@ -137,8 +137,28 @@ class TeamView {
     return std::find(round_.spaceTimeGroup.begin(), round_.spaceTimeGroup.end(), self_) !=
            round_.spaceTimeGroup.end();
   }
+  /// The proposal it adopted last (empty group when it had nobody to coordinate with).
+  const ProposalMessage& adopted() const { return round_.adopted ? *round_.adopted : kNoProposal; }
+  /// Collisions its last round predicted if nobody waited (times from that round's start).
+  const std::vector<CollisionFinding>& predictedCollisions() const {
+    return round_.predicted ? *round_.predicted : kNoFindings;
+  }
+  /// Every robot's track in its last round (its own remaining path and what it heard).
+  const std::vector<RobotTrack>& roundTracks() const {
+    return round_.tracks ? *round_.tracks : kNoTracks;
+  }
+  /// The robots its last round re-coordinated when that was not the whole team (those that
+  /// repaired, or the groups that changed and those they met); nullptr for the whole team.
+  const std::vector<int>* replannedRobots() const {
+    if (round_.onlyRepaired) return &round_.spaceTimeGroup;
+    if (round_.local) return &round_.local->robots;
+    return nullptr;
+  }
 
  private:
+  static inline const ProposalMessage kNoProposal{};
+  static inline const std::vector<CollisionFinding> kNoFindings{};
+  static inline const std::vector<RobotTrack> kNoTracks{};
   int self_;
   TeamMemos* memos_ = nullptr;  // shared with the other agents of the run
   TeamMemos ownMemos_;          // used when nobody shares
