@@ -1,10 +1,10 @@
+// The coordination diagram (coordination_diagram.cpp): index packing, axis sizes, the move
+// graph and its costs, blocked moves, the focus heuristic and lazy state generation.
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <map>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -12,68 +12,24 @@
 #include "fleet/coordination/coordination_diagram.hpp"
 #include "fleet/planning/dstar.hpp"
 #include "support/coordination_weights.hpp"
+#include "support/diagram_oracle.hpp"
 #include "support/random_tracks.hpp"
 
 namespace fleet {
 namespace {
 
 using State = CoordinationDiagram::State;
+using testing::bruteForceOptimum;
+using testing::cellLine;
+using testing::collisionFree;
 using testing::randomCrossingPath;
+using testing::stateCount;
 
 using testing::weights;
 
-// waypoints on every cell of the straight (or diagonal) segment a -> b
-std::vector<Vec2> line(int ax, int ay, int bx, int by) {
-  std::vector<Vec2> pts;
-  const int n = std::max(std::abs(bx - ax), std::abs(by - ay));
-  const int sx = (bx > ax) - (bx < ax);
-  const int sy = (by > ay) - (by < ay);
-  for (int k = 0; k <= n; ++k) pts.emplace_back(ax + k * sx, ay + k * sy);
-  return pts;
-}
-
-std::size_t stateCount(const CoordinationDiagram& d) {
-  std::size_t n = 1;
-  for (int i = 0; i < d.dimensions(); ++i) n *= static_cast<std::size_t>(d.axisEnd(i) + 1);
-  return n;
-}
-
-// exact optimum by dynamic programming over every state (successors have larger ids)
-double bruteForceOptimum(const CoordinationDiagram& d, State from) {
-  const std::size_t n = stateCount(d);
-  std::vector<double> best(n, CoordinationDiagram::kInfinity);
-  best[d.goal()] = 0.0;
-  for (std::size_t s = n; s-- > 0;) {
-    d.forEachSuccessor(static_cast<State>(s),
-                       [&](State y, double c) { best[s] = std::min(best[s], best[y] + c); });
-  }
-  return best[from];
-}
-
-// robot `waiter` waits `k` steps at its start, everyone else goes at once (k = 0: all go)
-std::vector<State> waitProfile(const CoordinationDiagram& d, int waiter, int k) {
-  std::vector<State> states;
-  for (int m = 0;; ++m) {
-    std::vector<int> idx(static_cast<std::size_t>(d.dimensions()));
-    bool done = true;
-    for (int i = 0; i < d.dimensions(); ++i) {
-      const int walked = i == waiter ? std::max(0, m - k) : m;
-      idx[i] = std::min(walked, d.axisEnd(i));
-      done = done && idx[i] == d.axisEnd(i);
-    }
-    const State s = d.encode(idx);
-    if (states.empty() || states.back() != s) states.push_back(s);
-    if (done) return states;
-  }
-}
-
-bool collisionFree(const CoordinationDiagram& d, const std::vector<State>& states) {
-  return std::none_of(states.begin(), states.end(), [&](State s) { return d.isCollision(s); });
-}
-
 TEST(CoordinationDiagram, EncodeDecodeAndAxes) {
   CoordinationDiagram d(
-      {makeTrack(0, line(0, 0, 5, 0), 1.0, 0.8), makeTrack(1, line(0, 3, 0, 6), 2.0, 0.8)},
+      {makeTrack(0, cellLine(0, 0, 5, 0), 1.0, 0.8), makeTrack(1, cellLine(0, 3, 0, 6), 2.0, 0.8)},
       weights(0, 1, 1, 0), 0.5);
   EXPECT_EQ(d.axisEnd(0), 10);  // 5 cells at 0.5 cells/step
   EXPECT_EQ(d.axisEnd(1), 3);   // 3 cells at 1 cell/step
@@ -85,7 +41,7 @@ TEST(CoordinationDiagram, EncodeDecodeAndAxes) {
 }
 
 TEST(CoordinationDiagram, RejectsMoreThanEightRobotsAndHugeProducts) {
-  std::vector<RobotTrack> nine(9, makeTrack(0, line(0, 0, 3, 0), 1.0, 0.8));
+  std::vector<RobotTrack> nine(9, makeTrack(0, cellLine(0, 0, 3, 0), 1.0, 0.8));
   EXPECT_THROW(CoordinationDiagram(nine, weights(0, 1, 1, 0), 1.0), std::invalid_argument);
   // 8 robots with 2^20 indices each: 2^160 states
   std::vector<RobotTrack> huge(8, makeTrack(0, {Vec2(0, 0), Vec2(1 << 20, 0)}, 1.0, 0.8));
@@ -132,40 +88,10 @@ TEST(CoordinationDiagram, SuccessorAndPredecessorCostsAgree) {
   }
 }
 
-TEST(CoordinationDiagram, ReportCrossingOneRobotHaltsAboutOneStepBeforeTheCentre) {
-  const double v = std::sqrt(2.0);
-  const CoordinationDiagram d(
-      {makeTrack(0, line(0, 0, 20, 20), v, 0.8), makeTrack(1, line(20, 0, 0, 20), v, 0.8)},
-      weights(0, 1, 1, 0, 0.1), 1.0);
-  ASSERT_EQ(d.axisEnd(0), 20);
-  ASSERT_EQ(d.axisEnd(1), 20);
-  EXPECT_TRUE(d.isCollision(d.encode({10, 10})));
-  EXPECT_FALSE(d.isCollision(d.encode({10, 9})));
-  const VelocityProfile p = planVelocityProfile(d);
-  ASSERT_TRUE(p.found);
-  int halting = 0;
-  for (const auto& steps : p.haltedSteps) {
-    if (steps.empty()) continue;
-    ++halting;
-    EXPECT_LE(steps.size(), 2u);
-    for (int m : steps) {
-      EXPECT_GE(m, 7);
-      EXPECT_LE(m, 10);
-    }
-  }
-  EXPECT_EQ(halting, 1);
-  EXPECT_EQ(p.haltedSteps[1], (std::vector<int>{9}));  // Stella waits at t = 9, as reported
-  EXPECT_EQ(p.performanceIndex, profileCost(d, p.states));
-  EXPECT_TRUE(collisionFree(d, p.states));
-  EXPECT_EQ(p.states.front(), d.origin());
-  EXPECT_EQ(p.states.back(), d.goal());
-  EXPECT_NEAR(p.performanceIndex, bruteForceOptimum(d, 0), 1e-9);
-}
-
 TEST(CoordinationDiagram, SwappingCellsDuringAMoveIsBlocked) {
   // neither end state collides, but the robots pass through each other on the way
   const CoordinationDiagram d(
-      {makeTrack(0, line(0, 0, 4, 0), 1.0, 0.8), makeTrack(1, line(4, 0, 0, 0), 1.0, 0.8)},
+      {makeTrack(0, cellLine(0, 0, 4, 0), 1.0, 0.8), makeTrack(1, cellLine(4, 0, 0, 0), 1.0, 0.8)},
       weights(0, 1, 1, 0), 1.0);
   const State x = d.encode({1, 2});
   const State y = d.encode({2, 3});
@@ -176,50 +102,24 @@ TEST(CoordinationDiagram, SwappingCellsDuringAMoveIsBlocked) {
   EXPECT_FALSE(std::isinf(d.moveCost(d.encode({0, 0}), d.encode({1, 1}), 3u)));
 }
 
-TEST(CoordinationDiagram, NoConflictMeansNobodyHalts) {
-  // B's track is shorter: once it has arrived it does not count as halted
-  const CoordinationDiagram d(
-      {makeTrack(0, line(0, 0, 10, 0), 1.0, 0.8), makeTrack(1, line(0, 5, 5, 5), 1.0, 0.8)},
-      weights(3, 1, 1, 1), 1.0);
-  const VelocityProfile p = planVelocityProfile(d);
-  ASSERT_TRUE(p.found);
-  EXPECT_TRUE(p.haltedSteps[0].empty());
-  EXPECT_TRUE(p.haltedSteps[1].empty());
-  EXPECT_EQ(p.states.size(), 11u);
-  EXPECT_NEAR(p.performanceIndex, 5 * std::sqrt(2.0) + 5.0, 1e-12);
-  EXPECT_EQ(p.performanceIndex, profileCost(d, p.states));
-}
-
-TEST(CoordinationDiagram, ExactSearchBeatsSimpleBaselines) {
-  std::mt19937 rng(2024);
-  int compared = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int dims = 2 + trial % 2;
-    std::vector<RobotTrack> tracks;
-    for (int i = 0; i < dims; ++i) {
-      tracks.push_back(makeTrack(i, randomCrossingPath(rng, Vec2(4, 4)), 1.0, 0.8, 1.0 + i));
-    }
-    const CoordinationDiagram d(tracks, weights(trial % 3 == 0 ? 0.5 : 0.0, 1.0, 1.0, 0.25), 1.0);
-    const VelocityProfile p = planVelocityProfile(d);
-    const double optimum = bruteForceOptimum(d, 0);
-    ASSERT_EQ(p.found, !std::isinf(optimum)) << "trial " << trial;
-    if (p.found) {
-      EXPECT_NEAR(p.performanceIndex, optimum, 1e-9) << "trial " << trial;
-      EXPECT_EQ(p.performanceIndex, profileCost(d, p.states));
-      EXPECT_TRUE(collisionFree(d, p.states));
-    }
-    for (int waiter = 0; waiter < dims; ++waiter) {
-      for (int k = 0; k <= 8; ++k) {
-        const std::vector<State> baseline = waitProfile(d, waiter, k);
-        // the baseline must be feasible: no collision state and no collision during a move
-        if (!collisionFree(d, baseline) || std::isinf(profileCost(d, baseline))) continue;
-        ASSERT_TRUE(p.found) << "trial " << trial;
-        EXPECT_LE(p.performanceIndex, profileCost(d, baseline) + 1e-9) << "trial " << trial;
-        ++compared;
-      }
-    }
-  }
-  EXPECT_GT(compared, 50);
+TEST(CoordinationDiagram, MoveCostTermsByHand) {
+  // far apart: robot 1 (priority 3) halting costs idle and give-way time, robot 0 having
+  // arrived costs nothing
+  const CoordinationDiagram apart({makeTrack(0, cellLine(0, 0, 2, 0), 1.0, 0.8),
+                                   makeTrack(1, cellLine(0, 5, 3, 5), 1.0, 0.8, 3.0)},
+                                  weights(0.0, 1.0, 2.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(apart.moveCost(apart.encode({0, 0}), apart.encode({1, 0}), 1u), 4.5);
+  EXPECT_DOUBLE_EQ(apart.moveCost(apart.encode({0, 0}), apart.encode({1, 1}), 3u), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(apart.moveCost(apart.encode({2, 1}), apart.encode({2, 2}), 2u), 1.0);
+  // crossing at (2, 0), both there at index 2: moving next to the collision state (2, 2)
+  // costs the obstacle weight, far from it it does not, into it is impossible
+  const CoordinationDiagram cross(
+      {makeTrack(0, cellLine(0, 0, 4, 0), 1.0, 0.8), makeTrack(1, cellLine(2, -2, 2, 2), 1.0, 0.8)},
+      weights(5.0, 1.0, 1.0, 0.0), 1.0);
+  ASSERT_TRUE(cross.isCollision(cross.encode({2, 2})));
+  EXPECT_DOUBLE_EQ(cross.moveCost(cross.encode({1, 1}), cross.encode({2, 1}), 1u), 5.0 + 1.0 + 1.0);
+  EXPECT_DOUBLE_EQ(cross.moveCost(cross.encode({0, 0}), cross.encode({1, 0}), 1u), 1.0 + 1.0);
+  EXPECT_TRUE(std::isinf(cross.moveCost(cross.encode({1, 1}), cross.encode({2, 2}), 3u)));
 }
 
 TEST(CoordinationDiagram, FocusIsAConsistentLowerBound) {
@@ -277,25 +177,13 @@ TEST(CoordinationDiagram, FourRobotSearchTouchesASmallPartOfTheProduct) {
   EXPECT_TRUE(planVelocityProfile(d).found);
 }
 
-TEST(CoordinationDiagram, HeadOnInACorridorHasNoProfile) {
-  const CoordinationDiagram d(
-      {makeTrack(0, line(0, 0, 4, 0), 1.0, 0.8), makeTrack(1, line(4, 0, 0, 0), 1.0, 0.8)},
-      weights(1, 1, 1, 1), 1.0);
-  const auto t0 = std::chrono::steady_clock::now();
-  const VelocityProfile p = planVelocityProfile(d);
-  const auto elapsed = std::chrono::steady_clock::now() - t0;
-  EXPECT_FALSE(p.found);
-  EXPECT_TRUE(p.states.empty());
-  EXPECT_LT(elapsed, std::chrono::milliseconds(50));
-}
-
 TEST(CoordinationDiagram, StatesAreGeneratedLazily) {
   // three 30-cell tracks through a common centre; re-coordinating near the goal corner
   // touches only a small corner of the 31^3 diagram
-  const CoordinationDiagram d(
-      {makeTrack(0, line(0, 15, 30, 15), 1.0, 0.8), makeTrack(1, line(15, 0, 15, 30), 1.0, 0.8),
-       makeTrack(2, line(0, 0, 30, 30), std::sqrt(2.0), 0.8)},
-      weights(0, 1, 1, 0), 1.0);
+  const CoordinationDiagram d({makeTrack(0, cellLine(0, 15, 30, 15), 1.0, 0.8),
+                               makeTrack(1, cellLine(15, 0, 15, 30), 1.0, 0.8),
+                               makeTrack(2, cellLine(0, 0, 30, 30), std::sqrt(2.0), 0.8)},
+                              weights(0, 1, 1, 0), 1.0);
   ASSERT_EQ(stateCount(d), 31u * 31u * 31u);
   DStar<CoordinationDiagram, HashStore<State>> dstar(d, 0);
   const State goals[] = {d.goal()};
@@ -307,36 +195,6 @@ TEST(CoordinationDiagram, StatesAreGeneratedLazily) {
   const VelocityProfile p = planVelocityProfile(d);
   ASSERT_TRUE(p.found);
   EXPECT_TRUE(collisionFree(d, p.states));
-}
-
-// timings for the performance targets (run with --gtest_also_run_disabled_tests)
-TEST(CoordinationDiagram, DISABLED_Timings) {
-  const auto star = [](int robots, int cells) {
-    std::vector<RobotTrack> tracks;
-    const double pi = std::acos(-1.0);
-    for (int i = 0; i < robots; ++i) {
-      // tracks through the centre at evenly spread angles, waypoints every cell
-      const double a = pi * i / robots;
-      const Vec2 dir(std::cos(a), std::sin(a));
-      std::vector<Vec2> pts;
-      for (int k = 0; k <= cells; ++k) pts.push_back(dir * (k - cells / 2.0));
-      tracks.push_back(makeTrack(i, pts, 1.0, 0.8));
-    }
-    return tracks;
-  };
-  for (int robots = 2; robots <= 5; ++robots) {
-    const CoordinationDiagram d(star(robots, 30), weights(0, 1, 1, 0), 1.0);
-    const auto t0 = std::chrono::steady_clock::now();
-    const VelocityProfile p = planVelocityProfile(d);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::size_t halts = 0;
-    for (const auto& h : p.haltedSteps) halts += h.size();
-    std::printf(
-        "%d robots x 30 cells: %zu states in the product, found %d, J %.3f, %zu halts, "
-        "%.2f ms\n",
-        robots, stateCount(d), p.found ? 1 : 0, p.performanceIndex, halts, ms);
-  }
 }
 
 }  // namespace

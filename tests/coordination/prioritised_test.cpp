@@ -1,5 +1,5 @@
-// Prioritised coordination and the joint schedule cost, checked against the exact diagram
-// search and against an independent fine-grained sampling of the robots' positions.
+// Prioritised coordination, checked against the exact diagram search and against an
+// independent fine-grained sampling of the robots' positions.
 
 #include "fleet/coordination/prioritised.hpp"
 
@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "fleet/coordination/coordination_diagram.hpp"
-#include "fleet/coordination/group_coordination.hpp"
 #include "fleet/coordination/schedule_cost.hpp"
 #include "support/coordination_weights.hpp"
 #include "support/random_tracks.hpp"
@@ -53,31 +52,6 @@ bool sampledCollisionFree(const std::vector<RobotTrack>& tracks, double dt, doub
           return false;
   }
   return true;
-}
-
-TEST(Schedule, IndexAdvancesUnlessHalted) {
-  EXPECT_EQ(scheduleOf(3, {}), (std::vector<int>{0, 1, 2, 3}));
-  EXPECT_EQ(scheduleOf(3, {0, 2, 3}), (std::vector<int>{0, 0, 1, 1, 1, 2, 3}));
-  EXPECT_EQ(scheduleOf(0, {}), (std::vector<int>{0}));
-}
-
-TEST(Schedule, CostEqualsTheDiagramsProfileCost) {
-  std::mt19937 rng(5);
-  int compared = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const int dims = 2 + trial % 2;
-    std::vector<RobotTrack> tracks;
-    for (int i = 0; i < dims; ++i)
-      tracks.push_back(makeTrack(i, randomCrossingPath(rng, Vec2(4, 4)), 1.0, 0.8, 1.0 + i));
-    const CoordinationSpec w = weights(trial % 2 == 0 ? 0.5 : 0.0, 1.0, 1.0, 0.25);
-    const CoordinationDiagram d(tracks, w, 1.0);
-    const VelocityProfile p = planVelocityProfile(d);
-    if (!p.found) continue;
-    EXPECT_DOUBLE_EQ(scheduleCost(tracks, w, 1.0, p.haltedSteps), p.performanceIndex)
-        << "trial " << trial;
-    ++compared;
-  }
-  EXPECT_GT(compared, 15);
 }
 
 TEST(Prioritised, NeverBeatsTheExactSearchAndIsCollisionFree) {
@@ -149,32 +123,6 @@ TEST(Prioritised, ARobotParkedOnAnothersPathIsPlannedFirst) {
   EXPECT_TRUE(p.haltedSteps[1].empty());
   EXPECT_FALSE(p.haltedSteps[0].empty());
   EXPECT_TRUE(sampledCollisionFree(tracks, 1.0, 0.1, p.haltedSteps));
-}
-
-TEST(CoordinateGroup, ExactUpToTheLimitThenPrioritised) {
-  std::vector<RobotTrack> tracks;
-  const double pi = std::acos(-1.0);
-  for (int i = 0; i < 5; ++i) {
-    const Vec2 dir(std::cos(pi * i / 5), std::sin(pi * i / 5));
-    tracks.push_back(makeTrack(i, straightLine(-8.0 * dir, 8.0 * dir), 1.0, 0.8));
-  }
-  CoordinationSpec w = weights(0, 1, 1, 0);
-  const GroupProfile five = coordinateGroup(tracks, w, 1.0);
-  EXPECT_EQ(five.method, CoordinationMethod::Prioritised);
-  EXPECT_EQ(five.reason, "5 robots > max_exact_robots 4");
-  EXPECT_TRUE(five.profile.found);
-  tracks.pop_back();
-  const GroupProfile four = coordinateGroup(tracks, w, 1.0);
-  EXPECT_EQ(four.method, CoordinationMethod::Exact);
-  EXPECT_TRUE(four.reason.empty());
-  EXPECT_TRUE(four.profile.found);
-  w.maxExpansions = 10;
-  const GroupProfile stopped = coordinateGroup(tracks, w, 1.0);
-  EXPECT_EQ(stopped.method, CoordinationMethod::Prioritised);
-  EXPECT_EQ(stopped.reason, "exact search stopped at max_expansions 10");
-  EXPECT_TRUE(stopped.profile.found);
-  EXPECT_GE(stopped.profile.performanceIndex, four.profile.performanceIndex - 1e-9);
-  EXPECT_STREQ(toString(CoordinationMethod::Prioritised), "prioritised");
 }
 
 }  // namespace
