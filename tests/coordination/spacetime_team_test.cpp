@@ -69,11 +69,11 @@ TEST(SpaceTimeTeam, PriorityOrderIsPriorityThenShortestCostToGoThenId) {
 
 TEST(SpaceTimeTeam, ShuffledOrdersStretchCostsByLessThanAHalf) {
   const Grid<std::uint8_t> open(12, 8, 0);
-  // robot 0 first by priority; 1 (4 to go) and 2 (3 + sqrt 2) nearly tie; 3 (10) is more than
+  // robot 0 first by priority; 1 (4 to go) and 2 (3 + sqrt 2) nearly tie; 3 (7) is just over
   // 1.5 times as far as either
   const std::vector<SpaceTimeRobot> robots = {
       teamRobot(0, open, {0, 0}, {9, 0}, 3.0), teamRobot(1, open, {0, 1}, {4, 1}),
-      teamRobot(2, open, {0, 2}, {4, 3}), teamRobot(3, open, {0, 3}, {10, 3})};
+      teamRobot(2, open, {0, 2}, {4, 3}), teamRobot(3, open, {0, 3}, {7, 3})};
   int differ = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const std::vector<int> order = shuffledOrder(robots, seed);
@@ -82,7 +82,7 @@ TEST(SpaceTimeTeam, ShuffledOrdersStretchCostsByLessThanAHalf) {
     std::sort(sorted.begin(), sorted.end());
     ASSERT_EQ(sorted, (std::vector<int>{0, 1, 2, 3}));
     EXPECT_EQ(order.front(), 0);  // priority is never shuffled
-    EXPECT_EQ(order.back(), 3);   // 10 > 1.5 x 4.41: never ahead of 1 or 2
+    EXPECT_EQ(order.back(), 3);   // 7 > 1.5 x 4.41: never ahead of 1 or 2
     differ += order != priorityOrder(robots) ? 1 : 0;
   }
   EXPECT_GT(differ, 3);   // 1 and 2 swap for some seeds
