@@ -1,6 +1,6 @@
-fleet_test(app_test SOURCES fleet_cli_test.cpp sweep_cli_test.cpp run_output_dir_test.cpp
-                           plot_scaling_cli_test.cpp output_schema_test.cpp
-                           schedule_cli_test.cpp render_module_test.cpp
+fleet_test(app_test SOURCES run_command_test.cpp sweep_command_test.cpp output_dir_test.cpp
+                           plot_scaling_command_test.cpp output_schema_test.cpp
+                           check_schedule_command_test.cpp render_module_test.cpp
                            DEPS fleet::world nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>"
                                             FLEET_VERSION="${PROJECT_VERSION}")
