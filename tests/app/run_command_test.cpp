@@ -1,198 +1,38 @@
-// End-to-end tests of the `fleet` command line: run the built binary, check its output and
-// exit status as a user or a script would.
+// `fleet run` (src/app/run_command.cpp) end to end: run the built binary, check its outputs
+// and exit status as a user or a script would.
 
 #include <gtest/gtest.h>
 
-#include "support/run_fleet.hpp"
-
-#include <sys/wait.h>
-#include <unistd.h>
-#include <fstream>
-
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "fleet/world/movingai.hpp"
 #include "support/read_text.hpp"
+#include "support/run_dir.hpp"
+#include "support/run_fleet.hpp"
+#include "support/shipped_world.hpp"
+#include "support/text_lines.hpp"
 
 namespace fleet {
 namespace {
 
-using testing::readText;
-
+namespace fs = std::filesystem;
 using testing::CliRun;
+using testing::filesUnder;
+using testing::framesIn;
+using testing::kShippedWorlds;
+using testing::manifestFiles;
+using testing::readText;
 using testing::runFleet;
-
-const std::string kData = FLEET_TEST_DATA_DIR "/movingai/";
-
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-TEST(FleetPlan, ScenarioCsvMatchesTheOptimalLengths) {
-  const std::string scen = kData + "random-32-32-20-random-1.scen";
-  const CliRun r = runFleet("plan --map " + kData + "random-32-32-20.map --scen " + scen);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto lines = splitLines(r.out);
-  const auto queries = loadMovingAiScenarios(scen);
-  ASSERT_EQ(lines.size(), queries.size() + 1);
-  EXPECT_EQ(lines[0], "row,start_x,start_y,goal_x,goal_y,cost,expansions,micros");
-  for (std::size_t i = 0; i < queries.size(); ++i) {
-    int row, sx, sy, gx, gy;
-    double cost;
-    unsigned long long expansions;
-    long long micros;
-    ASSERT_EQ(std::sscanf(lines[i + 1].c_str(), "%d,%d,%d,%d,%d,%lf,%llu,%lld", &row, &sx, &sy, &gx,
-                          &gy, &cost, &expansions, &micros),
-              8)
-        << lines[i + 1];
-    EXPECT_EQ(row, static_cast<int>(i));
-    EXPECT_EQ(sx, queries[i].startX);
-    EXPECT_EQ(gy, queries[i].goalY);
-    EXPECT_NEAR(cost, queries[i].optimalLength, 1e-6) << lines[i + 1];
-    EXPECT_GT(expansions, 0u);
-    // the cost (sixth field) has at least 8 decimals
-    std::istringstream fields(lines[i + 1]);
-    std::string field;
-    for (int k = 0; k < 6; ++k) std::getline(fields, field, ',');
-    ASSERT_NE(field.find('.'), std::string::npos) << field;
-    EXPECT_GE(field.size() - field.find('.') - 1, 8u) << field;
-  }
-}
-
-TEST(FleetPlan, UnreachableScenarioRowSaysInf) {
-  const std::string dir = ::testing::TempDir();
-  const std::string map = dir + "walled.map";
-  const std::string scen = dir + "walled.scen";
-  std::FILE* f = std::fopen(map.c_str(), "w");
-  std::fputs("type octile\nheight 3\nwidth 3\nmap\n..@\n.@.\n@..\n", f);
-  std::fclose(f);
-  f = std::fopen(scen.c_str(), "w");
-  std::fputs("version 1\n0\twalled.map\t3\t3\t0\t0\t2\t2\t0\n", f);
-  std::fclose(f);
-  const CliRun r = runFleet("plan --map " + map + " --scen " + scen);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto lines = splitLines(r.out);
-  ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[1].rfind("0,0,0,2,2,inf,", 0), 0u) << lines[1];
-}
-
-TEST(FleetPlan, ScenarioRowsForAnotherMapSizeAreALocatedError) {
-  const std::string dir = ::testing::TempDir();
-  const std::string map = dir + "small3.map";
-  const std::string scen = dir + "big99.scen";
-  std::FILE* f = std::fopen(map.c_str(), "w");
-  std::fputs("type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n", f);
-  std::fclose(f);
-  f = std::fopen(scen.c_str(), "w");
-  std::fputs("version 1\n0\tbig.map\t99\t99\t0\t0\t2\t2\t2.8\n", f);
-  std::fclose(f);
-  const CliRun r = runFleet("plan --map " + map + " --scen " + scen);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(scen + ":2:"), std::string::npos) << r.err;  // line and column
-  EXPECT_NE(r.err.find("99x99"), std::string::npos) << r.err;
-  EXPECT_EQ(r.out, "");
-}
-
-TEST(FleetPlan, SingleQueryJsonWithRepairInMapCoordinates) {
-  const CliRun r = runFleet("plan --map " + kData +
-                            "Berlin_1_256.map --start 0,0 --goal 255,255 --block 10,10,14,14 "
-                            "--from 5,5 --json");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["cost"].get<double>(), 406.9016, 1e-4);
-  EXPECT_GT(j["expansions"].get<int>(), 0);
-  EXPECT_EQ(j["path"].front(), nlohmann::json::array({0, 0}));
-  EXPECT_EQ(j["path"].back(), nlohmann::json::array({255, 255}));
-  const auto& replan = j["replan"];
-  EXPECT_EQ(replan["path"].front(), nlohmann::json::array({5, 5}));
-  EXPECT_DOUBLE_EQ(replan["cost"].get<double>(), replan["scratch_cost"].get<double>());
-  EXPECT_LT(replan["expansions"].get<int>() * 10, replan["scratch_expansions"].get<int>());
-  for (const auto& cell : replan["path"]) {
-    const int x = cell[0];
-    const int y = cell[1];
-    EXPECT_FALSE(x >= 10 && x <= 14 && y >= 10 && y <= 14) << "path crosses the block";
-  }
-}
-
-TEST(FleetPlan, MapCoordinatesAreRowsFromTheTop) {
-  // a 3x2 map whose top row is blocked except its left cell: from the top-left corner the
-  // path must go down (y grows) first
-  const std::string map = ::testing::TempDir() + "flip.map";
-  std::FILE* f = std::fopen(map.c_str(), "w");
-  std::fputs("type octile\nheight 2\nwidth 3\nmap\n.@@\n...\n", f);
-  std::fclose(f);
-  const CliRun r = runFleet("plan --map " + map + " --start 0,0 --goal 2,1 --json");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["path"], nlohmann::json::parse("[[0,0],[0,1],[1,1],[2,1]]"));
-  EXPECT_DOUBLE_EQ(j["cost"].get<double>(), 3.0);
-}
-
-TEST(FleetPlan, WorldJsonPlansEveryRobot) {
-  const CliRun r = runFleet(std::string("plan ") + FLEET_SOURCE_DIR "/worlds/showcase.yaml --json");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["robots"].size(), 2u);
-  EXPECT_EQ(j["robots"][0]["name"], "Jay");
-  EXPECT_NEAR(j["robots"][0]["cost"].get<double>(), 20 * std::sqrt(2.0), 1e-9);
-  EXPECT_EQ(j["robots"][0]["path"].front(), nlohmann::json::array({0, 0}));
-  EXPECT_EQ(j["robots"][0]["path"].back(), nlohmann::json::array({20, 20}));
-  const CliRun one = runFleet(std::string("plan ") + FLEET_SOURCE_DIR
-                              "/worlds/showcase.yaml --robot Stella --json");
-  ASSERT_EQ(one.status, 0) << one.err;
-  EXPECT_EQ(nlohmann::json::parse(one.out)["robots"].size(), 1u);
-}
-
-TEST(FleetPlan, BadArgumentsExitWithStatus2AndAMessage) {
-  struct Case {
-    std::string args;
-    std::string message;
-  };
-  const std::string map = kData + "empty-8-8.map";
-  const std::vector<Case> cases = {
-      {"plan --map " + map + " --start 1,x --goal 2,2", "--start: expected X,Y"},
-      {"plan --map " + map + " --start 1,1 --goal 9,2", "--goal: cell (9,2) is outside"},
-      {"plan --map " + map + " --start 1,1", "needs either --scen FILE or both"},
-      {"plan --map " + map + " --start 1,1 --goal 2,2 --block 1,2,3", "--block: expected"},
-      {"plan --map /nonexistent.map --start 1,1 --goal 2,2", "/nonexistent.map: cannot open"},
-      {"plan", "give a WORLD file or --map"},
-      {"plan --map " + map + " --start 1,1 --goal 2,2 --bogus", "--bogus"},
-      {std::string("plan ") + FLEET_SOURCE_DIR "/worlds/showcase.yaml --robot Jya",
-       "did you mean \"Jay\""},
-      {"", "A subcommand is required"},
-  };
-  for (const Case& c : cases) {
-    const CliRun r = runFleet(c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;
-  }
-}
-
-TEST(FleetValidate, OkOrTheErrorWithExitStatus) {
-  const CliRun ok = runFleet(std::string("validate ") + FLEET_SOURCE_DIR "/worlds/crossing.yaml");
-  EXPECT_EQ(ok.status, 0) << ok.err;
-  EXPECT_EQ(ok.out, "ok\n");
-  const std::string bad = ::testing::TempDir() + "bad_world.yaml";
-  std::FILE* f = std::fopen(bad.c_str(), "w");
-  std::fputs(
-      "name: bad\ngrid: {width: 21, height: 21}\nrobots:\n  - {name: A, start: [0, 0], "
-      "goal: [25, 3]}\n",
-      f);
-  std::fclose(f);
-  const CliRun r = runFleet("validate " + bad);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("robots[0].goal"), std::string::npos) << r.err;
-}
+using testing::runScratch;
+using testing::splitLines;
+using testing::writeText;
 
 TEST(FleetRun, WritesSummaryTraceAndPaths) {
   const std::string out = ::testing::TempDir() + "fleet_run_single_dynamic";
@@ -373,6 +213,170 @@ TEST(FleetRun, BadWorldIsRejectedBeforeAnythingRuns) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/nonexistent.yaml: cannot open"), std::string::npos) << r.err;
   EXPECT_EQ(readText(out + "/showcase/summary.json"), "");
+}
+
+TEST(FleetRun, SameNamedWorldsAreAnErrorNamingBothFiles) {
+  const std::string dir = runScratch("samename");
+  const std::string body =
+      "grid: {width: 5, height: 3}\nrobots:\n  - {name: A, start: [0, 1], "
+      "goal: [4, 1]}\n";
+  writeText(dir + "/one.yaml", "name: twin\n" + body);
+  writeText(dir + "/two.yaml", "name: twin\n" + body);
+  const CliRun r =
+      runFleet("run " + dir + "/one.yaml " + dir + "/two.yaml --no-frames --out " + dir + "/R");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(dir + "/one.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir + "/two.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("twin"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/R"));
+}
+
+TEST(FleetRun, AnEscapingWorldNameStaysInsideOut) {
+  const std::string dir = runScratch("escape");
+  const std::string body =
+      "grid: {width: 5, height: 3}\nrobots:\n  - {name: A, start: [0, 1], "
+      "goal: [4, 1]}\n";
+  // a name that is a path is refused at load (world_limits_test); one that starts with dots
+  // and holds a space is made a safe directory name
+  writeText(dir + "/path.yaml", "name: \"../../escaped_world\"\n" + body);
+  const CliRun refused = runFleet("run " + dir + "/path.yaml --no-frames --out " + dir + "/P");
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("name: must not contain '/'"), std::string::npos) << refused.err;
+  writeText(dir + "/a.yaml", "name: \"..escaped world\"\n" + body);
+  writeText(dir + "/b.yaml", "name: \"x y\"\n" + body);
+  writeText(dir + "/c.yaml", "name: x_y\n" + body);
+  fs::create_directories(dir + "/deep/er");
+  const std::string out = dir + "/deep/er/R";
+  const CliRun r = runFleet("run " + dir + "/a.yaml " + dir + "/b.yaml " + dir +
+                            "/c.yaml --no-frames --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/escaped_world"));
+  EXPECT_FALSE(fs::exists(dir + "/P"));
+  std::set<std::string> dirs;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.is_directory()) dirs.insert(e.path().filename().string());
+  ASSERT_EQ(dirs.size(), 3u);  // `x y` and `x_y` do not collide
+  EXPECT_EQ(dirs.count("x_y"), 1u);
+  for (const std::string& d : dirs) {
+    EXPECT_TRUE(fs::exists(out + "/" + d + "/summary.json")) << d;
+    EXPECT_EQ(d.find('/'), std::string::npos);
+    EXPECT_NE(d.front(), '.');
+  }
+  const auto m = nlohmann::json::parse(readText(out + "/manifest.json"));
+  EXPECT_EQ(manifestFiles(m), filesUnder(out));
+  EXPECT_EQ(m["worlds"][0]["name"], "..escaped world");
+}
+
+TEST(FleetRun, AtRendersOneFrameAndTheOutputs) {
+  const std::string dir = runScratch("at");
+  const CliRun r =
+      runFleet("run " + kShippedWorlds + "crossing.yaml --at 9.5 --size 16x16 --out " + dir + "/R");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(framesIn(dir + "/R/frames"), 1u);
+  EXPECT_TRUE(fs::exists(dir + "/R/frames/frame_000000.png"));
+  EXPECT_TRUE(fs::exists(dir + "/R/summary.json"));
+  const auto summary = nlohmann::json::parse(readText(dir + "/R/summary.json"));
+  EXPECT_EQ(summary["frames_written"], 1);
+  EXPECT_EQ(summary["status"], "ok");  // the run still goes to its end
+}
+
+TEST(FleetRun, FromToAndFpsChooseTheFrames) {
+  const std::string dir = runScratch("window");
+  // crossing at 10 fps: frames at 5.0, 5.1, ..., 6.0 -> 11; at 20 fps -> 21
+  const CliRun ten = runFleet("run " + kShippedWorlds +
+                              "crossing.yaml --from 5 --to 6 --size 16x16 --out " + dir + "/A");
+  ASSERT_EQ(ten.status, 0) << ten.err;
+  EXPECT_EQ(framesIn(dir + "/A/frames"), 11u);
+  const CliRun twenty = runFleet("run " + kShippedWorlds +
+                                 "crossing.yaml --from 5 --to 6 --fps 20 "
+                                 "--size 16x16 --out " +
+                                 dir + "/B");
+  ASSERT_EQ(twenty.status, 0) << twenty.err;
+  EXPECT_EQ(framesIn(dir + "/B/frames"), 21u);
+  // --fps alone: a whole run at 2 frames per second (21 s: 43 frames, the last at the end)
+  const CliRun fps =
+      runFleet("run " + kShippedWorlds + "crossing.yaml --fps 2 --size 16x16 --out " + dir + "/D");
+  ASSERT_EQ(fps.status, 0) << fps.err;
+  EXPECT_EQ(framesIn(dir + "/D/frames"), 43u);
+  // the first frame of the window is the state at t = 5: the frame a whole run makes there
+  ASSERT_GT(readText(dir + "/A/frames/frame_000000.png").size(), 100u);
+  EXPECT_EQ(readText(dir + "/A/frames/frame_000000.png"),
+            readText(dir + "/D/frames/frame_000010.png"));
+}
+
+TEST(FleetRun, FrameOptionsAreValidated) {
+  const std::string world = kShippedWorlds + "crossing.yaml";
+  const std::string out = runScratch("badframes") + "/R";
+  const std::vector<std::pair<std::string, std::string>> cases = {{"--at x", "--at"},
+                                                                  {"--at -1", "--at"},
+                                                                  {"--at 1000", "--at"},
+                                                                  {"--from 5 --to 4", "--to"},
+                                                                  {"--fps 0", "--fps"},
+                                                                  {"--fps 5000", "--fps"},
+                                                                  {"--at 3 --from 2", "--at"},
+                                                                  {"--at 3 --no-frames", "--at"},
+                                                                  {"--fps 5 --no-frames", "--fps"}};
+  for (const auto& [args, option] : cases) {
+    const CliRun r = runFleet("run " + world + " " + args + " --out " + out);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(option), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(FleetRun, ParamOverridesAWorldKeyAsSweepDoes) {
+  const std::string dir = runScratch("param");
+  const CliRun r = runFleet("run " + kShippedWorlds +
+                            "crossing.yaml --no-frames --param sim.max_time=5 --param "
+                            "robots.Jay.speed=2 --out " +
+                            dir + "/R");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readText(dir + "/R/summary.json"));
+  EXPECT_EQ(summary["status"], "timeout");
+  EXPECT_DOUBLE_EQ(summary["time"].get<double>(), 5.0);
+  // Jay at 2 cells/s covers 10 cells in 5 s
+  EXPECT_NEAR(summary["robots"][0]["path_length"].get<double>(), 10.0, 0.1);
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"--param sim.max_time=-5", "--param sim.max_time=-5"},
+           {"--param nosuch.key=1", "--param nosuch.key=1"},
+           {"--param sim.dt=0.1,0.2", "--param sim.dt"},
+           {"--param robots.Nobody.speed=1", "Nobody"},
+           {"--param noequals", "--param noequals"}}) {
+    const CliRun bad = runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames " + args +
+                                " --out " + dir + "/bad");
+    EXPECT_EQ(bad.status, 2) << args << ": " << bad.err;
+    EXPECT_NE(bad.err.find(needle), std::string::npos) << args << ": " << bad.err;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
+}
+
+TEST(FleetRun, JunitTimeIsWallSecondsWithTheSimulatedTimeAsAProperty) {
+  const std::string dir = runScratch("junit");
+  const CliRun r = runFleet("run " + kShippedWorlds + "crossing.yaml --no-frames --out " + dir +
+                            "/R --junit " + dir + "/R/junit.xml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string xml = readText(dir + "/R/junit.xml");
+  const auto summary = nlohmann::json::parse(readText(dir + "/R/summary.json"));
+  EXPECT_NE(xml.find("<property name=\"simulated_time\" value=\"21\"/>"), std::string::npos) << xml;
+  const auto at = xml.find("<testcase ");
+  ASSERT_NE(at, std::string::npos);
+  const auto time = xml.find("time=\"", at);
+  const double seconds = std::stod(xml.substr(time + 6));
+  EXPECT_LT(seconds, 10.0);  // wall seconds of a 0.1 s run, not the 21 simulated seconds
+  EXPECT_NE(seconds, summary["time"].get<double>());
+  // inside --out: kept by the swap and listed as varying in the manifest
+  const auto m = nlohmann::json::parse(readText(dir + "/R/manifest.json"));
+  EXPECT_EQ(manifestFiles(m), filesUnder(dir + "/R"));
+  EXPECT_NE(m["varying_files"].dump().find("junit.xml"), std::string::npos);
+}
+
+TEST(FleetHelp, DocumentsTheExitCodes) {
+  const CliRun r = runFleet("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* text :
+       {"0 success", "1 an expectation failed", "2 bad input", "3 outputs could not be written"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
 }
 
 }  // namespace
