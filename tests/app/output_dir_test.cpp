@@ -243,18 +243,21 @@ TEST(OutputDirectory, AFileOrAForeignDirectoryInTheWayIsRefusedNamingIt) {
   const std::string dir = runScratch("unit_refuse");
   writeText(dir + "/file", "x");
   EXPECT_EQ(outputDirError(dir + "/file"),
-            dir + "/file: is not a directory (a file is in the way); remove it or give another "
-                  "--out");
+            dir +
+                "/file: is not a directory (a file is in the way); remove it or give another "
+                "--out");
   fs::create_directories(dir + "/mine");
   writeText(dir + "/mine/notes.txt", "keep me");
   EXPECT_EQ(outputDirError(dir + "/mine"),
-            dir + "/mine: exists and was not written by fleet run (no manifest.json or "
-                  "summary.json); not replacing it: remove it or give another --out");
+            dir +
+                "/mine: exists and was not written by fleet run (no manifest.json or "
+                "summary.json); not replacing it: remove it or give another --out");
   EXPECT_EQ(readText(dir + "/mine/notes.txt"), "keep me");
   EXPECT_FALSE(fs::exists(dir + "/.mine.lock"));  // refused before the lock is taken
-  EXPECT_EQ(outputDirError(dir + "/file/R").rfind(dir + "/file/R: cannot create the output "
-                                                        "directory: ",
-                                                  0),
+  EXPECT_EQ(outputDirError(dir + "/file/R")
+                .rfind(dir + "/file/R: cannot create the output "
+                             "directory: ",
+                       0),
             0u);
   EXPECT_EQ(outputDirError("/"), "/: cannot be replaced (give a directory of its own)");
 }

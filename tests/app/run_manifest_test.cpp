@@ -31,8 +31,8 @@ std::string handMadeRunDir() {
   std::filesystem::create_directories(dir + "/w/frames");
   std::filesystem::create_directories(dir + "/empty/frames");
   for (const char* f : {"w/frames/frame_000000.png", "w/frames/frame_000001.png",
-                        "w/frames/frame_1.png", "w/frame_000002.png", "summary.json",
-                        "w/trace.csv", "timings.json", "manifest.json", "b.txt"})
+                        "w/frames/frame_1.png", "w/frame_000002.png", "summary.json", "w/trace.csv",
+                        "timings.json", "manifest.json", "b.txt"})
     writeText(dir + "/" + f, "x");
   return dir;
 }
@@ -58,7 +58,7 @@ TEST(RunManifest, ListsEveryFileSortedAndCountsFramesByTheirExactName) {
       {"dir": "w/frames", "pattern": "frame_%06d.png", "count": 2}])"));
   EXPECT_EQ(m["worlds"], nlohmann::json::parse(R"([
       {"name": "W", "file": "w.yaml", "dir": "w", "inputs": [{"path": "w.yaml", "sha256": ")" +
-                                                std::string(64, 'a') + R"("}]},
+                                               std::string(64, 'a') + R"("}]},
       {"name": "E", "file": "e.yaml", "dir": "empty", "inputs": []}])"));
 }
 
@@ -107,9 +107,8 @@ TEST(RunManifest, TimingsGiveTheTotalThePhasesAndEachWorld) {
   const app::PhaseSeconds one{0.5, 1, 1.5, 2, 2.5, 3};
   const auto t = nlohmann::ordered_json::parse(
       app::timingsJson(21.5, all, {"A", "B", "C"}, {one, all}));  // C has no phases: left out
-  const std::vector<std::string> keys = {"schema_version", "note",     "total",  "load",
-                                         "plan",           "coordinate", "simulate", "render",
-                                         "write",          "worlds"};
+  const std::vector<std::string> keys = {"schema_version", "note",     "total",  "load",  "plan",
+                                         "coordinate",     "simulate", "render", "write", "worlds"};
   std::vector<std::string> got;
   for (auto it = t.begin(); it != t.end(); ++it) got.push_back(it.key());
   EXPECT_EQ(got, keys);

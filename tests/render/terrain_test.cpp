@@ -1,5 +1,6 @@
-// Terrain in frames: the height field's surface, hill shading top-down, objects raised onto
-// the ground in perspective, and byte-identical terrain frames.
+// Terrain in frames (src/render/terrain.cpp): the height field's surface, its normals and
+// shaded mesh; hill shading top-down, objects raised onto the ground in perspective, and
+// byte-identical terrain frames.
 
 #include <gtest/gtest.h>
 
@@ -121,6 +122,97 @@ TEST(TerrainRender, TerrainFramesAreByteIdenticalWithAndWithoutTheCache) {
   // a different terrain is not served from the cache
   scene.terrain = ramp();
   EXPECT_NE(a.render(scene).rgba, first.rgba);
+}
+
+// the mesh's triangle `k` (three points from 3 k)
+double signedArea2d(const TerrainMesh& mesh, std::size_t k) {
+  const Eigen::Vector3d& a = mesh.points[3 * k];
+  const Eigen::Vector3d& b = mesh.points[3 * k + 1];
+  const Eigen::Vector3d& c = mesh.points[3 * k + 2];
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+TEST(TerrainMesh, FourTrianglesPerCellFromItsCentreCounterClockwise) {
+  const auto t = ramp();
+  const TerrainMesh mesh = buildTerrainMesh(*t, Rgba{0.5f, 0.5f, 0.5f, 1}, Kind::Perspective);
+  ASSERT_EQ(mesh.points.size(), 21u * 21u * 12u);
+  ASSERT_EQ(mesh.colors.size(), mesh.points.size());
+  double area = 0.0;
+  for (std::size_t k = 0; k < mesh.points.size() / 3; ++k) {
+    const double a = signedArea2d(mesh, k);
+    EXPECT_GT(a, 0.0) << "triangle " << k;  // counter-clockwise seen from above
+    area += a / 2.0;
+  }
+  EXPECT_NEAR(area, 21.0 * 21.0, 1e-9);  // together they tile the grid once
+  // cell (7, 3): first point of each of its triangles is its centre at its own height; the
+  // others are corners at the mean height of the cells around them
+  const std::size_t first = (3u * 21u + 7u) * 12u;
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(mesh.points[first + 3 * k], Eigen::Vector3d(7, 3, t->cell(7, 3)));
+    for (std::size_t c = 1; c < 3; ++c) {
+      const Eigen::Vector3d& p = mesh.points[first + 3 * k + c];
+      const int i = static_cast<int>(std::lround(p.x() + 0.5));
+      const int j = static_cast<int>(std::lround(p.y() + 0.5));
+      EXPECT_DOUBLE_EQ(p.z(), t->corner(i, j));
+      EXPECT_DOUBLE_EQ(std::abs(p.x() - 7.0), 0.5);
+      EXPECT_DOUBLE_EQ(std::abs(p.y() - 3.0), 0.5);
+    }
+  }
+  // the corner (8, 3) between x = 7 (height 0.8) and x = 8 (1.2): their mean
+  EXPECT_DOUBLE_EQ(t->corner(8, 3), 1.0);
+}
+
+TEST(TerrainMesh, GridLinesRunAlongTheInnerCellEdgesJustAboveTheGround) {
+  const auto t = ramp();
+  for (const Kind kind : {Kind::Perspective, Kind::Top}) {
+    const TerrainMesh mesh = buildTerrainMesh(*t, Rgba{0.5f, 0.5f, 0.5f, 1}, kind);
+    ASSERT_EQ(mesh.gridLines.size(), 20u + 20u);
+    for (const auto& line : mesh.gridLines) {
+      ASSERT_EQ(line.size(), 22u);
+      for (const Eigen::Vector3d& p : line) {
+        const int i = static_cast<int>(std::lround(p.x() + 0.5));
+        const int j = static_cast<int>(std::lround(p.y() + 0.5));
+        const double ground = kind == Kind::Top ? 0.0 : t->corner(i, j);
+        EXPECT_NEAR(p.z() - ground, 0.001, 1e-12);
+      }
+    }
+    EXPECT_DOUBLE_EQ(mesh.gridLines[0][0].x(), 0.5);  // x = 0.5: between cells 0 and 1
+    EXPECT_DOUBLE_EQ(mesh.gridLines[0][0].y(), -0.5);
+    EXPECT_DOUBLE_EQ(mesh.gridLines[20][0].y(), 0.5);  // the first line along x
+  }
+}
+
+TEST(TerrainMesh, TopDownIsFlatAndLevelGroundTakesTheFloorWithAMeadowTint) {
+  // a plateau: every cell at the same height, so nothing slopes and nothing is higher
+  Grid<double> elevation(3, 2, 2.0);
+  const auto t = makeSceneTerrain(elevation, 1.0);
+  ASSERT_NE(t, nullptr);
+  const Rgba floor{0.5f, 0.5f, 0.5f, 1};
+  for (const Kind kind : {Kind::Perspective, Kind::Top}) {
+    const TerrainMesh mesh = buildTerrainMesh(*t, floor, kind);
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+      EXPECT_DOUBLE_EQ(mesh.points[i].z(), kind == Kind::Top ? 0.0 : 2.0);
+      // 65 % floor, 35 % meadow (0.72, 0.80, 0.64), lit as flat ground (factor 1)
+      EXPECT_NEAR(mesh.colors[i].r, 0.65 * 0.5 + 0.35 * 0.72, 1e-6);
+      EXPECT_NEAR(mesh.colors[i].g, 0.65 * 0.5 + 0.35 * 0.80, 1e-6);
+      EXPECT_NEAR(mesh.colors[i].b, 0.65 * 0.5 + 0.35 * 0.64, 1e-6);
+      EXPECT_EQ(mesh.colors[i].a, 1.0f);
+    }
+  }
+}
+
+TEST(SceneTerrain, NormalsAreUnitAndLeanAwayFromTheRise) {
+  const auto t = ramp();  // rises by 0.4 per cell to the east over x = 5..15
+  const Eigen::Vector3d n = t->cellNormal(10, 10);
+  EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(n.x(), -0.4 / std::sqrt(1.16), 1e-12);  // central difference: slope 0.4
+  EXPECT_NEAR(n.y(), 0.0, 1e-12);
+  EXPECT_EQ(t->cellNormal(1, 1), Eigen::Vector3d(0, 0, 1));  // flat ground
+  const Eigen::Vector3d c = t->cornerNormal(10, 10);
+  EXPECT_NEAR(c.x(), -0.4 / std::sqrt(1.16), 1e-12);
+  EXPECT_NEAR(c.norm(), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(t->minHeight, 0.0);
+  EXPECT_DOUBLE_EQ(t->maxHeight, 4.0);
 }
 
 }  // namespace

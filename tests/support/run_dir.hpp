@@ -32,8 +32,7 @@ inline std::string runScratch(const std::string& name) {
 inline std::set<std::string> filesUnder(const std::string& dir) {
   std::set<std::string> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
-      out.insert(std::filesystem::relative(e.path(), dir).generic_string());
+    if (e.is_regular_file()) out.insert(std::filesystem::relative(e.path(), dir).generic_string());
   return out;
 }
 
