@@ -41,9 +41,14 @@ TEST(RunManifest, ListsEveryFileSortedAndCountsFramesByTheirExactName) {
   const std::string dir = handMadeRunDir();
   const app::ManifestWorld w{"W", "w.yaml", "w", {{"w.yaml", std::string(64, 'a')}}};
   const app::ManifestWorld e{"E", "e.yaml", "empty", {}};
-  const auto m = nlohmann::json::parse(
-      app::manifestJson(dir, {"fleet", "run", "w.yaml"}, {w, e}, {"timings.json", "absent.json"}));
-  EXPECT_EQ(m.begin().key(), "schema_version");
+  const std::string text =
+      app::manifestJson(dir, {"fleet", "run", "w.yaml"}, {w, e}, {"timings.json", "absent.json"});
+  const auto ordered = nlohmann::ordered_json::parse(text);
+  std::vector<std::string> keys;
+  for (auto it = ordered.begin(); it != ordered.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"schema_version", "fleet_version", "command", "worlds",
+                                            "files", "frames", "varying_files"}));
+  const auto m = nlohmann::json::parse(text);
   EXPECT_EQ(m["schema_version"], 1);
   EXPECT_EQ(m["fleet_version"], FLEET_VERSION);
   EXPECT_EQ(m["command"], nlohmann::json::parse(R"(["fleet", "run", "w.yaml"])"));
