@@ -58,14 +58,18 @@ TEST(PriorMaps, TheMapIsTheWorldsAndSharedAndTheBeliefStartsEqualToIt) {
   ASSERT_EQ(prior.blocked()->width(), 9);
   ASSERT_EQ(prior.blocked()->height(), 7);
   for (int y = 0; y < 7; ++y)
-    for (int x = 0; x < 9; ++x)
-      EXPECT_EQ((*prior.blocked())[Cell{x, y}], world.blocked[Cell{x, y}]);
+    for (int x = 0; x < 9; ++x) {
+      const Cell c{x, y};
+      EXPECT_EQ((*prior.blocked())[c], world.blocked[c]);
+    }
   BeliefMap belief = prior.belief();
   EXPECT_EQ(belief.differences(), 0u);
-  EXPECT_EQ(belief[Cell{4, 3}], 1);
-  EXPECT_EQ(belief[Cell{3, 3}], 0);
-  belief.set(Cell{3, 3}, 1);  // a robot's own belief changes; the prior does not
-  EXPECT_EQ((*prior.blocked())[Cell{3, 3}], 0);
+  const Cell obstacle{4, 3};
+  const Cell beside{3, 3};
+  EXPECT_EQ(belief[obstacle], 1);
+  EXPECT_EQ(belief[beside], 0);
+  belief.set(beside, 1);  // a robot's own belief changes; the prior does not
+  EXPECT_EQ((*prior.blocked())[beside], 0);
   EXPECT_EQ(prior.belief().differences(), 0u);
 }
 

@@ -30,7 +30,7 @@ TEST(PlotCanvas, BlendWeighsTheColourByCoverageAndIgnoresPixelsOutside) {
   plot::blend(image, 1, 0, kCanvasBlack, 0.5f);
   plot::blend(image, 2, 0, Rgba{0, 0, 0, 0.5f}, 0.5f);  // opacity times coverage: 0.25
   plot::blend(image, 0, 1, kCanvasBlack, 0.0f);
-  for (const auto [x, y] : {std::pair{-1, 0}, {3, 0}, {0, -1}, {0, 2}})
+  for (const auto& [x, y] : {std::pair{-1, 0}, {3, 0}, {0, -1}, {0, 2}})
     plot::blend(image, x, y, kCanvasBlack, 1.0f);  // outside: nothing, no crash
   EXPECT_EQ(canvasRed(image, 0, 0), 0);
   EXPECT_EQ(canvasRed(image, 1, 0), 128);  // 255 * 0.5 rounded
@@ -109,8 +109,8 @@ TEST(PlotCanvas, ASegmentCoversByDistanceWithRoundCaps) {
   EXPECT_EQ(canvasRed(image, 0, 5), 255);
   Image dot = whiteCanvas(12, 10);
   plot::strokeSegment(dot, 5.5, 5.5, 5.5, 5.5, 1.0, kCanvasBlack);
-  EXPECT_EQ(canvasRed(dot, 5, 5), 0);
-  EXPECT_EQ(canvasRed(dot, 6, 5), 0);    // 1 away: inside the half width 1
+  EXPECT_EQ(canvasRed(dot, 5, 5), 0);    // the centre
+  EXPECT_EQ(canvasRed(dot, 6, 5), 128);  // 1 away: on the edge of the half width 1
   EXPECT_EQ(canvasRed(dot, 7, 5), 255);  // 2 away
   EXPECT_EQ(canvasRed(dot, 6, 6), 233);  // sqrt(2) away: coverage 1.5 - sqrt(2) = 0.086
 }

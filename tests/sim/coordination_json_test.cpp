@@ -61,7 +61,9 @@ void expectGroup(const CoordJson& j, const RoundGroup& g, const std::vector<std:
   ASSERT_EQ(coordKeys(j), keys) << j.dump();
   EXPECT_EQ(j["robots"], coordNames(g.robots, names));
   EXPECT_EQ(j["method"], toString(g.method));
-  if (search) EXPECT_EQ(j["search"], toString(g.search));
+  if (search) {
+    EXPECT_EQ(j["search"], toString(g.search));
+  }
   if (!g.reason.empty()) {
     const std::string reason = j["reason"];
     EXPECT_EQ(reason.find('{'), std::string::npos) << reason;  // ids became names
@@ -70,7 +72,9 @@ void expectGroup(const CoordJson& j, const RoundGroup& g, const std::vector<std:
   }
   EXPECT_EQ(j["found"], g.found);
   EXPECT_EQ(j["start_time"].get<double>(), g.startTime);
-  if (g.method == PlanMethod::SpaceTime) EXPECT_EQ(j["orders_tried"], g.ordersTried);
+  if (g.method == PlanMethod::SpaceTime) {
+    EXPECT_EQ(j["orders_tried"], g.ordersTried);
+  }
   EXPECT_EQ(j["performance_index"].get<double>(), g.performanceIndex);
   if (g.stepSeconds > 0.0) {
     EXPECT_EQ(j["step_seconds"].get<double>(), g.stepSeconds);
@@ -100,7 +104,9 @@ void expectGroup(const CoordJson& j, const RoundGroup& g, const std::vector<std:
     EXPECT_EQ(pj["proposer"], names[p.proposer]);
     EXPECT_EQ(pj["found"], p.found);
     EXPECT_EQ(pj["method"], toString(p.method));
-    if (p.found) EXPECT_EQ(pj["performance_index"].get<double>(), p.performanceIndex);
+    if (p.found) {
+      EXPECT_EQ(pj["performance_index"].get<double>(), p.performanceIndex);
+    }
   }
 }
 
@@ -119,7 +125,9 @@ void expectRound(const CoordJson& j, const CoordinationRound& r,
     EXPECT_EQ(j["repaired"], coordNames(r.repaired, names));
     EXPECT_EQ(j["unreachable"], coordNames(r.unreachable, names));
   }
-  if (!r.trapped.empty()) EXPECT_EQ(j["trapped"], coordNames(r.trapped, names));
+  if (!r.trapped.empty()) {
+    EXPECT_EQ(j["trapped"], coordNames(r.trapped, names));
+  }
   EXPECT_EQ(j["scope"], r.scope);
   EXPECT_EQ(j["performance_index"].get<double>(), r.performanceIndex);
   ASSERT_EQ(j["collisions_if_nobody_waits"].size(), r.collisions.size());
