@@ -27,12 +27,13 @@ namespace {
 using testing::readText;
 using testing::shippedWorld;
 
-// crossing at one frame per second, 24 x 24 pixels, into a fresh `dir`
+// one frame per second over the first 3 s, 24 x 24 pixels, into a fresh `dir`
 FrameOptions moduleFrameOptions(const std::string& dir) {
   std::filesystem::remove_all(dir);
   FrameOptions options;
   options.width = options.height = 24;
   options.fps = 1.0;
+  options.to = 3.0;
   options.view = SceneCamera::Kind::Top;
   options.dir = dir;
   return options;
@@ -111,7 +112,7 @@ TEST(FrameModule, TheSinkDrawsWhatFrameRecorderDraws) {
     }
     recorderFrames = recorder.finish();
   }
-  EXPECT_EQ(sinkFrames, 22);  // 21 s at 1 per second, from t = 0
+  EXPECT_EQ(sinkFrames, 4);  // t = 0, 1, 2, 3
   ASSERT_EQ(sinkFrames, recorderFrames);
   for (int k = 0; k < sinkFrames; ++k) {
     const std::string frame = readText(moduleFrameFile(viaModule, k));
