@@ -122,12 +122,12 @@ target_link_libraries(fleet_sim PRIVATE nlohmann_json::nlohmann_json)
 # from them.
 fleet_module(render
   SOURCES src/render/image.cpp src/render/scene.cpp src/render/text.cpp src/render/terrain.cpp
-          src/render/plot_canvas.cpp src/render/hud.cpp
+          src/render/plot_canvas.cpp src/render/hud.cpp src/render/frame_png.cpp
   DEPS fleet::core Threads::Threads)
 fleet_module(render_gl
   SOURCES src/render/renderer.cpp
   DEPS fleet::render)
-target_link_libraries(fleet_render PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(fleet_render PRIVATE PNG::PNG ZLIB::ZLIB Freetype::Freetype)
 target_link_libraries(fleet_render_gl PRIVATE PkgConfig::OSMESA)
 fleet_module(views
   SOURCES src/views/scene_builder.cpp src/views/coordination_image.cpp

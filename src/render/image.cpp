@@ -257,7 +257,10 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
 }
 
 void writePng(const Image& image, const std::string& path) {
-  const std::vector<std::uint8_t> bytes = encodePng(image);
+  writePngBytes(encodePng(image), path);
+}
+
+void writePngBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
   // A unique temporary next to the target, renamed over it when complete.
   static std::atomic<unsigned> counter{0};
   const std::string temp =

@@ -22,10 +22,13 @@ FrameRecorder::FrameRecorder(const Simulation& sim, const FrameOptions& options)
   std::error_code ec;
   std::filesystem::create_directories(options_.dir, ec);
   if (ec) throw std::runtime_error(options_.dir + ": cannot create directory: " + ec.message());
-  for (int i = 0; i < std::max(1, options_.encodeThreads); ++i)
+  for (int i = 0; i < std::max(1, options_.encodeThreads); ++i) {
     painters_.push_back(std::make_unique<TextPainter>());  // throws here if the font is missing
-  for (auto& painter : painters_)
-    workers_.emplace_back([this, text = painter.get()] { work(*text); });
+    encoders_.push_back(std::make_unique<FramePngEncoder>());
+  }
+  for (std::size_t i = 0; i < painters_.size(); ++i)
+    workers_.emplace_back(
+        [this, text = painters_[i].get(), png = encoders_[i].get()] { work(*text, *png); });
 }
 
 FrameRecorder::~FrameRecorder() {
@@ -71,7 +74,7 @@ void FrameRecorder::renderFrame() {
   changed_.notify_all();
 }
 
-void FrameRecorder::work(const TextPainter& text) {
+void FrameRecorder::work(const TextPainter& text, FramePngEncoder& png) {
   for (;;) {
     Job job;
     {
@@ -85,7 +88,8 @@ void FrameRecorder::work(const TextPainter& text) {
     std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
     try {
       drawHud(job.image, job.hud, text);  // off the rendering thread
-      writePng(job.image, options_.dir + name);
+      // bands of rows the worker's previous frame had too keep their compressed bytes
+      png.write(job.image, options_.dir + name);
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex_);
       if (error_.empty()) error_ = e.what();

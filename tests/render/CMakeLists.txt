@@ -1,6 +1,6 @@
 # the drawing backend on its own: links fleet::render(_gl) and nothing of the simulation
-fleet_test(render_test SOURCES image_test.cpp scene_test.cpp renderer_test.cpp gray_png_test.cpp
-          terrain_render_test.cpp text_test.cpp hud_test.cpp
+fleet_test(render_test SOURCES image_test.cpp frame_png_test.cpp scene_test.cpp renderer_test.cpp
+          gray_png_test.cpp terrain_render_test.cpp text_test.cpp hud_test.cpp
   DEPS fleet::render_gl)
 # render/ includes only core/ and itself; GL, libpng and FreeType only in src/render/
 add_test(NAME render_backend_includes

@@ -34,6 +34,8 @@ std::vector<std::uint8_t> encodePng(const Image& image);
 /// Writes encodePng(image) to `path` through a temporary file and a rename; throws
 /// std::runtime_error naming the path and the OS error.
 void writePng(const Image& image, const std::string& path);
+/// Writes encoded PNG bytes to `path` the same way (temporary file, rename; the same errors).
+void writePngBytes(const std::vector<std::uint8_t>& bytes, const std::string& path);
 
 /// What readPng found in a PNG file.
 struct PngInfo {

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "fleet/render/frame_png.hpp"
 #include "fleet/render/hud.hpp"
 #include "fleet/render/image.hpp"
 #include "fleet/render/renderer.hpp"
@@ -59,7 +60,7 @@ class FrameRecorder {
 
  private:
   void renderFrame();
-  void work(const TextPainter& text);
+  void work(const TextPainter& text, FramePngEncoder& png);
 
   const Simulation& sim_;
   FrameOptions options_;
@@ -80,7 +81,8 @@ class FrameRecorder {
   bool stopping_ = false;
   std::string error_;
   int written_ = 0;
-  std::vector<std::unique_ptr<TextPainter>> painters_;  // one per worker (FreeType per thread)
+  std::vector<std::unique_ptr<TextPainter>> painters_;      // one per worker (FreeType per thread)
+  std::vector<std::unique_ptr<FramePngEncoder>> encoders_;  // one per worker (its last frame)
   std::vector<std::thread> workers_;
 };
 
