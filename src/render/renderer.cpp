@@ -271,8 +271,60 @@ bool same(const SceneCamera& a, const SceneCamera& b) {
          a.halfWidth == b.halfWidth && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
 }
 
+bool same(const SceneLine& a, const SceneLine& b) {
+  return a.points == b.points && same(a.color, b.color) && a.width == b.width;
+}
+
+// Can the translucent lines be drawn into the static layer, before the opaque per-frame
+// geometry instead of in scene order among it, with the same samples? Yes when every
+// opaque thing drawn per frame (boxes past the static ones, box outlines, opaque lines) is
+// strictly nearer the eye than every translucent line wherever both cover a sample: then
+// an opaque fragment wins the depth test in either order and leaves its own colour and
+// depth, and where none covers a sample the translucent lines blend in scene order onto
+// the same static layer (the boxes and overlays drawn after the lines keep their place).
+// Shown here for views whose projection drops z from x and y and maps it to depth alone
+// (the top view: a box's sides are edge-on, zero-area, its top a plane of one depth; a
+// line's ribbon has its points' depth) without terrain: the translucent lines' highest
+// point lies below every such box's top and every opaque line's lowest point, by a margin
+// that stays in the 24-bit depth buffer. Translucent lines are superseded paths, which stay
+// the same between frames, so the top view then draws them once.
+bool translucentLinesBelow(const Scene& scene, const View& view, std::size_t staticCount) {
+  const Eigen::Matrix4d& m = view.matrix;
+  if (scene.terrain || m(0, 2) != 0.0 || m(1, 2) != 0.0 || m(2, 0) != 0.0 || m(2, 1) != 0.0 ||
+      m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || !(m(3, 3) > 0.0) || !(m(2, 2) < 0.0)) {
+    return false;  // depth decreases with z, w constant
+  }
+  double highest = -1e300;  // of the translucent lines
+  bool any = false;
+  for (const SceneLine& line : scene.lines) {
+    if (line.color.a >= 1.0f) continue;
+    for (const Eigen::Vector3d& p : line.points) {
+      highest = std::max(highest, p.z());
+      any = true;
+    }
+  }
+  if (!any) return false;
+  // window depth = (z_ndc + 1) / 2 with z_ndc = (m22 z + m23) / m33: a gap of at least
+  // 1e-5 (~170 steps of the 24-bit buffer)
+  const double above = highest + 1e-5 * 2.0 * m(3, 3) / -m(2, 2);
+  for (const SceneLine& line : scene.lines) {
+    if (line.color.a < 1.0f) continue;
+    for (const Eigen::Vector3d& p : line.points) {
+      if (!(p.z() > above)) return false;
+    }
+  }
+  for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
+    const SceneBox& box = scene.boxes[i];
+    if (box.overlay || box.color.a < 1.0f || (i < staticCount && !box.outlined)) continue;
+    // its top face (outlines lie above it); its sides are edge-on, its bottom culled
+    if (!(box.size.z() > 0.0) || !(box.centre.z() + box.size.z() / 2.0 > above)) return false;
+  }
+  return true;
+}
+
 // Does `scene` (with its first `staticCount` boxes static) have the static content `key`?
-bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
+// With `layered`, the key's lines are the translucent lines the layer holds.
+bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount, bool layered) {
   if (key.gridWidth != scene.gridWidth || key.gridHeight != scene.gridHeight ||
       !same(key.background, scene.background) || !same(key.floor, scene.floor) ||
       !same(key.gridLine, scene.gridLine) || !same(key.camera, scene.camera) ||
@@ -284,7 +336,15 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
   for (std::size_t i = 0; i < staticCount; ++i) {
     if (!same(key.boxes[i], scene.boxes[i])) return false;
   }
-  return true;
+  std::size_t k = 0;
+  if (layered) {
+    for (const SceneLine& line : scene.lines) {
+      if (line.color.a >= 1.0f) continue;
+      if (k == key.lines.size() || !same(key.lines[k], line)) return false;
+      ++k;
+    }
+  }
+  return k == key.lines.size();
 }
 
 // The pixels (image rows top-down) that the per-frame geometry of `scene` can touch inside
@@ -293,7 +353,8 @@ bool sameStatic(const Scene& key, const Scene& scene, std::size_t staticCount) {
 // two pixels. Beyond it a frame shows the static layer alone. The whole view if a point
 // lies near or behind the near plane (clipping could move a corner anywhere).
 PixelRect dynamicBounds(const Scene& scene, const View& view, const PixelRect& port,
-                        std::size_t staticCount, double outlineWidth, double pixelScale) {
+                        std::size_t staticCount, bool layered, double outlineWidth,
+                        double pixelScale) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   double reach = 2.0;  // pixels beyond the projected points: half the widest line, a margin
   bool whole = false;
@@ -317,7 +378,7 @@ PixelRect dynamicBounds(const Scene& scene, const View& view, const PixelRect& p
   }
   for (const SceneLine& line : scene.lines) {
     if (whole) break;
-    if (line.points.empty()) continue;
+    if (line.points.empty() || (layered && line.color.a < 1.0f)) continue;  // in the layer
     reach = std::max(reach, std::max(1.0, line.width * pixelScale) / 2.0 + 2.0);
     for (const Eigen::Vector3d& p : line.points) include(p);
   }
@@ -457,7 +518,8 @@ struct Renderer::Impl {
   void render(const Scene& scene, Image& out);
   void drawOverlays(const View& view, std::vector<const SceneBox*>& boxes, double outlineWidth);
   void drawTerrain(const Scene& scene, const View& view);
-  void drawStatic(const Scene& scene, const View& view, std::size_t staticCount);
+  void drawStatic(const Scene& scene, const View& view, std::size_t staticCount, bool layered);
+  void drawLines(const Scene& scene, const View& view, bool translucent, bool opaque);
 };
 
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -561,9 +623,35 @@ void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>
   glEnable(GL_DEPTH_TEST);
 }
 
+// Lines (paths) of the scene, those of the kinds asked for in scene order, blended by their
+// alpha, depth-tested and writing depth. Consecutive opaque lines go in one draw call (same
+// triangles in the same order: same pixels; llvmpipe's cost per call matters with a hundred
+// robots); each translucent line is its own call so that it blends once where its pieces
+// overlap.
+void Renderer::Impl::drawLines(const Scene& scene, const View& view, bool translucent,
+                               bool opaque) {
+  const double pixelScale = height / kReferenceHeight;
+  std::vector<const SceneLine*> lines;
+  for (const SceneLine& line : scene.lines) {
+    if (line.color.a < 1.0f ? translucent : opaque) lines.push_back(&line);
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const SceneLine& line = *lines[i];
+    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
+              line.color, vertices);
+    const bool translucentLine = line.color.a < 1.0f;
+    const bool nextOpaque = i + 1 < lines.size() && lines[i + 1]->color.a >= 1.0f;
+    if (!translucentLine && nextOpaque) continue;
+    setBlend(translucentLine);
+    drawRibbons(translucentLine);
+  }
+}
+
 // Clears the bound framebuffer and draws what does not change between frames: floor, grid
-// lines and the opaque boxes among the first `staticCount` (drawn in scene order).
-void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_t staticCount) {
+// lines and the opaque boxes among the first `staticCount` (drawn in scene order); with
+// `layered` (translucentLinesBelow), then the translucent lines.
+void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_t staticCount,
+                                bool layered) {
   const double pixelScale = height / kReferenceHeight;
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClearDepth(1.0);
@@ -613,6 +701,7 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
   draw(vertices);
   vertices.clear();
   glDisable(GL_CULL_FACE);
+  if (layered) drawLines(scene, view, true, false);
 }
 
 void Renderer::Impl::render(const Scene& scene, Image& image) {
@@ -654,10 +743,12 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
 
   bool viewOnly = false;
   PixelRect pass{0, 0, width, height};  // what is copied, resolved and read back
+  // the translucent lines go into the static layer (same pixels, see translucentLinesBelow)
+  const bool layered = staticCacheEnabled && translucentLinesBelow(scene, view, staticCount);
   if (staticCacheEnabled) {
-    if (!staticValid || !sameStatic(staticKey, scene, staticCount)) {
+    if (!staticValid || !sameStatic(staticKey, scene, staticCount, layered)) {
       glBindFramebuffer(GL_FRAMEBUFFER, staticFbo);
-      drawStatic(scene, view, staticCount);
+      drawStatic(scene, view, staticCount, layered);
       staticStencilRef = stencilRef;
       staticKey = Scene{};
       staticKey.gridWidth = scene.gridWidth;
@@ -671,6 +762,11 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
       staticKey.boxes.assign(scene.boxes.begin(),
                              scene.boxes.begin() + static_cast<std::ptrdiff_t>(staticCount));
       staticKey.staticBoxCount = staticCount;
+      if (layered) {
+        for (const SceneLine& line : scene.lines) {
+          if (line.color.a < 1.0f) staticKey.lines.push_back(line);
+        }
+      }
       staticValid = true;
       backdropValid = false;
       if (packInvert) {  // the backdrop: the static layer resolved, read top-down
@@ -693,7 +789,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
     // read-back, to read into the middle of the image).
     viewOnly = backdropValid;
     if (viewOnly) {
-      pass = dynamicBounds(scene, view, port, staticCount,
+      pass = dynamicBounds(scene, view, port, staticCount, layered,
                            std::max(1.0, 2.0 * (height / kReferenceHeight)),
                            height / kReferenceHeight);
     }
@@ -712,7 +808,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
     vertices.clear();
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo);
-    drawStatic(scene, view, staticCount);
+    drawStatic(scene, view, staticCount, false);
   }
 
   const double outlineWidth = std::max(1.0, 2.0 * pixelScale);
@@ -742,20 +838,7 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   }
   drawRibbons(false);
 
-  // Lines (paths), blended by their alpha, depth-tested and writing depth.
-  // Consecutive opaque lines go in one draw call (same triangles in the same order: same
-  // pixels; llvmpipe's cost per call matters with a hundred robots); each translucent line
-  // is its own call so that it blends once where its pieces overlap.
-  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
-    const SceneLine& line = scene.lines[i];
-    addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
-              line.color, vertices);
-    const bool translucentLine = line.color.a < 1.0f;
-    const bool nextOpaque = i + 1 < scene.lines.size() && scene.lines[i + 1].color.a >= 1.0f;
-    if (!translucentLine && nextOpaque) continue;
-    setBlend(translucentLine);
-    drawRibbons(translucentLine);
-  }
+  drawLines(scene, view, !layered, true);  // those not in the static layer
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
   std::stable_sort(translucent.begin(), translucent.end(),

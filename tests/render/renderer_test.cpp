@@ -414,6 +414,73 @@ TEST(Renderer, StaticCacheGivesTheSameFramesAsDrawingEverything) {
   EXPECT_NE(cached.render(scenes[0]).rgba, cached.render(scenes[1]).rgba);
 }
 
+// A top-view frame of a run: superseded paths (translucent, low) crossing each other, under
+// robots and under the current paths (opaque, higher), a translucent goal over them, a
+// collision marker over everything.
+Scene topRunScene(double robotY) {
+  Scene scene = emptyScene(Kind::Top);
+  SceneBox wall;
+  wall.centre = {14, 6, 0.45};
+  wall.size = {1, 4, 0.9};
+  wall.color = Rgba{0.4f, 0.4f, 0.45f, 1};
+  scene.boxes.push_back(wall);
+  wall.centre = {6, 14, 0.45};
+  wall.outlined = true;  // a static box whose outline is drawn every frame
+  scene.boxes.push_back(wall);
+  scene.staticBoxCount = scene.boxes.size();
+  const Rgba fadedRed{0.9f, 0.4f, 0.4f, 0.45f};
+  const Rgba fadedBlue{0.4f, 0.5f, 0.9f, 0.6f};
+  scene.lines.push_back(
+      {{{3, 2, 0.03}, {3, 9, 0.03}, {10, 9, 0.03}, {10, 3, 0.03}, {3, 9, 0.03}}, fadedRed, 2.5f});
+  scene.lines.push_back({{{3, robotY, 0.06}, {3, 18, 0.06}}, kRed, 3.5f});
+  scene.lines.push_back({{{1, 9, 0.03}, {19, 9, 0.03}}, fadedBlue, 2.5f});
+  scene.lines.push_back({{{8, 1, 0.06}, {8, 19, 0.06}, {2, 19, 0.06}}, kBlue, 3.5f});
+  SceneBox goal = robotAt(3, 9, Rgba{0.9f, 0.1f, 0.1f, 0.5f});
+  goal.size = {1.3, 1.3, 1.3};
+  goal.centre.z() = 0.65;
+  scene.boxes.push_back(goal);
+  scene.boxes.push_back(robotAt(3, robotY, kRed));
+  scene.boxes.push_back(robotAt(10, 9 - robotY / 4, kBlue));  // on the faded paths
+  scene.boxes.back().outlined = true;
+  SceneBox marker;
+  marker.centre = {8, 9, 0.12};
+  marker.size = {0.7, 0.7, 0.24};
+  marker.color = Rgba{0.2f, 0.8f, 0.2f, 0.85f};
+  marker.overlay = true;
+  scene.boxes.push_back(marker);
+  return scene;
+}
+
+TEST(Renderer, TopViewDrawsTheSupersededPathsOnceWithTheSamePixels) {
+  Renderer cached(220, 180);
+  Renderer uncached(220, 180);
+  uncached.setStaticCache(false);
+  std::vector<Scene> scenes;
+  for (double y : {2.0, 2.5, 5.0, 8.6, 9.0}) scenes.push_back(topRunScene(y));
+  scenes.push_back(scenes.back());
+  scenes.back().lines[2].color.a = 0.3f;  // a superseded path changes: the layer is redrawn
+  scenes.push_back(scenes.back());
+  scenes.back().lines.push_back(
+      {{{2, 4, 0.03}, {18, 16, 0.03}}, Rgba{0.2f, 0.8f, 0.2f, 0.5f}, 2.5f});
+  scenes.push_back(scenes.back());
+  scenes.back().viewport = {40, 0, 180, 180};
+  scenes.push_back(scenes.back());
+  scenes.back().gridLine.a = 0.5f;  // translucent grid lines use the stencil too
+  // a translucent line above an opaque box, and one level with the opaque paths: drawn in
+  // scene order among them (the order matters there)
+  scenes.push_back(topRunScene(5.0));
+  scenes.back().lines[0].points.push_back({3, 5, 1.5});
+  scenes.push_back(topRunScene(5.0));
+  for (auto& p : scenes.back().lines[2].points) p.z() = 0.06;
+  scenes.push_back(topRunScene(6.0));  // and back
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const Image a = cached.render(scenes[i]);
+    const Image b = uncached.render(scenes[i]);
+    EXPECT_EQ(a.rgba, b.rgba) << "scene " << i;
+  }
+  EXPECT_NE(cached.render(scenes[0]).rgba, cached.render(scenes[1]).rgba);
+}
+
 // Child mode for the LP_NUM_THREADS check: renders fixedScene() to $FLEET_RENDER_CHILD_OUT.
 TEST(RendererChild, DISABLED_WriteFixedScene) {
   const char* out = std::getenv("FLEET_RENDER_CHILD_OUT");
