@@ -135,6 +135,11 @@ std::array<Eigen::Vector3d, 8> boxCorners(const SceneBox& box) {
   return corners;
 }
 
+// Two vertices on the same point of the image (the same x, y and w as GL gets them).
+bool samePoint(const Vertex& a, const Vertex& b) {
+  return a.x == b.x && a.y == b.y && a.w == b.w;
+}
+
 void addBoxFaces(const View& view, const SceneBox& box, std::vector<Vertex>& out) {
   const auto corners = boxCorners(box);
   for (const Face& face : kFaces) {
@@ -142,7 +147,17 @@ void addBoxFaces(const View& view, const SceneBox& box, std::vector<Vertex>& out
     for (std::size_t i = 0; i < 4; ++i) {
       q[i] = view.clip(corners[static_cast<std::size_t>(face.corners[i])]);
     }
-    pushQuad(out, q, scaled(box.color, face.shade));
+    const Rgba color = scaled(box.color, face.shade);
+    // the quad's two triangles, as pushQuad; one with two vertices on one point has no area
+    // and covers no sample (a box's sides in the top view): left out, not set up by llvmpipe
+    for (const std::array<std::size_t, 3>& t : {std::array<std::size_t, 3>{0, 1, 2}, {0, 2, 3}}) {
+      const std::size_t at = out.size();
+      for (std::size_t i : t) push(out, q[i], color);
+      if (samePoint(out[at], out[at + 1]) || samePoint(out[at + 1], out[at + 2]) ||
+          samePoint(out[at], out[at + 2])) {
+        out.resize(at);
+      }
+    }
   }
 }
 
