@@ -11,6 +11,7 @@ namespace fleet {
 namespace {
 
 constexpr std::size_t kMaxQueuedFrames = 8;  // bounds memory when encoding lags
+constexpr std::size_t kMaxQueuedScenes = 2;  // the simulation runs this far ahead of drawing
 
 }  // namespace
 
@@ -29,6 +30,7 @@ FrameRecorder::FrameRecorder(const Simulation& sim, const FrameOptions& options)
   for (std::size_t i = 0; i < painters_.size(); ++i)
     workers_.emplace_back(
         [this, text = painters_[i].get(), png = encoders_[i].get()] { work(*text, *png); });
+  renderThread_ = std::thread([this] { renderScenes(); });
 }
 
 FrameRecorder::~FrameRecorder() {
@@ -37,6 +39,8 @@ FrameRecorder::~FrameRecorder() {
     stopping_ = true;
   }
   changed_.notify_all();
+  // the rendering thread first: it may wait for room in the workers' queue
+  if (renderThread_.joinable()) renderThread_.join();
   for (std::thread& t : workers_)
     if (t.joinable()) t.join();
 }
@@ -56,22 +60,48 @@ void FrameRecorder::capture(bool last) {
 }
 
 void FrameRecorder::renderFrame() {
-  const Scene scene = builder_.build();
-  Image image;
-  {
-    std::lock_guard lock(mutex_);
-    if (!spareImages_.empty()) {
-      image = std::move(spareImages_.back());
-      spareImages_.pop_back();
-    }
-  }
-  renderer_.render(scene, image);
+  Scene scene = builder_.build();  // reads the simulation: on the caller's thread
   lastFrameTime_ = sim_.time();
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || !error_.empty(); });
+  changed_.wait(lock, [this] { return scenes_.size() < kMaxQueuedScenes || !error_.empty(); });
   if (!error_.empty()) throw std::runtime_error(error_);
-  queue_.push_back({nextFrame_++, std::move(image), scene.hud});
+  scenes_.push_back({nextFrame_++, std::move(scene)});
   changed_.notify_all();
+}
+
+// The rendering thread: scenes in capture order to images, handed to the PNG workers.
+void FrameRecorder::renderScenes() {
+  for (;;) {
+    Pending pending;
+    Image image;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return !scenes_.empty() || stopping_; });
+      if (scenes_.empty()) return;
+      pending = std::move(scenes_.front());
+      scenes_.pop_front();
+      if (!spareImages_.empty()) {
+        image = std::move(spareImages_.back());
+        spareImages_.pop_back();
+      }
+    }
+    changed_.notify_all();  // room for another scene
+    bool rendered = true;
+    try {
+      renderer_.render(pending.scene, image);
+    } catch (const std::exception& e) {
+      rendered = false;
+      std::lock_guard lock(mutex_);
+      if (error_.empty()) error_ = e.what();
+    }
+    std::unique_lock lock(mutex_);
+    if (rendered) {
+      changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || !error_.empty(); });
+      if (error_.empty())
+        queue_.push_back({pending.index, std::move(image), std::move(pending.scene.hud)});
+    }
+    changed_.notify_all();
+  }
 }
 
 void FrameRecorder::work(const TextPainter& text, FramePngEncoder& png) {

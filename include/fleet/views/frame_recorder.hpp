@@ -1,7 +1,8 @@
 #pragma once
 
-// Frames of a run: render on the calling thread (one GL context), encode and write the PNGs
-// on worker threads, so drawing and compression overlap.
+// Frames of a run: scenes built on the calling thread (from the simulation), rendered on a
+// thread of their own (one GL context), HUD drawn and PNGs encoded and written on worker
+// threads, so stepping, drawing and compression overlap.
 
 #include <condition_variable>
 #include <cstdint>
@@ -52,14 +53,15 @@ class FrameRecorder {
   /// also the final state if no frame shows it yet and it lies in the window (single: if no
   /// frame was rendered). Call after each step.
   void capture(bool last = false);
-  /// Waits until every queued PNG is written; returns the number of frames. Rethrows the
-  /// first write error.
+  /// Waits until every queued frame is rendered and its PNG written; returns the number of
+  /// frames. Rethrows the first render or write error (capture does too, once it is known).
   int finish();
-  /// Frames rendered so far.
+  /// Frames captured so far (their scenes built; rendered and written in the background).
   int framesRendered() const { return nextFrame_; }
 
  private:
   void renderFrame();
+  void renderScenes();
   void work(const TextPainter& text, FramePngEncoder& png);
 
   const Simulation& sim_;
@@ -74,9 +76,14 @@ class FrameRecorder {
     Image image;
     SceneHud hud;
   };
+  struct Pending {
+    int index;
+    Scene scene;
+  };
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Job> queue_;
+  std::deque<Pending> scenes_;      // built, waiting for the rendering thread
+  std::deque<Job> queue_;           // rendered, waiting for a PNG worker
   std::vector<Image> spareImages_;  // written frames' buffers, reused (no page faults)
   bool stopping_ = false;
   std::string error_;
@@ -84,6 +91,7 @@ class FrameRecorder {
   std::vector<std::unique_ptr<TextPainter>> painters_;      // one per worker (FreeType per thread)
   std::vector<std::unique_ptr<FramePngEncoder>> encoders_;  // one per worker (its last frame)
   std::vector<std::thread> workers_;
+  std::thread renderThread_;  // the only user of renderer_ after construction
 };
 
 }  // namespace fleet
