@@ -77,7 +77,9 @@ void FrameRecorder::renderScenes() {
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [this] { return !scenes_.empty() || stopping_; });
-      if (scenes_.empty()) return;
+      // stopping without finish() (an error elsewhere): scenes not yet drawn are dropped,
+      // so the workers, which leave once their queue is empty, cannot be waited for
+      if (stopping_) return;
       pending = std::move(scenes_.front());
       scenes_.pop_front();
       if (!spareImages_.empty()) {

@@ -8,6 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "fleet/render/hud.hpp"
+#include "fleet/render/image.hpp"
+#include "fleet/render/renderer.hpp"
+#include "fleet/render/text.hpp"
 #include "fleet/world/world_loader.hpp"
 
 namespace fleet {
@@ -104,6 +108,70 @@ TEST(FrameRecorder, TwoRunsGiveByteIdenticalFrames) {
   const int n = recordRun(world, a, 128, SceneCamera::Kind::Perspective);
   ASSERT_EQ(recordRun(world, b, 128, SceneCamera::Kind::Perspective), n);
   for (int k = 0; k < n; k += 37) EXPECT_EQ(readBytes(frameName(a, k)), readBytes(frameName(b, k)));
+}
+
+// Every frame, rendered on the recorder's own thread and encoded reusing bands of the frame
+// before, decodes to the pixels of its scene drawn directly (Renderer, then the HUD).
+TEST(FrameRecorder, FramesHaveThePixelsOfTheirScenesDrawnDirectly) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/crossing.yaml");
+  const std::string dir = ::testing::TempDir() + "frames_direct";
+  const int size = 160;
+  const int n = recordRun(world, dir, size);
+  ASSERT_GT(n, 100);
+  Simulation sim(world);
+  const SceneBuilder builder(sim, SceneCamera::Kind::Top, size, size);
+  Renderer renderer(size, size);
+  const TextPainter text;
+  int k = 0;
+  int compared = 0;
+  auto compare = [&] {
+    Image expected = renderer.render(builder.build());
+    drawHud(expected, builder.build().hud, text);
+    const PngInfo frame = readPng(frameName(dir, k));
+    for (std::size_t i = 0; i < expected.rgba.size(); i += 4) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        ASSERT_EQ(frame.image.rgba[i + c], expected.rgba[i + c])
+            << "frame " << k << " at " << i / 4;
+      }
+    }
+    ++compared;
+  };
+  // the recorder's schedule: frame k at the first step at or after k / fps
+  while (k < n) {
+    if (static_cast<double>(k) <= sim.time() * world.render.fps + 1e-6) {
+      if (k % 7 == 0 || k + 1 == n) compare();
+      ++k;
+      continue;
+    }
+    if (sim.finished()) break;
+    sim.step();
+  }
+  EXPECT_GE(compared, n / 7);
+}
+
+TEST(FrameRecorder, StopsWithoutFinishWhileFramesAreQueued) {
+  const WorldSpec world = loadWorld(FLEET_SOURCE_DIR "/worlds/showcase.yaml");
+  const std::string dir = ::testing::TempDir() + "frames_unfinished";
+  std::filesystem::remove_all(dir);
+  Simulation sim(world);
+  FrameOptions options;
+  options.width = options.height = 96;
+  options.fps = 50;
+  options.dir = dir;
+  {
+    FrameRecorder frames(sim, options);
+    for (int i = 0; i < 40; ++i) {
+      sim.step();
+      frames.capture();
+    }
+    EXPECT_GT(frames.framesRendered(), 10);
+  }  // destroyed at once: queued scenes dropped, the threads joined
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().extension(), ".png");  // no temporary left
+    ++files;
+  }
+  EXPECT_LE(files, 40);
 }
 
 TEST(FrameRecorder, UnwritableDirectoryIsReportedWithThePath) {
