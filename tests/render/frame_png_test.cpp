@@ -14,7 +14,7 @@
 namespace fleet {
 namespace {
 
-std::filesystem::path scratchDir() {
+std::filesystem::path framePngScratchDir() {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("fleet_frame_png_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -39,7 +39,7 @@ Image frameLike(int width, int height, int seed) {
 // Decodes with libpng (readPng) and checks every RGB value; alpha reads back 255.
 void expectDecodesTo(const std::vector<std::uint8_t>& png, const Image& image,
                      const std::string& name) {
-  const auto path = scratchDir() / name;
+  const auto path = framePngScratchDir() / name;
   writePngBytes(png, path.string());
   const PngInfo info = readPng(path.string());
   EXPECT_EQ(info.colorType, PNG_COLOR_TYPE_RGB);
@@ -129,14 +129,14 @@ TEST(FramePng, ANewSizeStartsAfresh) {
 
 TEST(FramePng, WriteReplacesTheFileWhole) {
   const Image image = frameLike(16, 16, 3);
-  const auto path = scratchDir() / "written.png";
+  const auto path = framePngScratchDir() / "written.png";
   FramePngEncoder encoder;
   encoder.write(Image::filled(16, 16, 1, 2, 3), path.string());
   encoder.write(image, path.string());
   const PngInfo info = readPng(path.string());
   EXPECT_EQ(info.image.rgba[0], image.rgba[0]);
   EXPECT_EQ(info.image.at(15, 15)[2], image.at(15, 15)[2]);
-  EXPECT_THROW(encoder.write(image, (scratchDir() / "missing" / "x.png").string()),
+  EXPECT_THROW(encoder.write(image, (framePngScratchDir() / "missing" / "x.png").string()),
                std::runtime_error);
 }
 

@@ -3,6 +3,7 @@
 // outputs: each starts with schema_version, and docs/outputs.md names every key they write.
 
 #include "fleet/sim/run_outputs.hpp"
+#include "fleet/core/shortest_number.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,14 +114,15 @@ TEST(TraceCsv, TheStreamedFileIsTheInMemoryTextAndNothingIsKept) {
   EXPECT_GT(kept.trace().size(), 10u);
 }
 
-// the reference for trace.csv numbers: the smallest %.{6..17}g that reads back exactly
+// the reference for trace.csv numbers: core's shortest form (its own tests hold it to the
+// smallest %.{6..17}g that reads back, and to fewer digits at powers of two and subnormals),
+// which must read back exactly
 std::string referenceNumber(double v) {
-  char buffer[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    if (std::strtod(buffer, nullptr) == v) break;
+  const std::string text = formatShortest(v);
+  if (std::isfinite(v)) {
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
   }
-  return buffer;
+  return text;
 }
 
 TEST(TraceCsv, NumbersAreTheShortestGeneralFormThatReadsBack) {
