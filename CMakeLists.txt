@@ -177,6 +177,11 @@ target_link_libraries(fleet PRIVATE fleet::views fleet::render fleet::sweep flee
                                     fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
+if(FLEET_SANITIZE)
+  # the commands are glue (options, the libraries' calls, messages): instrumented at -O1,
+  # CLI11's and nlohmann_json's templates cost 107 s of compiler CPU, -O0 a third less
+  target_compile_options(fleet PRIVATE -O0)
+endif()
 if(FLEET_UNITY_BUILD)
   # the commands share CLI11's headers, most of their compile time
   set_target_properties(fleet PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
