@@ -23,8 +23,11 @@ if(FLEET_SANITIZE)
   # any report fails the test that caused it (no recovery from undefined behaviour)
   # -O1 -g1 whatever the build type: half the compile time of -O2 -g (the sanitizer tree is
   # built on every ./test.sh), with line numbers still in every report
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1 -g1)
+  # UBSan's vptr check (a polymorphic object's dynamic type at each member call and cast) is
+  # left out: it costs a third of the compile time (src/sim: 52.5 -> 34.8 s) for the few
+  # interfaces Fleet has, whose misuse after free AddressSanitizer reports anyway
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   # executables at a fixed address: as position-independent executables they carry ~700k
   # relocations of the sanitizers' metadata, applied at every start (~50 ms per process; the
@@ -167,13 +170,21 @@ fleet_module(sweep
   DEPS fleet::sim fleet::world Threads::Threads)
 target_link_libraries(fleet_sweep PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(fleet src/app/main.cpp src/app/arguments.cpp src/app/plan_command.cpp
-                     src/app/validate_command.cpp src/app/run_command.cpp
-                     src/app/sweep_command.cpp src/app/check_schedule_command.cpp
-                     src/app/output_dir.cpp src/app/run_manifest.cpp src/app/render_module.cpp
+# the command line's logic apart from the commands (parsing X,Y and WxH arguments, output
+# directories, the run manifest): in `fleet` and in app_test, which calls it directly
+add_library(fleet_app STATIC src/app/arguments.cpp src/app/output_dir.cpp
+                             src/app/run_manifest.cpp)
+target_include_directories(fleet_app PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                     PRIVATE ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(fleet_app PUBLIC fleet::core PRIVATE nlohmann_json::nlohmann_json)
+fleet_warnings(fleet_app)
+
+add_executable(fleet src/app/main.cpp src/app/plan_command.cpp src/app/validate_command.cpp
+                     src/app/run_command.cpp src/app/sweep_command.cpp
+                     src/app/check_schedule_command.cpp src/app/render_module.cpp
                      src/app/plot_scaling_command.cpp)
 target_include_directories(fleet PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fleet PRIVATE fleet::views fleet::render fleet::sweep fleet::sim
+target_link_libraries(fleet PRIVATE fleet_app fleet::views fleet::render fleet::sweep fleet::sim
                                     fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)

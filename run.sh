@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
-FLEET_CMAKE_ARGS="-DFLEET_BUILD_UNIT_TESTS=OFF" fleet_setup  # the unit tests: ./test.sh
+# the unit tests: ./test.sh; the benchmarks: BENCHMARKS.md
+FLEET_CMAKE_ARGS="-DFLEET_BUILD_UNIT_TESTS=OFF -DFLEET_BUILD_BENCHMARKS=OFF" fleet_setup
 world="${1:-worlds/single_dynamic.yaml}"
 name="$(basename "$world" .yaml)"
 echo "fleet: running $world" >&2

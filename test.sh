@@ -9,7 +9,7 @@ source scripts/setup.sh
 # sanitizer pass they run here.
 unit_tests=OFF
 [ "${FLEET_SKIP_SANITIZERS:-0}" = 1 ] && unit_tests=ON
-FLEET_CMAKE_ARGS="-DFLEET_BUILD_UNIT_TESTS=$unit_tests" fleet_setup
+FLEET_CMAKE_ARGS="-DFLEET_BUILD_UNIT_TESTS=$unit_tests -DFLEET_BUILD_BENCHMARKS=OFF" fleet_setup
 if [ "$unit_tests" = ON ] && grep -q '^FLEET_BUILD_UNIT_TESTS:BOOL=OFF' build/CMakeCache.txt; then
   cmake build -DFLEET_BUILD_UNIT_TESTS=ON >/dev/null
   fleet_setup

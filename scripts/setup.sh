@@ -40,5 +40,6 @@ fleet_setup() {
     cmake -S "$root" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
       ${FLEET_CMAKE_ARGS:-} >/dev/null
   fi
-  cmake --build "$BUILD_DIR" -j "$(nproc)" -- --no-print-directory
+  # one job more than cores: a job waiting on the disk or the linker leaves no core idle
+  cmake --build "$BUILD_DIR" -j "$(($(nproc) + 1))" -- --no-print-directory
 }

@@ -24,12 +24,13 @@ function(fleet_test name)
     FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fleet_warnings(${name})
   # the test's own code is glue around the libraries (compiled as the build type says):
-  # -O1 compiles it in two thirds of -O3's time; instrumented by the sanitizers, -O0 in
-  # three fifths of -O1's
+  # -O1 compiles it in two thirds of -O3's time. In a sanitizer build it is not instrumented
+  # (the libraries, the code under test, are; the executable links the sanitizers' runtimes):
+  # planning_test's unit 26.5 s of compiler CPU instrumented, 7.8 s not, and the tests'
+  # brute-force oracles run at full speed
+  target_compile_options(${name} PRIVATE -O1)
   if(FLEET_SANITIZE)
-    target_compile_options(${name} PRIVATE -O0)
-  else()
-    target_compile_options(${name} PRIVATE -O1)
+    target_compile_options(${name} PRIVATE -fno-sanitize=all)
   endif()
   if(FLEET_UNITY_BUILD)
     # one unit per test executable: gtest's and the libraries' headers, most of a test

@@ -12,6 +12,7 @@
 #include "fleet/coordination/move_cost.hpp"
 #include "fleet/coordination/optimal_walk.hpp"
 #include "fleet/coordination/schedule_cost.hpp"
+#include "fleet/coordination/timed_path.hpp"
 #include "fleet/planning/dstar.hpp"
 
 namespace fleet {
@@ -23,17 +24,10 @@ struct FixedRobot {
   std::vector<int> index;  // its index at steps 0..arrival (then it stays parked)
 };
 
-// Axis-aligned box around everything a track's footprint (grown by the margin) can cover.
-struct Box {
-  Vec2 lo, hi;
-  bool overlaps(const Box& o) const {
-    return lo.x() < o.hi.x() && o.lo.x() < hi.x() && lo.y() < o.hi.y() && o.lo.y() < hi.y();
-  }
-};
-
-Box reachOf(const RobotTrack& t, double margin) {
+// The box around everything a track's footprint (grown by half the margin) can cover.
+PathBox reachOf(const RobotTrack& t, double margin) {
   const double grow = 0.5 * t.size + 0.5 * margin;
-  Box b{t.points.front(), t.points.front()};
+  PathBox b{t.points.front(), t.points.front()};
   for (const Vec2& p : t.points) {
     b.lo = b.lo.cwiseMin(p);
     b.hi = b.hi.cwiseMax(p);
@@ -287,7 +281,7 @@ VelocityProfile planPrioritisedProfile(const std::vector<RobotTrack>& tracks,
                                        const CoordinationSpec& weights, double dt) {
   const std::size_t n = tracks.size();
   std::vector<TrackSamples> samples;
-  std::vector<Box> reach;
+  std::vector<PathBox> reach;
   for (const RobotTrack& t : tracks) {
     samples.push_back(sampleTrack(t, dt));
     reach.push_back(reachOf(t, weights.safetyMargin));
@@ -309,7 +303,7 @@ VelocityProfile planPrioritisedProfile(const std::vector<RobotTrack>& tracks,
       std::vector<std::pair<const RobotTrack*, const TrackSamples*>> others;
       std::vector<const std::vector<int>*> schedules;
       for (const FixedRobot& f : fixed) {
-        if (!reach[r].overlaps(reach[f.track])) continue;
+        if (!reach[r].meets(reach[f.track])) continue;
         others.emplace_back(&tracks[f.track], &samples[f.track]);
         schedules.push_back(&f.index);
       }

@@ -1,18 +1,9 @@
-# the app's sources that hold logic apart from the command line, linked into app_test so
-# their tests call them directly (`fleet` compiles them itself)
-add_library(fleet_app_logic STATIC ${PROJECT_SOURCE_DIR}/src/app/arguments.cpp
-                                   ${PROJECT_SOURCE_DIR}/src/app/output_dir.cpp
-                                   ${PROJECT_SOURCE_DIR}/src/app/run_manifest.cpp)
-target_include_directories(fleet_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/src
-                                           PRIVATE ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(fleet_app_logic PUBLIC fleet::core PRIVATE nlohmann_json::nlohmann_json)
-fleet_warnings(fleet_app_logic)
 fleet_test(app_test SOURCES run_command_test.cpp sweep_command_test.cpp output_dir_test.cpp
                            plot_scaling_command_test.cpp output_schema_test.cpp
                            check_schedule_command_test.cpp render_module_test.cpp
                            plan_command_test.cpp validate_command_test.cpp
                            arguments_test.cpp run_manifest_test.cpp
-                           DEPS fleet::world fleet_app_logic nlohmann_json::nlohmann_json)
+                           DEPS fleet::world fleet_app nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE FLEET_BINARY="$<TARGET_FILE:fleet>"
                                             FLEET_VERSION="${PROJECT_VERSION}")
 add_dependencies(app_test fleet)
