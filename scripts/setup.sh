@@ -4,7 +4,7 @@
 # Source it, then call fleet_setup. BUILD_DIR (default build), BUILD_TYPE (default Release)
 # and FLEET_CMAKE_ARGS (extra options for the first configure) may be set in the environment.
 
-FLEET_PACKAGES=(cmake make g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+FLEET_PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
                 libbenchmark-dev libeigen3-dev libbox2d-dev libosmesa6-dev libpng-dev
                 libfreetype-dev fonts-dejavu-core pkg-config help2man
                 pybind11-dev python3-dev python3-numpy python3-optuna)
@@ -37,9 +37,11 @@ fleet_setup() {
   fleet_install_packages
   if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
     # shellcheck disable=SC2086  # FLEET_CMAKE_ARGS is a list of options
-    cmake -S "$root" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
+    # Ninja: a library's sources compile while the ones it links are still compiling (make
+    # builds a target only after all it depends on, leaving a core idle along the chain)
+    cmake -S "$root" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
       ${FLEET_CMAKE_ARGS:-} >/dev/null
   fi
   # one job more than cores: a job waiting on the disk or the linker leaves no core idle
-  cmake --build "$BUILD_DIR" -j "$(($(nproc) + 1))" -- --no-print-directory
+  cmake --build "$BUILD_DIR" -j "$(($(nproc) + 1))"
 }
