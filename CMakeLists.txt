@@ -188,10 +188,13 @@ target_link_libraries(fleet PRIVATE fleet_app fleet::views fleet::render fleet::
                                     fleet::planning fleet::world CLI11::CLI11
                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 fleet_warnings(fleet)
+# the commands are glue (options, the libraries' calls, messages; the work is in the
+# libraries), compiled for compile time: CLI11's and nlohmann_json's templates cost 52 s of
+# compiler CPU at -O3; instrumented by the sanitizers 107 s at -O1, a third less at -O0
 if(FLEET_SANITIZE)
-  # the commands are glue (options, the libraries' calls, messages): instrumented at -O1,
-  # CLI11's and nlohmann_json's templates cost 107 s of compiler CPU, -O0 a third less
   target_compile_options(fleet PRIVATE -O0)
+else()
+  target_compile_options(fleet PRIVATE -O1)
 endif()
 if(FLEET_UNITY_BUILD)
   # the commands share CLI11's headers, most of their compile time

@@ -46,9 +46,11 @@ function(fleet_test name)
     # a few processes per executable, each running a GoogleTest shard of its tests: what
     # ./test.sh's sanitizer pass uses, where each process start costs ~0.1 s
     math(EXPR last "${FLEET_TEST_SHARDS} - 1")
+    list(LENGTH ARG_SOURCES sources)
     foreach(i RANGE ${last})
       add_test(NAME ${name}.shard${i} COMMAND ${name})
-      set_tests_properties(${name}.shard${i} PROPERTIES
+      # the bigger executables' shards start first (ctest runs higher COST first)
+      set_tests_properties(${name}.shard${i} PROPERTIES COST ${sources}
         ENVIRONMENT "GTEST_TOTAL_SHARDS=${FLEET_TEST_SHARDS};GTEST_SHARD_INDEX=${i}")
     endforeach()
   else()
