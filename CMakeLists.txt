@@ -23,11 +23,14 @@ if(FLEET_SANITIZE)
   # any report fails the test that caused it (no recovery from undefined behaviour)
   # -O1 -g1 whatever the build type: half the compile time of -O2 -g (the sanitizer tree is
   # built on every ./test.sh), with line numbers still in every report
-  # UBSan's vptr check (a polymorphic object's dynamic type at each member call and cast) is
-  # left out: it costs a third of the compile time (src/sim: 52.5 -> 34.8 s) for the few
-  # interfaces Fleet has, whose misuse after free AddressSanitizer reports anyway
+  # Left out for ./test.sh's time (it builds this tree on every run): UBSan's vptr check (a
+  # polymorphic object's dynamic type at each member call and cast; Fleet has few interfaces,
+  # and their misuse after free AddressSanitizer reports anyway) and ASan's use-after-scope
+  # poisoning of each local (src/sim's first batch 61 -> 51 s of compiler CPU); heap and
+  # stack overflows, use after free and leaks are all still reported
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr
-                      -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+                      -fno-sanitize-address-use-after-scope -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   # executables at a fixed address: as position-independent executables they carry ~700k
   # relocations of the sanitizers' metadata, applied at every start (~50 ms per process; the
