@@ -21,6 +21,8 @@ std::vector<int> parseIntegers(const std::string& text, std::size_t count,
     int value = 0;
     const char* first = text.data() + begin;
     const char* last = text.data() + end;
+    // one leading '+', as strtol takes it (from_chars does not)
+    if (last - first >= 2 && first[0] == '+' && first[1] != '+' && first[1] != '-') ++first;
     const auto [ptr, ec] = std::from_chars(first, last, value);
     if (ec != std::errc{} || ptr != last || first == last)
       argumentError(option, "expected " + shape + " (integers), got \"" + text + "\"");

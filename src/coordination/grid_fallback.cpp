@@ -255,23 +255,32 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
     plan.reason = std::move(reason);
     return plan;
   };
+  // robot `i` of the input in a reason: the placeholder {k} of plan.reasonRobots[k], which
+  // the outputs replace by its name
+  const auto who = [&plan, &robots](std::size_t i) {
+    plan.reasonRobots.push_back(robots[i].robot);
+    return "{" + std::to_string(plan.reasonRobots.size() - 1) + "}";
+  };
+  const auto pair = [&who](std::size_t a, std::size_t b) {
+    std::string first = who(a);  // before b's: operands of + are not sequenced
+    return "robots " + first + " and " + who(b);
+  };
   const std::size_t n = robots.size();
   if (n == 0) {
     plan.found = true;
     return plan;
   }
   // input
-  for (const FallbackRobot& r : robots) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const FallbackRobot& r = robots[i];
     if (!(r.speed > 0.0) || !std::isfinite(r.speed) || !(r.size > 0.0))
-      return fail("invalid input: " + robotText(r) + " needs speed > 0 and size > 0");
+      return fail("invalid input: " + who(i) + " needs speed > 0 and size > 0");
     if (!freeCell(blocked, r.start))
-      return fail("invalid input: " + robotText(r) + " starts on a blocked cell " +
-                  cellText(r.start));
+      return fail("invalid input: " + who(i) + " starts on a blocked cell " + cellText(r.start));
     if (!freeCell(blocked, r.goal))
-      return fail("no solution: the goal of " + robotText(r) + " " + cellText(r.goal) +
-                  " is blocked");
+      return fail("no solution: the goal of " + who(i) + " " + cellText(r.goal) + " is blocked");
     if (!((r.position - centreOf(r.start)).lpNorm<Eigen::Infinity>() < 1.0))
-      return fail("invalid input: " + robotText(r) + " is not within a cell of its start");
+      return fail("invalid input: " + who(i) + " is not within a cell of its start");
     if (r.size > 1.0) return fail("robots too large for the fallback (h >= 1 cell)");
   }
   if (!std::isfinite(safetyMargin) || safetyMargin < 0.0)
@@ -303,11 +312,11 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
     starts[i] = static_cast<int>(blocked.index(r.start));
     goals[i] = static_cast<int>(blocked.index(r.goal));
     if (owner[starts[i]] >= 0)
-      return fail("invalid input: robots " + std::to_string(robots[owner[starts[i]]].robot) +
-                  " and " + std::to_string(r.robot) + " share the start " + cellText(r.start));
+      return fail("invalid input: " + pair(static_cast<std::size_t>(owner[starts[i]]), i) +
+                  " share the start " + cellText(r.start));
     if (goalOwner[goals[i]] >= 0)
-      return fail("no solution: robots " + std::to_string(robots[goalOwner[goals[i]]].robot) +
-                  " and " + std::to_string(r.robot) + " share the goal " + cellText(r.goal));
+      return fail("no solution: " + pair(static_cast<std::size_t>(goalOwner[goals[i]]), i) +
+                  " share the goal " + cellText(r.goal));
     owner[starts[i]] = goalOwner[goals[i]] = static_cast<int>(i);
     model.speed.push_back(r.speed);
     model.size.push_back(r.size);
@@ -318,8 +327,7 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
     int* d = &dist[i * static_cast<std::size_t>(model.cells())];
     distancesTo(model, goals[i], d);
     if (d[starts[i]] == kUnreachable)
-      return fail("no solution: " + robotText(robots[i]) + " cannot reach its goal " +
-                  cellText(robots[i].goal));
+      return fail("no solution: " + who(i) + " cannot reach its goal " + cellText(robots[i].goal));
   }
   // pre-step: robots caught mid-move finish it while the others halt
   double pre = 0.0;
@@ -333,7 +341,8 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
     IntervalChecker checker(finish, safetyMargin);
     const auto hit = checker.check(startTime, startTime + pre);
     if (hit.first >= 0)
-      return fail("invalid start: " + pairText(robots, hit) +
+      return fail("invalid start: " +
+                  pair(static_cast<std::size_t>(hit.first), static_cast<std::size_t>(hit.second)) +
                   " collide while finishing their current moves");
   }
   // search

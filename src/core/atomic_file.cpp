@@ -24,7 +24,7 @@ mode_t newFileMode() {
 }
 
 // writes all of `text` to `fd` (retrying short writes and EINTR); false with errno set on error
-bool writeAll(int fd, const std::string& text) {
+bool writeAll(int fd, std::string_view text) {
   const char* data = text.data();
   std::size_t left = text.size();
   while (left > 0) {
@@ -42,7 +42,7 @@ bool writeAll(int fd, const std::string& text) {
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void writeFileAtomically(const std::string& path, std::string_view bytes, FileSync sync) {
   // a name no other writer uses: two processes writing one path never share a temporary
   std::string temporary = path + ".tmp.XXXXXX";
   const int fd = ::mkostemp(temporary.data(), O_CLOEXEC);
@@ -52,7 +52,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     throw std::runtime_error(path + ": " + what + ": " + std::strerror(error));
   };
   ::fchmod(fd, newFileMode());  // mkostemp makes it 0600; best effort, like fopen's mode
-  if (!writeAll(fd, text) || ::fsync(fd) != 0) {
+  if (!writeAll(fd, bytes) || (sync == FileSync::Durable && ::fsync(fd) != 0)) {
     const int error = errno;
     ::close(fd);
     fail("cannot write", error);

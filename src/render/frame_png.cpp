@@ -59,9 +59,10 @@ FramePngEncoder::FramePngEncoder() : deflater_(std::make_unique<Deflater>()) {}
 
 FramePngEncoder::~FramePngEncoder() = default;
 
-// Filters rows [first, end) with "up" (the row above row 0 counts as zeros) and deflates
-// them on their own, ending with a sync flush: non-final blocks ending on a byte boundary,
-// so the bands of an image concatenate into one deflate stream.
+// Deflates rows [first, end) on their own, unfiltered (filter type "none": at zlib level 1
+// smaller and faster than "up" on rendered frames, and a band depends on its rows alone),
+// ending with a sync flush: non-final blocks ending on a byte boundary, so the bands of an
+// image concatenate into one deflate stream.
 void FramePngEncoder::compressBand(const Image& image, int first, int end, Band& band) {
   const std::size_t w = static_cast<std::size_t>(image.width);
   const std::size_t rowBytes = 1 + 3 * w;
@@ -69,22 +70,12 @@ void FramePngEncoder::compressBand(const Image& image, int first, int end, Band&
   std::uint8_t* out = filtered_.data();
   for (int y = first; y < end; ++y) {
     const std::uint8_t* row = image.at(0, y);
-    const std::uint8_t* above = y > 0 ? image.at(0, y - 1) : nullptr;
-    *out++ = 2;  // filter type "up"
-    if (above) {
-      for (std::size_t x = 0; x < w; ++x, row += 4, above += 4) {
-        out[0] = static_cast<std::uint8_t>(row[0] - above[0]);
-        out[1] = static_cast<std::uint8_t>(row[1] - above[1]);
-        out[2] = static_cast<std::uint8_t>(row[2] - above[2]);
-        out += 3;
-      }
-    } else {
-      for (std::size_t x = 0; x < w; ++x, row += 4) {
-        out[0] = row[0];
-        out[1] = row[1];
-        out[2] = row[2];
-        out += 3;
-      }
+    *out++ = 0;  // filter type "none"
+    for (std::size_t x = 0; x < w; ++x, row += 4) {
+      out[0] = row[0];
+      out[1] = row[1];
+      out[2] = row[2];
+      out += 3;
     }
   }
   band.length = filtered_.size();
@@ -128,12 +119,12 @@ const std::vector<std::uint8_t>& FramePngEncoder::encode(const Image& image) {
     changed_[static_cast<std::size_t>(y)] =
         !havePrevious_ || std::memcmp(image.rgba.data() + at, previous_.data() + at, rgbaRow) != 0;
   }
-  // A band's filtered bytes depend on its rows and the row above it.
+  // A band's bytes depend on its rows alone.
   try {
     for (std::size_t b = 0; b < bands_.size(); ++b) {
       const int first = static_cast<int>(b) * kBandRows;
       const int end = std::min(height_, first + kBandRows);
-      const auto from = changed_.begin() + std::max(0, first - 1);
+      const auto from = changed_.begin() + first;
       if (std::find(from, changed_.begin() + end, 1) != changed_.begin() + end) {
         compressBand(image, first, end, bands_[b]);
       }

@@ -1,15 +1,16 @@
 #include "fleet/render/image.hpp"
 
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
+
+#include "fleet/core/atomic_file.hpp"
 
 namespace fleet {
 
@@ -261,26 +262,10 @@ void writePng(const Image& image, const std::string& path) {
 }
 
 void writePngBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
-  // A unique temporary next to the target, renamed over it when complete.
-  static std::atomic<unsigned> counter{0};
-  const std::string temp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-  std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (!file) throw std::runtime_error(osError("cannot create PNG", path, errno));
-  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), file);
-  const int writeError = written == bytes.size() ? 0 : errno;
-  const int closeResult = std::fclose(file);
-  const int closeError = closeResult == 0 ? 0 : errno;
-  if (writeError != 0 || closeError != 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error(
-        osError("cannot write PNG", path, writeError != 0 ? writeError : closeError));
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error(osError("cannot rename PNG into place", path, error));
-  }
+  // frames are many and cheap to make again: renamed into place whole, without an fsync each
+  writeFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                      FileSync::CacheOnly);
 }
 
 PngInfo readPng(const std::string& path) {

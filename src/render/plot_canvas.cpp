@@ -38,6 +38,13 @@ double niceStep(double range, int target) {
   return 10.0 * p;
 }
 
+std::vector<double> ticksBetween(double lo, double hi, double step) {
+  std::vector<double> out;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1)
+    out.push_back(k * step + 0.0);  // + 0.0: -0 (k = -0 when lo = 0) becomes +0
+  return out;
+}
+
 std::string tickLabel(double value, double step) {
   const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 12);
   if (std::fabs(value) < step * 1e-9) value = 0.0;  // no "-0.0"
@@ -56,18 +63,8 @@ int textLineHeight(int size) {
 
 void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
                    const Rgba& c) {
-  const double reach = hw + 1.0;
-  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
-  for (int y = static_cast<int>(std::floor(std::min(ay, by) - reach));
-       y <= static_cast<int>(std::ceil(std::max(ay, by) + reach)); ++y) {
-    for (int x = static_cast<int>(std::floor(std::min(ax, bx) - reach));
-         x <= static_cast<int>(std::ceil(std::max(ax, bx) + reach)); ++x) {
-      const double px = x + 0.5 - ax, py = y + 0.5 - ay;
-      const double t = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-      const double d = std::hypot(px - t * dx, py - t * dy);
-      blend(image, x, y, c, static_cast<float>(std::clamp(hw + 0.5 - d, 0.0, 1.0)));
-    }
-  }
+  forSegmentCoverage(ax, ay, bx, by, hw,
+                     [&](int x, int y, float coverage) { blend(image, x, y, c, coverage); });
 }
 
 void ring(Image& image, double cx, double cy, double r, double hw, const Rgba& c) {

@@ -161,6 +161,18 @@ void addBoxFaces(const View& view, const SceneBox& box, std::vector<Vertex>& out
   }
 }
 
+// Corners of the regular polygon that stands for a disc of `radiusPx`: the fewest whose
+// edges stay within kDiscTolerancePx of the circle (the sagitta r (1 - cos(pi / n))),
+// between 6 and 32. Each corner costs llvmpipe a triangle to set up, and a path's joints
+// and ends are discs: 8 corners for a 3.5-unit path at 800 px, where "6 per pixel of
+// radius" gave 17, for edges that move by less than the samples' spacing.
+int discCorners(double radiusPx) {
+  constexpr double kDiscTolerancePx = 0.25;  // half the spacing of the 4x MSAA samples
+  if (!(radiusPx > kDiscTolerancePx)) return 6;
+  const double n = std::numbers::pi / std::acos(1.0 - kDiscTolerancePx / radiusPx);
+  return std::clamp(static_cast<int>(std::ceil(n)), 6, 32);
+}
+
 // A thick polyline in screen space: one quad per segment plus a disc at every point (round
 // joins and caps), so widths are in pixels whatever the depth. Points are clipped against
 // the near plane first; GL clips the rest.
@@ -176,7 +188,7 @@ void addRibbon(const View& view, const std::vector<Eigen::Vector3d>& points, dou
   auto offset = [&](const Eigen::Vector4d& c, double px, double py) {
     return Eigen::Vector4d(c.x() + px * sx * c.w(), c.y() + py * sy * c.w(), c.z(), c.w());
   };
-  const int discSegments = std::clamp(static_cast<int>(half * 6.0), 8, 32);
+  const int discSegments = discCorners(half);
   // The disc is the regular polygon of discSegments corners, as N - 2 triangles fanned from
   // its first corner (not N from its centre: fewer triangles for llvmpipe to set up, the
   // same polygon, and every vertex at the centre's depth: the same samples and values).
@@ -853,7 +865,10 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
   }
   drawRibbons(false);
 
-  drawLines(scene, view, !layered, true);  // those not in the static layer
+  // The opaque lines in one draw call, then the translucent ones not in the static layer
+  // (each its own, see beginOnceOnly): opaque before translucent, as for the boxes.
+  drawLines(scene, view, false, true);
+  if (!layered) drawLines(scene, view, true, false);
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
   std::stable_sort(translucent.begin(), translucent.end(),

@@ -483,6 +483,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
   adopted.method = PlanMethod::Fallback;
   adopted.found = plan->found;
   adopted.reason = plan->reason;
+  adopted.reasonRobots = plan->reasonRobots;
   for (const FallbackRobot& r : robots) adopted.group.push_back(r.robot);
   if (plan->found) {
     std::vector<double> priorities;
@@ -508,6 +509,7 @@ void RobotAgent::adoptFallback(const CoordinationSpec& weights) {
     adopted.found = false;
     adopted.method = PlanMethod::Fallback;
     adopted.reason = plan->reason;
+    adopted.reasonRobots = plan->reasonRobots;
     adopted.deadlocked = true;
     round.adopted = std::make_shared<const ProposalMessage>(adopted);
     robot_.followHalts({});

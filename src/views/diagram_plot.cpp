@@ -19,6 +19,7 @@ using plot::overlap;
 using plot::textAscent;
 using plot::textLineHeight;
 using plot::tickLabel;
+using plot::ticksBetween;
 
 using plot::kFrame;
 using plot::kGrid;
@@ -46,56 +47,14 @@ struct Mask {
   }
 };
 
-// Thick anti-aliased segment with round caps: coverage from the distance to the segment.
+// A thick anti-aliased segment with round caps into the mask (the most coverage wins).
 void strokeSegment(Mask& mask, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    double halfWidth) {
-  const double reach = halfWidth + 1.0;
-  const int i0 = std::max(0, static_cast<int>(std::floor(std::min(a.x(), b.x()) - reach)));
-  const int i1 = std::min(mask.width, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + reach)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - reach)));
-  const int j1 = std::min(mask.height, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + reach)));
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  for (int j = j0; j < j1; ++j) {
-    for (int i = i0; i < i1; ++i) {
-      const Eigen::Vector2d p(i + 0.5, j + 0.5);
-      const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      const double d = (p - (a + t * ab)).norm();
-      const float cov = static_cast<float>(std::clamp(halfWidth + 0.5 - d, 0.0, 1.0));
-      mask.at(i, j) = std::max(mask.at(i, j), cov);
-    }
-  }
-}
-
-std::vector<double> ticks(double maxValue, double step) {
-  std::vector<double> out;
-  for (int k = 0; k * step <= maxValue * (1 + 1e-9); ++k) out.push_back(k * step);
-  return out;
-}
-
-// Writes text rotated 90 degrees counter-clockwise (reading upwards); (x, y) is the top-left
-// of the rotated box, which is ascent+descent wide and the text's width high.
-void drawVerticalPremultiplied(Image& image, const std::string& s, int x, int y, int size,
-                               const TextPainter& text, const Rgba& color) {
-  const int w = text.measure(s, size) + 2;
-  const int ascent = static_cast<int>(std::ceil(0.93 * size));
-  const int h = ascent + static_cast<int>(std::ceil(0.24 * size)) + 1;
-  Image tmp = Image::filled(w, h, 0, 0, 0, 0);
-  text.draw(tmp, s, 1, ascent, size, Rgba{color.r, color.g, color.b, 1.0f});
-  // tmp is premultiplied (drawn over transparent black); composite it rotated
-  for (int ty = 0; ty < h; ++ty) {
-    for (int tx = 0; tx < w; ++tx) {
-      const std::uint8_t* s4 = tmp.at(tx, ty);
-      if (s4[3] == 0) continue;
-      const int dx = x + ty;
-      const int dy = y + (w - 1 - tx);
-      if (dx < 0 || dy < 0 || dx >= image.width || dy >= image.height) continue;
-      std::uint8_t* d = image.at(dx, dy);
-      const float a = s4[3] / 255.0f;
-      for (int c = 0; c < 3; ++c) d[c] = toByte(s4[c] / 255.0f + d[c] / 255.0f * (1 - a));
-      d[3] = toByte(a + d[3] / 255.0f * (1 - a));
-    }
-  }
+  plot::forSegmentCoverage(a.x(), a.y(), b.x(), b.y(), halfWidth,
+                           [&mask](int x, int y, float coverage) {
+                             if (x < 0 || y < 0 || x >= mask.width || y >= mask.height) return;
+                             mask.at(x, y) = std::max(mask.at(x, y), coverage);
+                           });
 }
 
 // Font sizes and spacings of a diagram drawn in an image whose smaller side is `s` pixels.
@@ -135,7 +94,7 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
   const int yCount = std::clamp(plotH / (m.tickSize * 3), 2, 10);
   const double yStep = niceStep(yMax, yCount);
   int yTickWidth = 0;
-  for (const double v : ticks(yMax, yStep))
+  for (const double v : ticksBetween(0.0, yMax, yStep))
     yTickWidth = std::max(yTickWidth, text.measure(tickLabel(v, yStep), m.tickSize));
   const int left = m.pad + (plot.yLabel.empty() ? 0 : textLineHeight(m.labelSize) + m.gap) +
                    yTickWidth + m.gap + m.tickLen;
@@ -143,12 +102,12 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
   const double y2Step = ySecondary ? niceStep(y2Max, yCount) : 1.0;
   int y2TickWidth = 0;
   if (ySecondary)
-    for (const double v : ticks(y2Max, y2Step))
+    for (const double v : ticksBetween(0.0, y2Max, y2Step))
       y2TickWidth = std::max(y2TickWidth, text.measure(tickLabel(v, y2Step), m.tickSize));
   const int provisionalW = std::max(1, width - left - m.pad);
   const int xCount = std::clamp(provisionalW / (m.tickSize * 4), 2, 10);
   const double xStep = niceStep(xMax, xCount);
-  const std::vector<double> xTicks = ticks(xMax, xStep);
+  const std::vector<double> xTicks = ticksBetween(0.0, xMax, xStep);
   const int lastHalf = text.measure(tickLabel(xTicks.back(), xStep), m.tickSize) / 2;
   int right = std::max(m.pad, lastHalf + m.gap);
   if (ySecondary)
@@ -163,15 +122,16 @@ DiagramLayout diagramLayout(const DiagramPlot& plot, int width, int height,
   const auto mapX = [&](double x) { return left + x / xMax * plotW; };
   const auto mapY = [&](double y) { return top + plotH - y / yMax * plotH; };
   for (const double v : xTicks) out.x.push_back({v, tickLabel(v, xStep), mapX(v)});
-  for (const double v : ticks(yMax, yStep)) out.y.push_back({v, tickLabel(v, yStep), mapY(v)});
+  for (const double v : ticksBetween(0.0, yMax, yStep))
+    out.y.push_back({v, tickLabel(v, yStep), mapY(v)});
   if (xSecondary) {
     const double x2Max = xMax * plot.xSecondaryScale;
     const double x2Step = niceStep(x2Max, xCount);
-    for (const double v : ticks(x2Max, x2Step))
+    for (const double v : ticksBetween(0.0, x2Max, x2Step))
       out.xSecondary.push_back({v, tickLabel(v, x2Step), mapX(v / plot.xSecondaryScale)});
   }
   if (ySecondary)
-    for (const double v : ticks(y2Max, y2Step))
+    for (const double v : ticksBetween(0.0, y2Max, y2Step))
       out.ySecondary.push_back({v, tickLabel(v, y2Step), mapY(v / plot.ySecondaryScale)});
   return out;
 }
@@ -364,9 +324,7 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
     text.draw(image, plot.xLabel, left + (plotW - tw) / 2, base, labelSize, kInk);
   }
   if (!plot.yLabel.empty()) {
-    const int tw = text.measure(plot.yLabel, labelSize) + 2;
-    drawVerticalPremultiplied(image, plot.yLabel, pad, top + (plotH - tw) / 2, labelSize, text,
-                              kInk);
+    plot::drawVertical(image, plot.yLabel, pad, top + plotH / 2, labelSize, text, kInk);
   }
   if (!layout.xSecondary.empty() && !plot.xSecondaryLabel.empty()) {
     const int tw = text.measure(plot.xSecondaryLabel, labelSize);
@@ -375,10 +333,9 @@ Image plotDiagram(const DiagramPlot& plot, int width, int height, const TextPain
     text.draw(image, plot.xSecondaryLabel, left + (plotW - tw) / 2, base, labelSize, kInk);
   }
   if (!layout.ySecondary.empty() && !plot.ySecondaryLabel.empty()) {
-    const int tw = text.measure(plot.ySecondaryLabel, labelSize) + 2;
-    drawVerticalPremultiplied(image, plot.ySecondaryLabel,
-                              left + plotW + frame + tickLen + gap + y2Width + gap,
-                              top + (plotH - tw) / 2, labelSize, text, kInk);
+    plot::drawVertical(image, plot.ySecondaryLabel,
+                       left + plotW + frame + tickLen + gap + y2Width + gap, top + plotH / 2,
+                       labelSize, text, kInk);
   }
   return image;
 }

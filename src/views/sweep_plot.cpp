@@ -21,6 +21,7 @@ using plot::strokeSegment;
 using plot::textAscent;
 using plot::textLineHeight;
 using plot::tickLabel;
+using plot::ticksBetween;
 
 using plot::kFrame;
 using plot::kGrid;
@@ -29,13 +30,6 @@ const Rgba kLine{0.10f, 0.36f, 0.78f, 1.0f};
 const Rgba kIneligible{0.55f, 0.55f, 0.58f, 1.0f};
 const Rgba kBest{0.85f, 0.33f, 0.10f, 1.0f};
 const Rgba kHatchBack{0.80f, 0.80f, 0.82f, 1.0f};
-
-std::vector<double> ticksBetween(double lo, double hi, double step) {
-  std::vector<double> out;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1)
-    out.push_back(k * step);
-  return out;
-}
 
 bool asNumber(const std::string& s, double& v) {
   char* end = nullptr;

@@ -43,11 +43,18 @@ TEST(Arguments, ARectangleHasItsCornersInOrderWhicheverWayItIsGiven) {
 TEST(Arguments, MalformedValuesNameTheOptionTheShapeAndTheText) {
   // every malformed spelling: not an integer, empty parts, spaces, overflow, a fraction
   for (const char* text : {"1,x", "1,", ",1", "", "1 ,2", " 1,2", "1,2 ", "1.5,2", "1;2",
-                           "99999999999,1", "++1,2", "0x1,2"}) {
+                           "99999999999,1", "++1,2", "+-1,2", "+,2", "0x1,2"}) {
     EXPECT_EQ(thrownError([&] { app::parseCellArgument(text, "--start"); }),
               std::string("fleet: --start: expected X,Y (integers), got \"") + text + "\"")
         << text;
   }
+}
+
+TEST(Arguments, ASignedIntegerMayCarryALeadingPlus) {
+  const Cell c = app::parseCellArgument("+3,-4", "--start");
+  EXPECT_EQ(c.x, 3);
+  EXPECT_EQ(c.y, -4);
+  EXPECT_EQ(app::parseCellArgument("3,+4", "--start").y, 4);
 }
 
 TEST(Arguments, TheWrongNumberOfIntegersSaysHowManyAreExpected) {

@@ -445,10 +445,15 @@ TEST(GridFallback, ReportsBadInputsAndLimits) {
     EXPECT_FALSE(plan.found);
     return plan.reason;
   };
-  EXPECT_EQ(reason({robotAt(4, {0, 0}, {7, 0})}).rfind("no solution: robot 4 cannot reach", 0), 0u);
-  EXPECT_EQ(reason({robotAt(0, {0, 0}, {1, 0}), robotAt(1, {2, 0}, {1, 0})})
-                .rfind("no solution: robots 0 and 1 share the goal", 0),
-            0u);
+  // robots are named by placeholders {k} for reasonRobots[k] (their names in the outputs)
+  const FallbackPlan unreachable = planGridFallback(g, {robotAt(4, {0, 0}, {7, 0})}, kMargin, 0.0);
+  EXPECT_EQ(unreachable.reason.rfind("no solution: {0} cannot reach", 0), 0u) << unreachable.reason;
+  EXPECT_EQ(unreachable.reasonRobots, std::vector<int>{4});
+  const FallbackPlan shared =
+      planGridFallback(g, {robotAt(7, {0, 0}, {1, 0}), robotAt(3, {2, 0}, {1, 0})}, kMargin, 0.0);
+  EXPECT_EQ(shared.reason.rfind("no solution: robots {0} and {1} share the goal", 0), 0u)
+      << shared.reason;
+  EXPECT_EQ(shared.reasonRobots, (std::vector<int>{7, 3}));
   EXPECT_EQ(
       reason({robotAt(0, {0, 0}, {1, 0}), robotAt(1, {0, 0}, {2, 0})}).rfind("invalid input", 0),
       0u);

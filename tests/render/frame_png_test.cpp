@@ -82,17 +82,17 @@ TEST(FramePng, OnlyBandsWithChangedRowsAreCompressedAgain) {
   EXPECT_EQ(encoder.bandsCompressed(), 6u);
   expectDecodesTo(png, image, "inner_row.png");
 
-  // the last row of band 2: band 2, and band 3, whose first row is filtered against it
+  // the last row of band 2: band 2 alone (rows are not filtered against the row above)
   image.at(0, 3 * FramePngEncoder::kBandRows - 1)[2] ^= 0x0f;
   png = encoder.encode(image);
-  EXPECT_EQ(encoder.bandsCompressed(), 8u);
+  EXPECT_EQ(encoder.bandsCompressed(), 7u);
   expectDecodesTo(png, image, "band_edge.png");
 
   // alpha alone changed: compressed again (rows are compared whole), same PNG bytes
   image.at(5, 0)[3] ^= 0xff;
   const std::vector<std::uint8_t> before = png;
   png = encoder.encode(image);
-  EXPECT_EQ(encoder.bandsCompressed(), 9u);
+  EXPECT_EQ(encoder.bandsCompressed(), 8u);
   EXPECT_EQ(png, before);
 }
 

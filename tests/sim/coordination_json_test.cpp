@@ -246,11 +246,9 @@ TEST(CoordinationJson, AMeetingThatNeverEndsHasANullEnd) {
   EXPECT_EQ(j["deadlocked"], CoordJson::array({"Jay"}));
 }
 
-// DISABLED: a bug outside sim/ (src/coordination/grid_fallback.cpp): the grid fallback's
-// reasons name robots by id ("the goal of robot 0 (5, 5) is blocked"), as plain text rather
-// than the {k} placeholders (GroupProfile::reasonRobots) that coordination.json and the
-// summary turn into names, so users read "robot 0" where every other message says "Jay".
-TEST(CoordinationJson, DISABLED_AFallbackReasonNamesTheRobotsByName) {
+// The grid fallback's reasons name robots as every other message does ("the goal of Jay
+// (5, 5) is blocked"), not by id ("robot 0"): {k} placeholders resolved when written.
+TEST(CoordinationJson, AFallbackReasonNamesTheRobotsByName) {
   const CoordJson j =
       CoordJson::parse(checkCoordinationJson(parseWorld(kParkedOnAGoal, "parked.yaml")));
   ASSERT_EQ(j["groups"].size(), 1u);

@@ -45,14 +45,16 @@ struct FallbackLimits {
 
 /// Result.
 struct FallbackPlan {
-  bool found = false;            ///< true when `paths` takes every robot to its goal
-  std::string reason;            ///< why not found ("no solution: ...", "node limit ... reached",
-                                 ///< "robots too large: ...", "invalid input: ...")
-  std::vector<TimedPath> paths;  ///< per robot, same order as the input, starting at startTime
-  double preStepSeconds = 0.0;   ///< duration of the pre-step (robots finishing a move), or 0
-  double stepSeconds = 0.0;      ///< duration T of one synchronised step (s)
-  int steps = 0;                 ///< synchronised steps after the pre-step until all are home
-  std::uint64_t nodes = 0;       ///< high-level nodes generated
+  bool found = false;             ///< true when `paths` takes every robot to its goal
+  std::string reason;             ///< why not found ("no solution: ...", "node limit ... reached",
+                                  ///< "robots too large: ...", "invalid input: ..."); {k}
+                                  ///< stands for robot reasonRobots[k]
+  std::vector<int> reasonRobots;  ///< ids of the robots the reason names (withRobotNames)
+  std::vector<TimedPath> paths;   ///< per robot, same order as the input, starting at startTime
+  double preStepSeconds = 0.0;    ///< duration of the pre-step (robots finishing a move), or 0
+  double stepSeconds = 0.0;       ///< duration T of one synchronised step (s)
+  int steps = 0;                  ///< synchronised steps after the pre-step until all are home
+  std::uint64_t nodes = 0;        ///< high-level nodes generated
 };
 
 /// Plans every robot to its goal on the free cells of `blocked` (1 = blocked) in the step model
@@ -65,7 +67,7 @@ FallbackPlan planGridFallback(const Grid<std::uint8_t>& blocked,
 /// Checks a plan from planGridFallback: each path starts at (startTime, position), moves at its
 /// robot's speed or halts, keeps its footprint off blocked cells after the pre-step, ends on the
 /// goal centre, and no two footprints overlap (firstOverlap, exact, step by step). Returns an
-/// empty string when the plan is valid, else what is wrong.
+/// empty string when the plan is valid, else what is wrong (robots named by id).
 std::string validateFallbackPlan(const Grid<std::uint8_t>& blocked,
                                  const std::vector<FallbackRobot>& robots, double safetyMargin,
                                  double startTime, const FallbackPlan& plan);

@@ -13,9 +13,9 @@
 namespace fleet {
 
 /// Encodes a sequence of images as RGB PNGs (alpha dropped; the same pixels as encodePng).
-/// The rows go, "up"-filtered, in bands of kBandRows, each deflated on its own (zlib level 1,
-/// ending on a byte boundary) into one zlib stream; a band whose rows (and the row above it)
-/// equal those of the previous image given to this encoder keeps its compressed bytes. The
+/// The rows go, unfiltered, in bands of kBandRows, each deflated on its own (zlib level 1,
+/// ending on a byte boundary) into one zlib stream; a band whose rows equal those of the
+/// previous image given to this encoder keeps its compressed bytes. The
 /// bytes of a PNG depend only on its pixels, not on which images came before. One encoder
 /// per thread.
 class FramePngEncoder {
@@ -40,8 +40,8 @@ class FramePngEncoder {
  private:
   struct Band {
     std::vector<std::uint8_t> deflated;  // raw deflate blocks, not final, byte-aligned
-    unsigned long adler = 1;             // Adler-32 of the band's filtered bytes
-    std::size_t length = 0;              // filtered bytes (rows * (1 + 3 * width))
+    unsigned long adler = 1;             // Adler-32 of the band's bytes (rows with filter bytes)
+    std::size_t length = 0;              // its bytes (rows * (1 + 3 * width))
   };
   struct Deflater;
 
@@ -53,7 +53,7 @@ class FramePngEncoder {
   std::vector<std::uint8_t> previous_;  // the previous image's RGBA rows
   std::vector<char> changed_;           // per row: differs from previous_
   std::vector<Band> bands_;
-  std::vector<std::uint8_t> filtered_;  // one band's filtered rows
+  std::vector<std::uint8_t> filtered_;  // one band's rows, each behind its filter byte
   std::vector<std::uint8_t> png_;       // the last encoded PNG
   std::unique_ptr<Deflater> deflater_;
   std::size_t bandsCompressed_ = 0;

@@ -31,10 +31,10 @@ struct Image {
 /// Encodes an image as an RGB PNG (alpha dropped) with zlib level 1 and the "up" filter
 /// (fast; the default filter search costs ~3x more for frames like ours).
 std::vector<std::uint8_t> encodePng(const Image& image);
-/// Writes encodePng(image) to `path` through a temporary file and a rename; throws
-/// std::runtime_error naming the path and the OS error.
+/// Writes encodePng(image) to `path` whole or not at all (writeFileAtomically, without an
+/// fsync); throws std::runtime_error naming the path and the OS error.
 void writePng(const Image& image, const std::string& path);
-/// Writes encoded PNG bytes to `path` the same way (temporary file, rename; the same errors).
+/// Writes encoded PNG bytes to `path` the same way.
 void writePngBytes(const std::vector<std::uint8_t>& bytes, const std::string& path);
 
 /// What readPng found in a PNG file.

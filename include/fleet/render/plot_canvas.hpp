@@ -4,8 +4,11 @@
 // scaling plot): pixel blending, anti-aliased rectangles, segments and rings, axis ticks,
 // vertical text and the text metrics of the HUD font.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fleet/render/image.hpp"
 #include "fleet/render/pixel.hpp"
@@ -31,12 +34,33 @@ double overlap(int i, double a, double b);
 void fillRect(Image& image, double x0, double y0, double x1, double y1, const Rgba& color);
 /// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
 double niceStep(double range, int target);
+/// The multiples of `step` in [lo, hi] (with a relative slack of 1e-9 at both ends), in
+/// increasing order; 0 is +0.
+std::vector<double> ticksBetween(double lo, double hi, double step);
 /// A tick's text with as many decimals as `step` needs (never "-0").
 std::string tickLabel(double value, double step);
 /// Pixels from the top of a line of text of `size` to its baseline.
 int textAscent(int size);
 /// Pixels a line of text of `size` takes.
 int textLineHeight(int size);
+/// Calls f(x, y, coverage) for every pixel near the segment from (ax, ay) to (bx, by) of half
+/// width `hw` with round caps: coverage in [0, 1] from the distance of the pixel's centre to
+/// the segment (1 within hw - 0.5, 0 beyond hw + 0.5). Pixels outside any image included.
+template <class F>
+void forSegmentCoverage(double ax, double ay, double bx, double by, double hw, F&& f) {
+  const double reach = hw + 1.0;
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  for (int y = static_cast<int>(std::floor(std::min(ay, by) - reach));
+       y <= static_cast<int>(std::ceil(std::max(ay, by) + reach)); ++y) {
+    for (int x = static_cast<int>(std::floor(std::min(ax, bx) - reach));
+         x <= static_cast<int>(std::ceil(std::max(ax, bx) + reach)); ++x) {
+      const double px = x + 0.5 - ax, py = y + 0.5 - ay;
+      const double t = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(px - t * dx, py - t * dy);
+      f(x, y, static_cast<float>(std::clamp(hw + 0.5 - d, 0.0, 1.0)));
+    }
+  }
+}
 /// An anti-aliased segment from (ax, ay) to (bx, by) of half width `hw` with round caps
 /// (a dot when both ends coincide).
 void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
