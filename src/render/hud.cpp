@@ -157,6 +157,24 @@ std::string elide(const std::string& text, int maxWidth, int size, const TextPai
   return painter.measure(kEllipsis, size) <= maxWidth ? std::string(kEllipsis) : std::string();
 }
 
+std::string elideName(const std::string& name, int maxWidth, int size, const TextPainter& painter) {
+  if (painter.measure(name, size) <= maxWidth) return name;
+  std::vector<std::size_t> starts;  // of each UTF-8 character
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if ((static_cast<unsigned char>(name[i]) & 0xC0) != 0x80) starts.push_back(i);
+  starts.push_back(name.size());
+  const std::size_t characters = starts.size() - 1;
+  for (std::size_t kept = characters - 1; kept > 0; --kept) {
+    const std::size_t tail = (kept + 1) / 2;  // the end gets the odd character
+    std::string head = name.substr(0, starts[kept - tail]);
+    while (!head.empty() && head.back() == ' ') head.pop_back();
+    const std::string shorter =
+        head + std::string(kEllipsis) + name.substr(starts[characters - tail]);
+    if (painter.measure(shorter, size) <= maxWidth) return shorter;
+  }
+  return painter.measure(kEllipsis, size) <= maxWidth ? std::string(kEllipsis) : std::string();
+}
+
 std::string hudSummary(const std::vector<HudRobot>& robots, std::size_t from) {
   std::vector<std::pair<std::string, int>> counts;
   for (const char* s : kStateOrder) counts.emplace_back(s, 0);
@@ -242,7 +260,7 @@ HudLayout layoutHud(const SceneHud& hud, int imageHeight, const TextPainter& tex
     const std::string state = ": " + r.state;
     const int nameRoom = room - text.measure(state, m.textSize);
     if (nameRoom >= 3 * m.textSize) {
-      item.text = elide(r.name, nameRoom, m.textSize, text) + state;
+      item.text = elideName(r.name, nameRoom, m.textSize, text) + state;
     } else {
       item.text = elide(r.name + state, room, m.textSize, text);
     }
@@ -269,7 +287,7 @@ std::vector<HudLabel> placeLabels(const SceneHud& hud, int imageHeight, const Te
     if (f.empty() || !hud.mapView.intersects(f)) continue;
     HudLabel label;
     label.robot = static_cast<int>(i);
-    label.text = elide(hud.robots[i].name, 8 * size, size, text);
+    label.text = elideName(hud.robots[i].name, 8 * size, size, text);
     if (label.text.empty()) continue;
     const int w = text.measure(label.text, size) + 2 * lp;
     const int h = ascent(size) + descent(size) + lp;

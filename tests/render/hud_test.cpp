@@ -206,9 +206,43 @@ TEST(HudLayout, LongNamesAreElidedNotClipped) {
   const HudLayout layout = layoutHud(sideHud(600, 600, list), 600, text);
   for (const HudItem& item : layout.items)
     if (item.kind == HudItem::Kind::Robot && item.robot == 0) {
-      EXPECT_TRUE(endsWith(item.text, kEllipsis + ": moving")) << item.text;
-      EXPECT_EQ(item.text.rfind("Max", 0), 0u) << item.text;
+      // elided in the middle: its start and its end kept
+      EXPECT_NE(item.text.find(kEllipsis), std::string::npos) << item.text;
+      EXPECT_TRUE(endsWith(item.text, "en: moving")) << item.text;
+      EXPECT_EQ(item.text.rfind("Ma", 0), 0u) << item.text;
     }
+}
+
+TEST(HudLayout, NamesKeepTheirEndsWhereTeamsDiffer) {
+  const TextPainter text;
+  const std::string a = elideName("robot_with_a_long_name_17", 100, 14, text);
+  const std::string b = elideName("robot_with_a_long_name_18", 100, 14, text);
+  EXPECT_NE(a, b);
+  EXPECT_TRUE(endsWith(a, "17")) << a;
+  EXPECT_EQ(a.rfind("rob", 0), 0u) << a;
+  EXPECT_NE(a.find(kEllipsis), std::string::npos) << a;
+  EXPECT_LE(text.measure(a, 14), 100);
+  EXPECT_GT(text.measure(a, 14), 70);  // as much as fits
+  EXPECT_EQ(elideName("Jay", 100, 14, text), "Jay");
+  EXPECT_EQ(elideName("robot_with_a_long_name_17", 2, 14, text), "");
+  // whole UTF-8 characters on both sides of the ellipsis
+  const std::string polish =
+      "\xC5\x81ukasz \xC5\xBB\xC3\xB3\xC5\x82kiewski-Brz\xC4\x99"
+      "czyszczykiewicz \xC5\x81\xC3\xB3"
+      "d\xC5\xBA";
+  for (int width = 20; width < 200; width += 7) {
+    const std::string e = elideName(polish, width, 14, text);
+    const std::size_t at = e.find(kEllipsis);
+    ASSERT_NE(at, std::string::npos) << width;
+    const std::string head = e.substr(0, at);
+    const std::string tail = e.substr(at + kEllipsis.size());
+    EXPECT_EQ(polish.compare(0, head.size(), head), 0) << width;
+    EXPECT_TRUE(endsWith(polish, tail)) << width;
+    if (!tail.empty()) {
+      EXPECT_NE(static_cast<unsigned char>(tail[0]) & 0xC0, 0x80) << width;
+    }
+    EXPECT_LE(text.measure(e, 14), width);
+  }
 }
 
 TEST(HudLayout, LabelsSitBesideRobotsAndNeverCoverRobotsOrGoals) {

@@ -45,6 +45,9 @@ FrameLayout frameLayout(int width, int height, double mapWidth = 0.0, double map
 /// `text` shortened with "…" at the end so it is at most `maxWidth` pixels wide at `size`
 /// (unchanged when it fits; whole UTF-8 characters are dropped; empty if not even "…" fits).
 std::string elide(const std::string& text, int maxWidth, int size, const TextPainter& painter);
+/// A robot's name shortened the same way but with "…" in the middle, keeping its start and as
+/// much of its end (where team names differ: robot_17, robot_18): about half of what fits each.
+std::string elideName(const std::string& name, int maxWidth, int size, const TextPainter& painter);
 
 /// The summary of robots [from, end): "+ 37 more: 30 moving, 7 halted" (states counted in the
 /// order moving, replanning, halted, arrived, unreachable, deadlocked, then any others).
