@@ -8,7 +8,9 @@
 # run's timings.json: the t = 0 plans and the team's coordination).
 #
 #   scripts/mapf_benchmark.sh [--map FILE.map] [--scen FILE.scen] [--agents "10 20 ..."]
-#                             [--offsets "0 100 ..."] [--fleet build/fleet]
+#                             [--offsets "0 100 ..."] [--max-time S] [--fleet build/fleet]
+#   --max-time S       simulated seconds a run may take (`--param sim.max_time=S`; default the
+#                      world's 300 s: a team whose plan is longer ends as `timeout`, unsolved)
 #   MAPF_TIMEOUT=120   seconds allowed per run (a run that takes longer is tried, not solved)
 #
 # An offset that does not leave N rows of the .scen file is skipped (and said so).
@@ -21,10 +23,13 @@ scen=
 agents="10 20 50 100 150 200 300"
 offsets="0 100 200 300 400"
 fleet=build/fleet
+max_time=
 timeout_seconds=${MAPF_TIMEOUT:-120}
 
-script_options "--map map" "--scen scen" "--agents agents" "--offsets offsets" "--fleet fleet" \
-  -- "$@"
+script_options "--map map" "--scen scen" "--agents agents" "--offsets offsets" \
+  "--max-time max_time" "--fleet fleet" -- "$@"
+params=()
+[[ -n "$max_time" ]] && params=(--param "sim.max_time=$max_time")
 [[ -n "$scen" ]] || scen=${map%.map}-random-1.scen
 require_file "$map"
 require_file "$scen"
@@ -93,7 +98,7 @@ for n in $agents; do
     began=$(date +%s.%N)
     status=0
     timeout "$timeout_seconds" "$fleet" run --map "$map" --scen "$scen" --agents "$n" \
-      --offset "$k" --no-frames --out "$out" >"$work/log.txt" 2>&1 || status=$?
+      --offset "$k" --no-frames "${params[@]}" --out "$out" >"$work/log.txt" 2>&1 || status=$?
     ended=$(date +%s.%N)
     wall=$(python3 -c "print(repr($ended - $began))")
     if (( status == 124 )); then
@@ -114,7 +119,7 @@ for n in $agents; do
   done
 done
 
-echo "MAPF: $map, $scen ($rows rows), timeout ${timeout_seconds} s per run"
+echo "MAPF: $map, $scen ($rows rows), timeout ${timeout_seconds} s per run${max_time:+, sim.max_time $max_time s}"
 echo
 python3 - "$results" "$agents" <<'EOF'
 import statistics, sys

@@ -159,8 +159,6 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
   }
   if (!o.worlds.empty())
     argumentError("--map", "give either world files or --map/--scen, not both");
-  if (!o.params.empty())
-    argumentError("--param", "applies to world files, not to a --map/--scen instance");
   if (o.map.empty())
     argumentError("--map", "--scen and --agents need a MovingAI map --map FILE.map");
   if (o.scen.empty())
@@ -172,7 +170,11 @@ std::vector<WorldSpec> loadRunWorlds(const RunOptions& o, std::vector<std::strin
     argumentError("--offset", "expected a row number >= 0, got " + std::to_string(o.offset));
   sources = {o.scen};
   const auto began = Clock::now();
-  std::vector<WorldSpec> worlds{loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)};
+  const std::vector<WorldOverride> overrides = runOverrides(o.params);
+  std::vector<WorldSpec> worlds{
+      overrides.empty() ? loadMovingAiScenarioWorld(o.map, o.scen, o.agents, o.offset)
+                        : loadMovingAiScenarioWorldWithOverrides(o.map, o.scen, o.agents, o.offset,
+                                                                 overrides, worldLoadOptions())};
   loadSeconds.push_back(secondsSince(began));
   return worlds;
 }
@@ -556,8 +558,8 @@ Command addRunCommand(CLI::App& app) {
                   "Write every N-th step to trace.csv (and the last step; default 1: every step)")
       ->type_name("N");
   cmd->add_option("--param", o->params,
-                  "Set a world key, NAME=VALUE (as fleet sweep's --param, one value); "
-                  "repeatable");
+                  "Set a world key, NAME=VALUE (as fleet sweep's --param, one value; also for "
+                  "a --map/--scen instance); repeatable");
   return {cmd, [o, instance] {
             for (const CLI::Option* option : instance) o->instance = o->instance || option->count();
             if (!o->junit.empty()) o->check = true;

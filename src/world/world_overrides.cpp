@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "world/yaml_reader.hpp"
 
@@ -157,6 +158,30 @@ WorldSpec parseWorldWithOverrides(const std::string& yamlText, const std::string
     std::string message = fileName + ": " + (d.field.empty() ? "" : d.field + ": ") + d.message;
     throw InputError(Diagnostic{{"fleet", 0, 0}, field, message});
   }
+}
+
+WorldSpec loadMovingAiScenarioWorldWithOverrides(const std::string& mapPath,
+                                                 const std::string& scenPath, int agents,
+                                                 int offset,
+                                                 const std::vector<WorldOverride>& overrides,
+                                                 const WorldLoadOptions& options) {
+  namespace fs = std::filesystem;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << scenarioWorldName(scenPath, agents, offset);
+  out << YAML::Key << "map" << YAML::Value << YAML::BeginMap << YAML::Key << "movingai"
+      << YAML::Value << fs::absolute(mapPath).string() << YAML::EndMap;
+  out << YAML::Key << "scenario" << YAML::Value << YAML::BeginMap << YAML::Key << "movingai"
+      << YAML::Value << fs::absolute(scenPath).string() << YAML::Key << "agents" << YAML::Value
+      << agents << YAML::Key << "offset" << YAML::Value << offset << YAML::EndMap;
+  out << YAML::EndMap;
+  WorldSpec spec =
+      parseWorldWithOverrides(std::string(out.c_str()) + "\n", scenPath, overrides, options);
+  // as loadMovingAiScenarioWorld records them (the manifest hashes these files)
+  spec.sourcePath = scenPath;
+  spec.mapPath = mapPath;
+  spec.scenarioPath.clear();
+  return spec;
 }
 
 }  // namespace fleet

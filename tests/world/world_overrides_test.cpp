@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fleet/core/diagnostic.hpp"
+#include "fleet/world/movingai_scenario.hpp"
 #include "fleet/world/world_loader.hpp"
 #include "fleet/world/world_overrides.hpp"
 #include "support/thrown_error.hpp"
@@ -65,6 +66,39 @@ TEST(WorldOverrides, TheWorldsOwnErrorsKeepTheirPosition) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("bad.yaml:2:", 0), 0u) << e.what();
   }
+}
+
+TEST(WorldOverrides, AMovingAiInstanceTakesThemLikeAWorldFile) {
+  const std::string data = FLEET_TEST_DATA_DIR "/movingai/";
+  const std::string map = data + "random-32-32-10.map";
+  const std::string scen = data + "random-32-32-10-random-1.scen";
+  const WorldSpec plain = loadMovingAiScenarioWorld(map, scen, 12, 40);
+  const WorldSpec set = loadMovingAiScenarioWorldWithOverrides(
+      map, scen, 12, 40, {{"sim.max_time", "900"}, {"coordination.strategy", "velocity"}});
+  EXPECT_EQ(set.sim.maxTime, 900.0);
+  EXPECT_EQ(plain.sim.maxTime, SimSpec{}.maxTime);
+  EXPECT_EQ(set.coordination.strategy, CoordinationSpec::Strategy::VelocityOnly);
+  // otherwise the same world: name, files, grid and robots
+  EXPECT_EQ(set.name, plain.name);
+  EXPECT_EQ(set.sourcePath, plain.sourcePath);
+  EXPECT_EQ(set.mapPath, plain.mapPath);
+  EXPECT_EQ(set.blocked.width(), plain.blocked.width());
+  EXPECT_TRUE(std::equal(set.blocked.data().begin(), set.blocked.data().end(),
+                         plain.blocked.data().begin()));
+  ASSERT_EQ(set.robots.size(), plain.robots.size());
+  for (std::size_t i = 0; i < set.robots.size(); ++i) {
+    EXPECT_EQ(set.robots[i].name, plain.robots[i].name);
+    EXPECT_EQ(set.robots[i].start, plain.robots[i].start);
+    EXPECT_EQ(set.robots[i].goal, plain.robots[i].goal);
+    EXPECT_EQ(set.robots[i].speed, plain.robots[i].speed);
+    EXPECT_EQ(set.robots[i].size, plain.robots[i].size);
+  }
+  // a bad value names the parameter and the instance's .scen
+  const std::string error = thrownError([&] {
+    loadMovingAiScenarioWorldWithOverrides(map, scen, 12, 40, {{"sim.max_time", "-1"}});
+  });
+  EXPECT_EQ(error.rfind("fleet: --param sim.max_time=-1: " + scen + ": sim.max_time:", 0), 0u)
+      << error;
 }
 
 }  // namespace

@@ -35,4 +35,14 @@ WorldSpec parseWorldWithOverrides(const std::string& yamlText, const std::string
                                   const std::vector<WorldOverride>& overrides,
                                   const WorldLoadOptions& options = {});
 
+/// The world of `fleet run --map M --scen S --agents N --offset K` (loadMovingAiScenarioWorld:
+/// the same robots, name and defaults) with the overrides applied, as if it were the world
+/// file `name: ...`, `map: {movingai: M}`, `scenario: {movingai: S, agents: N, offset: K}`;
+/// an error the overrides cause names `--param` and the `.scen` file.
+WorldSpec loadMovingAiScenarioWorldWithOverrides(const std::string& mapPath,
+                                                 const std::string& scenPath, int agents,
+                                                 int offset,
+                                                 const std::vector<WorldOverride>& overrides,
+                                                 const WorldLoadOptions& options = {});
+
 }  // namespace fleet
