@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -279,6 +280,16 @@ void printSummary(const RunSummary& s, double planSeconds, const std::string& di
                 state, when, r.pathLength, r.idleTime, r.replans, r.replans == 1 ? "" : "s");
   }
   if (!s.deadlocked.empty()) std::printf("  deadlock: %s\n", s.deadlockReason.c_str());
+  if (s.status == "timeout") {
+    const auto enRoute = std::count_if(s.robots.begin(), s.robots.end(), [](const RobotSummary& r) {
+      return !r.reachedGoal && !r.unreachable && !r.deadlocked && !r.trapped;
+    });
+    if (enRoute > 0)
+      std::printf(
+          "  timeout: %ld robot%s still en route at sim.max_time (%.0f s); give more time with "
+          "sim: {max_time: S} in the world file or --param sim.max_time=S\n",
+          static_cast<long>(enRoute), enRoute == 1 ? "" : "s", s.time);
+  }
   std::printf(
       "  outputs: %s/summary.json, trace.csv, paths.json, coordination.json, schedule.json\n",
       dir.c_str());

@@ -67,6 +67,25 @@ TEST(FleetRun, WritesSummaryTraceAndPaths) {
     EXPECT_EQ(readText(out + file), readText(again + file)) << file;
 }
 
+TEST(FleetRun, ATimeoutSaysHowManyAreEnRouteAndHowToGiveMoreTime) {
+  const std::string out = ::testing::TempDir() + "fleet_run_timeout";
+  const CliRun r = runFleet(
+      std::string("run ") +
+      FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml --no-frames --param sim.max_time=5 --out " +
+      out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("single_dynamic: timeout at t = 5.00 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  timeout: 1 robot still en route at sim.max_time (5 s); give more time "
+                       "with sim: {max_time: S} in the world file or --param sim.max_time=S\n"),
+            std::string::npos)
+      << r.out;
+  // a run that ends otherwise says nothing of it
+  const CliRun ok =
+      runFleet(std::string("run ") +
+               FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml --no-frames --out " + out);
+  EXPECT_EQ(ok.out.find("  timeout:"), std::string::npos) << ok.out;
+}
+
 // --trace-every N: trace.csv keeps steps N, 2N, ... and the last; the summary is unchanged
 TEST(FleetRun, TraceEveryKeepsEveryNthStepAndTheLast) {
   const std::string world = FLEET_SOURCE_DIR "/worlds/single_dynamic.yaml";
