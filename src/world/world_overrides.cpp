@@ -166,6 +166,12 @@ WorldSpec loadMovingAiScenarioWorldWithOverrides(const std::string& mapPath,
                                                  const std::vector<WorldOverride>& overrides,
                                                  const WorldLoadOptions& options) {
   namespace fs = std::filesystem;
+  for (const WorldOverride& o : overrides) {
+    const std::string top = o.name.substr(0, o.name.find('.'));
+    if (top == "map" || top == "scenario")
+      paramError(o, "the instance's " + top +
+                        " is given by --map, --scen, --agents and --offset, not by --param");
+  }
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << scenarioWorldName(scenPath, agents, offset);

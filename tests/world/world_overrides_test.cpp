@@ -99,6 +99,13 @@ TEST(WorldOverrides, AMovingAiInstanceTakesThemLikeAWorldFile) {
   });
   EXPECT_EQ(error.rfind("fleet: --param sim.max_time=-1: " + scen + ": sim.max_time:", 0), 0u)
       << error;
+  // what --map, --scen, --agents and --offset say is not overridden
+  for (const char* key : {"scenario.agents", "map.movingai", "scenario"}) {
+    const std::string e = thrownError([&] {
+      loadMovingAiScenarioWorldWithOverrides(map, scen, 12, 40, {{key, "7"}});
+    });
+    EXPECT_NE(e.find("is given by --map, --scen, --agents and --offset"), std::string::npos) << e;
+  }
 }
 
 }  // namespace
