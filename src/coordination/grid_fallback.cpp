@@ -204,6 +204,20 @@ std::string pairText(const std::vector<FallbackRobot>& robots, std::pair<int, in
 
 }  // namespace
 
+void settleFallbackStarts(std::vector<FallbackRobot>& robots) {
+  for (FallbackRobot& r : robots)
+    if (!((r.position - centreOf(r.start)).lpNorm<Eigen::Infinity>() < 1.0))
+      r.start = cellContaining(r.position);
+  for (FallbackRobot& r : robots) {
+    const Cell standing = cellContaining(r.position);
+    if (r.start == standing) continue;
+    const auto standsThere = [&r](const FallbackRobot& o) {
+      return &o != &r && cellContaining(o.position) == r.start;
+    };
+    if (std::any_of(robots.begin(), robots.end(), standsThere)) r.start = standing;
+  }
+}
+
 std::string validateFallbackPlan(const Grid<std::uint8_t>& blocked,
                                  const std::vector<FallbackRobot>& robots, double safetyMargin,
                                  double startTime, const FallbackPlan& plan) {

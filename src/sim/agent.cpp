@@ -430,10 +430,15 @@ std::shared_ptr<const FallbackInputs> RobotAgent::fallbackInputs() {
       FallbackRobot r;
       r.robot = t.robot;
       r.position = t.points.front();
-      r.start = m.anchor;
+      r.start = m.anchor;  // the cell it heads for (settled below)
       r.goal = m.model->goal;
       r.speed = t.speed;
       r.size = t.size;
+      in.robots.push_back(r);
+    }
+    settleFallbackStarts(in.robots);
+    put(in.robots.size());
+    for (const FallbackRobot& r : in.robots) {
       put(r.robot);
       put(r.position.x());
       put(r.position.y());
@@ -441,7 +446,6 @@ std::shared_ptr<const FallbackInputs> RobotAgent::fallbackInputs() {
       put(r.goal);
       put(r.speed);
       put(r.size);
-      in.robots.push_back(r);
     }
     in.blocked = prior;
     for (std::size_t i = 0; i < in.blocked.data().size(); ++i)

@@ -428,6 +428,33 @@ TEST(GridFallback, SameInputsSamePlan) {
   }
 }
 
+TEST(GridFallback, StartsAreSettledToCellsTheStepModelCanBeginFrom) {
+  // a: heading for (6, 8) but still 1.09 short of its centre (it took its next waypoint just
+  // before the centre of (7, 8)): starts from (7, 8), where it stands
+  FallbackRobot a = robotAt(0, {6, 8}, {0, 8});
+  a.position = {7.09, 8.0};
+  // b and c face to face: c heads for (3, 2), where b stands; b heads for (4, 2), where c
+  // stands: each starts from its own cell
+  FallbackRobot b = robotAt(1, {4, 2}, {9, 2});
+  b.position = {3.2, 2.0};
+  FallbackRobot c = robotAt(2, {3, 2}, {0, 2});
+  c.position = {4.1, 2.0};
+  // d: mid-move into a free cell: keeps it
+  FallbackRobot d = robotAt(3, {5, 5}, {9, 9});
+  d.position = {4.6, 5.0};
+  std::vector<FallbackRobot> robots = {a, b, c, d};
+  settleFallbackStarts(robots);
+  EXPECT_EQ(robots[0].start, (Cell{7, 8}));
+  EXPECT_EQ(robots[1].start, (Cell{3, 2}));
+  EXPECT_EQ(robots[2].start, (Cell{4, 2}));
+  EXPECT_EQ(robots[3].start, (Cell{5, 5}));
+  // a settled robot plans: the unsettled one was refused as "not within a cell of its start"
+  const Grid<std::uint8_t> g(10, 10, 0);
+  EXPECT_EQ(planGridFallback(g, {a}, kMargin, 0.0).reason,
+            "invalid input: {0} is not within a cell of its start");
+  EXPECT_TRUE(planGridFallback(g, {robots[0]}, kMargin, 0.0).found);
+}
+
 TEST(GridFallback, RobotsTooLargeAreRefused) {
   const Grid<std::uint8_t> g(6, 6, 0);
   const std::vector<FallbackRobot> robots = {robotAt(0, {0, 0}, {5, 5}, 1.0, 0.95),

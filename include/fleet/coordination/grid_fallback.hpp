@@ -57,6 +57,12 @@ struct FallbackPlan {
   std::uint64_t nodes = 0;        ///< high-level nodes generated
 };
 
+/// Makes each robot's `start` one the step model can begin from: the cell it heads for as
+/// given, unless that is not within a cell of its position (a follower that took its next
+/// waypoint a little before the centre of the last one) or another robot stands in it (two
+/// robots face to face heading for each other's cells); then the cell it stands in.
+void settleFallbackStarts(std::vector<FallbackRobot>& robots);
+
 /// Plans every robot to its goal on the free cells of `blocked` (1 = blocked) in the step model
 /// above, starting at `startTime` (s); `safetyMargin` (cells) is added between footprints as in
 /// firstOverlap. The plan is checked with validateFallbackPlan before found=true is returned.
