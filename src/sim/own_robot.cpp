@@ -167,10 +167,12 @@ std::vector<Vec2> OwnRobot::followPath(const GridPlan& plan, const Vec2& positio
 }
 
 std::vector<Vec2> OwnRobot::remaining(const Vec2& position) const {
-  // a deadlocked robot still wants its goal: space-time planning may find it a way
+  // a deadlocked robot still wants its goal, and a later round may find it a way (space-time
+  // planning, or waits once what blocked it has moved): that round weighs its path, not the
+  // spot where it is parked, or it would see no conflict, release it and let it drive into
+  // the robot it was parked for (strategy velocity did, rand31: 3 robot-robot contacts)
   const bool underway =
-      mode_ == RobotMode::Moving || mode_ == RobotMode::Halted ||
-      (mode_ == RobotMode::Deadlocked && strategy_ != CoordinationSpec::Strategy::VelocityOnly);
+      mode_ == RobotMode::Moving || mode_ == RobotMode::Halted || mode_ == RobotMode::Deadlocked;
   return underway ? follower_.remainingFrom(position) : std::vector<Vec2>{position};
 }
 

@@ -358,5 +358,41 @@ robots:
   EXPECT_EQ(sim.summary().robotRobotContacts, 0);
 }
 
+// strategy velocity: Ana and Ben head-on in a closed corridor cannot pass by waiting and
+// are parked at t = 0; Cy's repair (a hidden obstacle on its row) runs a later round. That
+// round must weigh their paths, not the spots they are parked on: seeing no conflict there,
+// it released them into each other (robot-robot contacts)
+TEST(Simulation, ALaterRoundKeepsAParkedPairParkedWhileItCannotPass) {
+  const WorldSpec world = parseWorld(R"(
+name: parked_pair
+grid: {width: 12, height: 7}
+obstacles:
+  - {rect: [0, 2, 11, 2]}
+  - {rect: [0, 4, 11, 4]}
+hidden_obstacles:
+  - {rect: [5, 6, 5, 6]}
+robots:
+  - {name: Ana, start: [1, 3], goal: [10, 3]}
+  - {name: Ben, start: [10, 3], goal: [1, 3]}
+  - {name: Cy, start: [0, 6], goal: [11, 6], sensor_range: 3.0}
+coordination: {strategy: velocity}
+sim: {max_time: 40}
+)",
+                                     "parked_pair.yaml");
+  Simulation sim(world);
+  const RunSummary& s = sim.run();
+  const auto later = std::find_if(sim.rounds().begin(), sim.rounds().end(),
+                                  [](const CoordinationRound& r) { return r.time > 0.0; });
+  ASSERT_NE(later, sim.rounds().end()) << "no round after the start: the test needs one";
+  EXPECT_EQ(s.robotRobotContacts, 0);
+  EXPECT_EQ(s.status, "deadlock");
+  ASSERT_EQ(s.robots.size(), 3u);
+  EXPECT_TRUE(s.robots[0].deadlocked);
+  EXPECT_TRUE(s.robots[1].deadlocked);
+  EXPECT_TRUE(s.robots[2].reachedGoal);
+  EXPECT_LT(s.robots[0].pathLength, 0.5);  // parked where it stood
+  EXPECT_LT(s.robots[1].pathLength, 0.5);
+}
+
 }  // namespace
 }  // namespace fleet
