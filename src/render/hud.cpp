@@ -13,14 +13,6 @@ namespace {
 
 const char* const kEllipsis = "\xE2\x80\xA6";  // U+2026
 
-// DejaVu Sans: ascender 0.93 em, descender 0.24 em
-int ascent(int size) {
-  return static_cast<int>(std::ceil(0.93 * size));
-}
-int descent(int size) {
-  return static_cast<int>(std::ceil(0.24 * size));
-}
-
 // Source-over fill of `r` (clipped to the image) with `color`.
 void fillRect(Image& image, const PixelRect& r, const Rgba& color) {
   const int x0 = std::max(0, r.x);
@@ -44,16 +36,6 @@ void fillRect(Image& image, const PixelRect& r, const Rgba& color) {
       p[3] = 255;
     }
   }
-}
-
-// Start of the UTF-8 character that ends just before byte `end`.
-std::size_t previousCharacter(const std::string& s, std::size_t end) {
-  std::size_t i = end;
-  while (i > 0) {
-    --i;
-    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) break;
-  }
-  return i;
 }
 
 // Phrases of `text` (split after ": " and ", ", so "20 moving" stays whole) packed greedily
@@ -121,7 +103,7 @@ FrameLayout frameLayout(int width, int height, double mapWidth, double mapHeight
       std::min(width / 2, std::max(static_cast<int>(std::lround(0.24 * width)), 11 * m.textSize));
   const auto columns = static_cast<std::size_t>(stripColumns(width - 2 * m.pad, m));
   const int rowsWanted = std::max(3, static_cast<int>((robots + columns - 1) / columns));
-  const int header = 2 * m.pad + ascent(m.titleSize) + m.textSize / 4 + descent(m.textSize);
+  const int header = 2 * m.pad + textAscent(m.titleSize) + m.textSize / 4 + textDescent(m.textSize);
   const int strip =
       std::min({height / 2, header + rowsWanted * m.lineStep,
                 std::max(header + 3 * m.lineStep, static_cast<int>(std::lround(0.3 * height)))});
@@ -144,35 +126,37 @@ FrameLayout frameLayout(int width, int height, double mapWidth, double mapHeight
   return layout;
 }
 
-std::string elide(const std::string& text, int maxWidth, int size, const TextPainter& painter) {
+namespace {
+
+// `text` at most `maxWidth` wide: whole if it fits, else the most characters that fit with
+// "…" between its start and its end, the end keeping `endShare` of them (rounded up)
+std::string shorten(const std::string& text, int maxWidth, int size, const TextPainter& painter,
+                    double endShare) {
   if (painter.measure(text, size) <= maxWidth) return text;
-  std::size_t end = text.size();
-  while (end > 0) {
-    end = previousCharacter(text, end);
-    std::string shorter = text.substr(0, end);
-    while (!shorter.empty() && shorter.back() == ' ') shorter.pop_back();
-    shorter += kEllipsis;
+  std::vector<std::size_t> starts;  // of each UTF-8 character, then the end
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  starts.push_back(text.size());
+  const std::size_t characters = starts.size() - 1;
+  for (std::size_t kept = characters; kept-- > 0;) {
+    const auto tail = static_cast<std::size_t>(std::ceil(static_cast<double>(kept) * endShare));
+    std::string head = text.substr(0, starts[kept - tail]);
+    while (!head.empty() && head.back() == ' ') head.pop_back();
+    const std::string shorter =
+        head + std::string(kEllipsis) + text.substr(starts[characters - tail]);
     if (painter.measure(shorter, size) <= maxWidth) return shorter;
   }
-  return painter.measure(kEllipsis, size) <= maxWidth ? std::string(kEllipsis) : std::string();
+  return std::string();  // not even "…" fits
+}
+
+}  // namespace
+
+std::string elide(const std::string& text, int maxWidth, int size, const TextPainter& painter) {
+  return shorten(text, maxWidth, size, painter, 0.0);
 }
 
 std::string elideName(const std::string& name, int maxWidth, int size, const TextPainter& painter) {
-  if (painter.measure(name, size) <= maxWidth) return name;
-  std::vector<std::size_t> starts;  // of each UTF-8 character
-  for (std::size_t i = 0; i < name.size(); ++i)
-    if ((static_cast<unsigned char>(name[i]) & 0xC0) != 0x80) starts.push_back(i);
-  starts.push_back(name.size());
-  const std::size_t characters = starts.size() - 1;
-  for (std::size_t kept = characters - 1; kept > 0; --kept) {
-    const std::size_t tail = (kept + 1) / 2;  // the end gets the odd character
-    std::string head = name.substr(0, starts[kept - tail]);
-    while (!head.empty() && head.back() == ' ') head.pop_back();
-    const std::string shorter =
-        head + std::string(kEllipsis) + name.substr(starts[characters - tail]);
-    if (painter.measure(shorter, size) <= maxWidth) return shorter;
-  }
-  return painter.measure(kEllipsis, size) <= maxWidth ? std::string(kEllipsis) : std::string();
+  return shorten(name, maxWidth, size, painter, 0.5);
 }
 
 std::string hudSummary(const std::vector<HudRobot>& robots, std::size_t from) {
@@ -204,7 +188,7 @@ HudLayout layoutHud(const SceneHud& hud, int imageHeight, const TextPainter& tex
   const HudMetrics m = hudMetrics(imageHeight);
   const bool strip = p.width > p.height;  // a strip along the bottom: columns of robots
   const int inner = std::max(0, p.width - 2 * m.pad);
-  int y = p.y + m.pad + ascent(m.titleSize);
+  int y = p.y + m.pad + textAscent(m.titleSize);
   if (strip) {
     // title and time share the first row: the time at the right end
     const int timeWidth = text.measure(hud.time, m.textSize);
@@ -222,7 +206,7 @@ HudLayout layoutHud(const SceneHud& hud, int imageHeight, const TextPainter& tex
                                     p.x + m.pad, y, m.textSize));
   }
   const int firstRow = y + m.lineStep + m.textSize / 4;
-  const int lastBaseline = p.bottom() - m.pad - descent(m.textSize);
+  const int lastBaseline = p.bottom() - m.pad - textDescent(m.textSize);
   const int rows = firstRow > lastBaseline ? 0 : (lastBaseline - firstRow) / m.lineStep + 1;
   const int columns = strip ? stripColumns(inner, m) : 1;
   const int columnWidth = columns > 0 ? inner / columns : inner;
@@ -290,7 +274,7 @@ std::vector<HudLabel> placeLabels(const SceneHud& hud, int imageHeight, const Te
     label.text = elideName(hud.robots[i].name, 8 * size, size, text);
     if (label.text.empty()) continue;
     const int w = text.measure(label.text, size) + 2 * lp;
-    const int h = ascent(size) + descent(size) + lp;
+    const int h = textAscent(size) + textDescent(size) + lp;
     const int cx = f.x + f.width / 2;
     const int cy = f.y + f.height / 2;
     const std::array<std::pair<int, int>, 8> spots = {{
@@ -314,7 +298,7 @@ std::vector<HudLabel> placeLabels(const SceneHud& hud, int imageHeight, const Te
         continue;
       label.box = box;
       label.x = x + lp;
-      label.baseline = y + lp / 2 + ascent(size);
+      label.baseline = y + lp / 2 + textAscent(size);
       labels.push_back(label);
       break;
     }

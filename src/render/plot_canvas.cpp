@@ -53,14 +53,6 @@ std::string tickLabel(double value, double step) {
   return buf;
 }
 
-int textAscent(int size) {
-  return static_cast<int>(std::ceil(0.93 * size));
-}
-
-int textLineHeight(int size) {
-  return static_cast<int>(std::ceil(1.17 * size));
-}
-
 void strokeSegment(Image& image, double ax, double ay, double bx, double by, double hw,
                    const Rgba& c) {
   forSegmentCoverage(ax, ay, bx, by, hw,

@@ -546,7 +546,7 @@ struct Renderer::Impl {
   void drawOverlays(const View& view, std::vector<const SceneBox*>& boxes, double outlineWidth);
   void drawTerrain(const Scene& scene, const View& view);
   void drawStatic(const Scene& scene, const View& view, std::size_t staticCount, bool layered);
-  void drawLines(const Scene& scene, const View& view, bool translucent, bool opaque);
+  void drawLines(const Scene& scene, const View& view, bool translucent);
 };
 
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -650,28 +650,24 @@ void Renderer::Impl::drawOverlays(const View& view, std::vector<const SceneBox*>
   glEnable(GL_DEPTH_TEST);
 }
 
-// Lines (paths) of the scene, those of the kinds asked for in scene order, blended by their
-// alpha, depth-tested and writing depth. Consecutive opaque lines go in one draw call (same
-// triangles in the same order: same pixels; llvmpipe's cost per call matters with a hundred
-// robots); each translucent line is its own call so that it blends once where its pieces
-// overlap.
-void Renderer::Impl::drawLines(const Scene& scene, const View& view, bool translucent,
-                               bool opaque) {
+// The scene's translucent lines, or its opaque ones, in scene order, blended by their alpha,
+// depth-tested and writing depth. The opaque lines go in one draw call (the same triangles in
+// the same order: the same pixels; llvmpipe's cost per call matters with a hundred robots);
+// each translucent line is its own call so that it blends once where its pieces overlap.
+void Renderer::Impl::drawLines(const Scene& scene, const View& view, bool translucent) {
   const double pixelScale = height / kReferenceHeight;
-  std::vector<const SceneLine*> lines;
   for (const SceneLine& line : scene.lines) {
-    if (line.color.a < 1.0f ? translucent : opaque) lines.push_back(&line);
-  }
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const SceneLine& line = *lines[i];
+    if ((line.color.a < 1.0f) != translucent) continue;
     addRibbon(view, withoutStraightJoints(line.points), std::max(1.0, line.width * pixelScale), 0.0,
               line.color, vertices);
-    const bool translucentLine = line.color.a < 1.0f;
-    const bool nextOpaque = i + 1 < lines.size() && lines[i + 1]->color.a >= 1.0f;
-    if (!translucentLine && nextOpaque) continue;
-    setBlend(translucentLine);
-    drawRibbons(translucentLine);
+    if (translucent) {  // blends each pixel once: a draw call (stencil reference) of its own
+      setBlend(true);
+      drawRibbons(true);
+    }
   }
+  if (vertices.empty()) return;
+  setBlend(false);  // the opaque lines: one draw call
+  drawRibbons(false);
 }
 
 // Clears the bound framebuffer and draws what does not change between frames: floor, grid
@@ -728,7 +724,7 @@ void Renderer::Impl::drawStatic(const Scene& scene, const View& view, std::size_
   draw(vertices);
   vertices.clear();
   glDisable(GL_CULL_FACE);
-  if (layered) drawLines(scene, view, true, false);
+  if (layered) drawLines(scene, view, true);
 }
 
 void Renderer::Impl::render(const Scene& scene, Image& image) {
@@ -867,8 +863,8 @@ void Renderer::Impl::render(const Scene& scene, Image& image) {
 
   // The opaque lines in one draw call, then the translucent ones not in the static layer
   // (each its own, see beginOnceOnly): opaque before translucent, as for the boxes.
-  drawLines(scene, view, false, true);
-  if (!layered) drawLines(scene, view, true, false);
+  drawLines(scene, view, false);
+  if (!layered) drawLines(scene, view, true);
 
   // Translucent boxes back to front (ties keep scene order), without depth writes.
   std::stable_sort(translucent.begin(), translucent.end(),

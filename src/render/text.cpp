@@ -259,6 +259,18 @@ float roundedRectCoverage(int px, int py, double x0, double y0, double x1, doubl
 
 }  // namespace
 
+int textAscent(int size) {
+  return static_cast<int>(std::ceil(0.93 * size));
+}
+
+int textDescent(int size) {
+  return static_cast<int>(std::ceil(0.24 * size));
+}
+
+int textLineHeight(int size) {
+  return static_cast<int>(std::ceil(1.17 * size));
+}
+
 void drawHud(Image& image, const std::vector<std::string>& lines, const TextPainter& text) {
   if (lines.empty() || image.width <= 0 || image.height <= 0) return;
   const int h = image.height;
@@ -267,9 +279,7 @@ void drawHud(Image& image, const std::vector<std::string>& lines, const TextPain
   const int margin = std::max(4, h / 100);
   const int pad = std::max(4, h / 80);
   const double radius = std::max(3, h / 160);
-  // DejaVu Sans: ascender 0.93 em, descender 0.24 em; lines 1.3 em apart
-  auto ascent = [](int size) { return static_cast<int>(std::ceil(0.93 * size)); };
-  auto descent = [](int size) { return static_cast<int>(std::ceil(0.24 * size)); };
+  // lines 1.3 em apart
 
   std::vector<int> baselines;
   int width = 0;
@@ -277,7 +287,7 @@ void drawHud(Image& image, const std::vector<std::string>& lines, const TextPain
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int size = i == 0 ? bigSize : smallSize;
     if (i == 0) {
-      y += ascent(size);
+      y += textAscent(size);
     } else {
       y += static_cast<int>(std::lround(1.3 * size)) + (i == 1 ? smallSize / 4 : 0);
     }
@@ -288,7 +298,7 @@ void drawHud(Image& image, const std::vector<std::string>& lines, const TextPain
   const double x0 = margin;
   const double y0 = margin;
   const double x1 = margin + 2 * pad + width;
-  const double y1 = baselines.back() + descent(lines.size() > 1 ? smallSize : bigSize) + pad;
+  const double y1 = baselines.back() + textDescent(lines.size() > 1 ? smallSize : bigSize) + pad;
 
   const Rgba panel{0.07f, 0.08f, 0.10f, 0.62f};
   const int px1 = std::min(image.width, static_cast<int>(std::ceil(x1)));

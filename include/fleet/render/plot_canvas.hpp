@@ -39,10 +39,8 @@ double niceStep(double range, int target);
 std::vector<double> ticksBetween(double lo, double hi, double step);
 /// A tick's text with as many decimals as `step` needs (never "-0").
 std::string tickLabel(double value, double step);
-/// Pixels from the top of a line of text of `size` to its baseline.
-int textAscent(int size);
-/// Pixels a line of text of `size` takes.
-int textLineHeight(int size);
+using fleet::textAscent;      // the font's metrics (text.hpp), as the plots name them
+using fleet::textLineHeight;  ///< the font's line height (text.hpp)
 /// Calls f(x, y, coverage) for every pixel near the segment from (ax, ay) to (bx, by) of half
 /// width `hw` with round caps: coverage in [0, 1] from the distance of the pixel's centre to
 /// the segment (1 within hw - 0.5, 0 beyond hw + 0.5). Pixels outside any image included.

@@ -11,6 +11,15 @@
 
 namespace fleet {
 
+// The metrics of the font (DejaVu Sans: ascender 0.93 em, descender 0.24 em) in pixels at
+// `size`, rounded up: what everything that lays out text (HUD, plots) places lines by.
+/// Pixels from the top of a line of text of `size` to its baseline.
+int textAscent(int size);
+/// Pixels from the baseline of a line of text of `size` to its bottom.
+int textDescent(int size);
+/// Pixels a line of text of `size` takes (1.17 em).
+int textLineHeight(int size);
+
 /// Renders UTF-8 text onto images; loads the font once. Not thread-safe; one per thread.
 class TextPainter {
  public:
